@@ -3,9 +3,10 @@
 # Safe to run again: it only calls apt when something is absent.
 set -euo pipefail
 
+# libqhull-dev: Debian's mujoco CMake package lists its headers as an include dir.
 packages=(
   build-essential cmake pkg-config
-  libmujoco-dev libeigen3-dev libosmesa6-dev
+  libmujoco-dev libqhull-dev libeigen3-dev libosmesa6-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libssl-dev
 )

@@ -22,7 +22,8 @@ class ConfigError : public std::runtime_error {
 struct SettingSpec {
   std::string key;
   std::string description;  // with units
-  std::vector<double> default_value;  // one value = scalar (broadcast)
+  // One value = scalar (broadcast); empty = derived from the model in Reset.
+  std::vector<double> default_value;
   double min_exclusive = -1e300;      // values must be > this
   bool per_channel = false;           // true: 1 value or one per channel
 };
@@ -37,14 +38,21 @@ class LawConfig {
             const std::map<std::string, std::vector<double>>& values,
             int num_channels, std::string prefix = "law.settings");
 
+  // False only for a setting whose default is derived from the model (an
+  // empty SettingSpec::default_value) and which the scenario did not give.
+  bool Has(const std::string& key) const;
   double Number(const std::string& key) const;
   // One value per channel (a scalar setting broadcast to num_channels).
   Eigen::VectorXd PerChannel(const std::string& key) const;
   const std::map<std::string, std::vector<double>>& values() const {
     return values_;
   }
+  int num_channels() const { return num_channels_; }
+  const std::string& prefix() const { return prefix_; }
 
  private:
+  const std::vector<double>& Values(const std::string& key) const;
+
   std::map<std::string, std::vector<double>> values_;
   int num_channels_ = 0;
   std::string prefix_;

@@ -31,7 +31,7 @@ struct PlantSettings {
   // Total rotor thrust around which torques are mixed; negative = half of the
   // maximum (4 b Omega_max^2 / 2), which leaves equal up/down authority.
   double collective_thrust_n = -1.0;
-  double tilt_limit_rad = 1.0;  // beyond this the trial is declared diverged
+  double tilt_limit_rad = 0.7;  // beyond this the trial is declared diverged (the MJCF stop is at 0.8)
 };
 
 struct TimingSettings {

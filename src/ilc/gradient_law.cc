@@ -1,0 +1,60 @@
+#include "hbird/laws/gradient_law.h"
+
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace hbird {
+
+GradientLaw::GradientLaw(const LawConfig& config) {
+  if (config.Has("beta")) configured_beta_ = config.Number("beta");
+}
+
+const LawInfo& GradientLaw::Info() {
+  static const LawInfo info{
+      "gradient",
+      "u += beta G^T e: gradient ILC, paper eq. 7; monotone iff beta < 2 / "
+      "sigma_max(G)^2",
+      {{"beta",
+        "step size, (N m / rad)^2; default 1 / sigma_max(G)^2, half the "
+        "monotone-convergence bound",
+        {}, 0.0, false}},
+      [](const LawConfig& config) -> std::unique_ptr<LearningLaw> {
+        return std::make_unique<GradientLaw>(config);
+      }};
+  return info;
+}
+
+std::vector<std::string> GradientLaw::Reset(const LiftedModel& model) {
+  model_ = &model;
+  const double sigma = LargestSingularValue(model);
+  if (!(sigma > 0.0)) {
+    throw std::invalid_argument("gradient: the lifted model G is zero");
+  }
+  bound_ = 2.0 / (sigma * sigma);
+  beta_ = configured_beta_.value_or(1.0 / (sigma * sigma));
+  std::vector<std::string> warnings;
+  if (beta_ >= bound_) {
+    std::ostringstream message;
+    message << "gradient: beta = " << beta_
+            << " is at or above the monotone-convergence bound 2 / "
+               "sigma_max(G)^2 = "
+            << bound_ << " (sigma_max = " << sigma
+            << "); the error will grow along the largest singular direction";
+    warnings.push_back(message.str());
+  }
+  return warnings;
+}
+
+Eigen::VectorXd GradientLaw::Update(const Eigen::VectorXd& input,
+                                    const Eigen::VectorXd& error) {
+  if (model_ == nullptr) throw std::logic_error("gradient: Update before Reset");
+  if (input.size() != model_->input_size()) {
+    throw std::invalid_argument("gradient: input has size " +
+                                std::to_string(input.size()) + ", expected " +
+                                std::to_string(model_->input_size()));
+  }
+  return input + beta_ * model_->Adjoint(error);
+}
+
+}  // namespace hbird

@@ -1,0 +1,104 @@
+#include "hbird/laws/norm_optimal_law.h"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace hbird {
+namespace {
+
+NormOptimalSolver ParseSolver(const LawConfig& config) {
+  const double value = config.Number("solver");
+  if (value == 0.0) return NormOptimalSolver::kDenseCholesky;
+  if (value == 1.0) return NormOptimalSolver::kRiccati;
+  std::ostringstream message;
+  message << config.prefix() << ".solver: expected 0 (dense) or 1 (riccati), got "
+          << value;
+  throw ConfigError(message.str());
+}
+
+// Each channel's weight repeated over the samples (stacked sample by sample).
+Eigen::VectorXd Lift(const Eigen::VectorXd& per_channel, int num_samples) {
+  return per_channel.replicate(num_samples, 1);
+}
+
+}  // namespace
+
+NormOptimalLaw::NormOptimalLaw(const LawConfig& config)
+    : q_(config.PerChannel("q")),
+      r_(config.PerChannel("r")),
+      solver_(ParseSolver(config)) {}
+
+const LawInfo& NormOptimalLaw::Info() {
+  // Default r: a mode of G with gain sigma contracts by r / (r + q sigma^2)
+  // per trial; 1e-4 contracts modes above ~0.03 rad / (N m) by >= 90%.
+  static const LawInfo info{
+      "norm-optimal",
+      "u += (R + G^T Q G)^{-1} G^T Q e: norm-optimal ILC, paper eq. 11",
+      {{"q", "error weight per output channel, 1 / rad^2", {1.0}, 0.0, true},
+       {"r", "input-change weight per input channel, 1 / (N m)^2", {1e-4},
+        0.0, true},
+       {"solver",
+        "0: dense Cholesky (any model); 1: Riccati / LQ tracking, O(N), needs "
+        "a state-space lifted model",
+        {0.0}, -1.0, false}},
+      [](const LawConfig& config) -> std::unique_ptr<LearningLaw> {
+        return std::make_unique<NormOptimalLaw>(config);
+      }};
+  return info;
+}
+
+std::vector<std::string> NormOptimalLaw::Reset(const LiftedModel& model) {
+  const int p = model.num_outputs();
+  const int m = model.num_inputs();
+  if (q_.size() != p || r_.size() != m) {
+    throw std::invalid_argument(
+        "norm-optimal: " + std::to_string(q_.size()) + " q and " +
+        std::to_string(r_.size()) + " r weights for a model with " +
+        std::to_string(p) + " outputs and " + std::to_string(m) + " inputs");
+  }
+  model_ = &model;
+  const int num_samples = model.num_samples();
+  q_lifted_ = Lift(q_, num_samples);
+  riccati_.reset();
+  dense_factor_ = Eigen::LLT<Eigen::MatrixXd>();
+  if (solver_ == NormOptimalSolver::kRiccati) {
+    const auto* state_space = dynamic_cast<const StateSpaceLiftedModel*>(&model);
+    if (state_space == nullptr) {
+      throw std::invalid_argument(
+          "norm-optimal: solver 1 (riccati) needs a state-space lifted model");
+    }
+    riccati_ = std::make_unique<NormOptimalRiccatiSolver>(
+        state_space->model(), num_samples, model.relative_degrees(), q_, r_);
+    return {};
+  }
+  // R + (Q^1/2 G)^T (Q^1/2 G): one symmetric rank-k update, half a GEMM.
+  const Eigen::MatrixXd weighted_g =
+      q_lifted_.cwiseSqrt().asDiagonal() * model.ToDense();
+  Eigen::MatrixXd normal = Lift(r_, num_samples).asDiagonal();
+  normal.selfadjointView<Eigen::Lower>().rankUpdate(weighted_g.transpose());
+  dense_factor_.compute(normal);  // reads the lower triangle only
+  if (dense_factor_.info() != Eigen::Success) {
+    throw std::runtime_error(
+        "norm-optimal: R + G^T Q G is not positive definite (round-off?)");
+  }
+  return {};
+}
+
+Eigen::VectorXd NormOptimalLaw::Update(const Eigen::VectorXd& input,
+                                       const Eigen::VectorXd& error) {
+  if (model_ == nullptr) {
+    throw std::logic_error("norm-optimal: Update before Reset");
+  }
+  if (input.size() != model_->input_size() ||
+      error.size() != model_->output_size()) {
+    throw std::invalid_argument(
+        "norm-optimal: input and error must have sizes " +
+        std::to_string(model_->input_size()) + " and " +
+        std::to_string(model_->output_size()));
+  }
+  if (riccati_ != nullptr) return input + riccati_->Solve(error);
+  return input +
+         dense_factor_.solve(model_->Adjoint(q_lifted_.cwiseProduct(error)));
+}
+
+}  // namespace hbird

@@ -1,0 +1,27 @@
+#include "hbird/laws/pd_type_law.h"
+
+#include <memory>
+
+namespace hbird {
+
+PdTypeLaw::PdTypeLaw(const LawConfig& config)
+    : ErrorFeedbackLaw("pd-type", config.PerChannel("kp"),
+                       config.PerChannel("kd")) {}
+
+const LawInfo& PdTypeLaw::Info() {
+  static const LawInfo info{
+      "pd-type",
+      "u(n) += Kp e(n + r) + Kd (e(n + r) - e(n + r - 1)): PD-type, paper eq. 3",
+      {{"kp", "proportional learning gain per channel, N m per rad", {1.0},
+        0.0, true},
+       {"kd",
+        "learning gain per channel on the error change over one sample, N m "
+        "per rad",
+        {1.0}, 0.0, true}},
+      [](const LawConfig& config) -> std::unique_ptr<LearningLaw> {
+        return std::make_unique<PdTypeLaw>(config);
+      }};
+  return info;
+}
+
+}  // namespace hbird
