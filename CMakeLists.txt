@@ -80,5 +80,7 @@ if(HBIRD_BUILD_BENCHMARKS)
   if(HBIRD_BENCH_SOURCES)
     add_executable(hbird_bench ${HBIRD_BENCH_SOURCES})
     target_link_libraries(hbird_bench PRIVATE hbird benchmark::benchmark)
+    target_compile_definitions(hbird_bench PRIVATE
+      HBIRD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()
 endif()

@@ -1,9 +1,9 @@
 // hbird: command-line front end. Argument parsing only; the subcommands are
 // in hbird/commands.h.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -17,17 +17,17 @@ int main(int argc, char** argv) {
       "hbird: MuJoCo testbench for iterative learning control of a quadrotor "
       "on a test stand"};
   app.name("hbird");
-  app.set_version_flag("--version", fmt::format("hbird {} (MuJoCo {})",
-                                                hbird::kVersion,
-                                                mj_versionString()));
+  app.set_version_flag(
+      "--version",
+      fmt::format("hbird {} (MuJoCo {})", hbird::kVersion, mj_versionString()));
   app.require_subcommand(1);
 
   constexpr const char* kSetHelp =
       "Override a scenario setting, e.g. --set law.settings.beta=0.1 or "
       "--set plant.com_offset_m=[0,0,-0.01] (value is YAML; repeatable)";
 
-  CLI::App* laws = app.add_subcommand(
-      "laws", "List the learning laws and their settings");
+  CLI::App* laws =
+      app.add_subcommand("laws", "List the learning laws and their settings");
 
   CLI::App* validate =
       app.add_subcommand("validate", "Check scenario files without running");

@@ -12,8 +12,8 @@ namespace hbird {
 namespace {
 
 [[noreturn]] void Fail(const std::string& path, int error_number) {
-  throw OutputError(fmt::format("cannot write '{}': {}", path,
-                                std::strerror(error_number)));
+  throw OutputError(
+      fmt::format("cannot write '{}': {}", path, std::strerror(error_number)));
 }
 
 }  // namespace

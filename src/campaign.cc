@@ -83,6 +83,7 @@ CampaignResult RunCampaign(const Scenario& scenario,
                                       num_samples);
     }
     TrialMetrics metrics = Measure(record, error, input, num_samples);
+    metrics.law_gain = std::nan("");  // the last trial has no successor
     if (!record.diverged && k < scenario.trials) {
       input = law->Update(input, error);
       metrics.law_gain = law->last_gain();

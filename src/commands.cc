@@ -20,6 +20,7 @@ namespace {
 constexpr const char* kErrorPrefix = "hbird: error: ";
 
 std::string FormatValues(const std::vector<double>& values) {
+  if (values.empty()) return "(model)";  // derived from the model at Reset
   if (values.size() == 1) return fmt::format("{}", values[0]);
   std::string out = "[";
   for (std::size_t i = 0; i < values.size(); ++i) {
@@ -29,8 +30,7 @@ std::string FormatValues(const std::vector<double>& values) {
 }
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                       start)
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
       .count();
 }
 
@@ -94,10 +94,10 @@ int RunCommand(const RunOptions& options, std::ostream& out, std::ostream& err,
       any_diverged = any_diverged || metrics.diverged;
       if (options.quiet) return;
       err << fmt::format(
-                 "trial {}/{}  error roll {:.2e} pitch {:.2e} yaw {:.2e} rad"
+                 "trial {}/{}  error 2-norm roll {:.3e} pitch {:.3e} yaw {:.3e} rad"
                  "  ({:.2f} s, elapsed {:.1f} s){}",
-                 metrics.trial, scenario.trials, metrics.error_rms_rad[0],
-                 metrics.error_rms_rad[1], metrics.error_rms_rad[2],
+                 metrics.trial, scenario.trials, metrics.error_2norm[0],
+                 metrics.error_2norm[1], metrics.error_2norm[2],
                  metrics.elapsed_s, SecondsSince(start),
                  metrics.diverged ? "  DIVERGED" : "")
           << std::endl;  // flushed: progress must show while running

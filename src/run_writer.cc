@@ -117,18 +117,18 @@ std::string TrialsCsvHeader() {
 std::string TrialsCsvRow(const TrialMetrics& m) {
   return fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", m.trial,
                      m.error_2norm[0], m.error_2norm[1], m.error_2norm[2],
-                     m.error_rms_rad[0], m.error_rms_rad[1],
-                     m.error_rms_rad[2], m.input_2norm, m.saturated_samples,
-                     m.diverged ? 1 : 0, m.law_gain);
+                     m.error_rms_rad[0], m.error_rms_rad[1], m.error_rms_rad[2],
+                     m.input_2norm, m.saturated_samples, m.diverged ? 1 : 0,
+                     m.law_gain);
 }
 
 void CreateDirectory(const std::string& directory) {
   std::error_code error;
   fs::create_directories(directory, error);
   if (error || !fs::is_directory(directory)) {
-    throw OutputError(fmt::format(
-        "cannot create run directory '{}': {}", directory,
-        error ? error.message() : std::string("not a directory")));
+    throw OutputError(
+        fmt::format("cannot create run directory '{}': {}", directory,
+                    error ? error.message() : std::string("not a directory")));
   }
 }
 

@@ -203,8 +203,7 @@ class MapView {
       : field_(field), keys_(std::move(keys)) {
     if (!field.present || field.node.IsNull()) return;  // all defaults
     if (!field.node.IsMap()) {
-      context.Fail(field,
-                   "expected a map, got " + Describe(field.node));
+      context.Fail(field, "expected a map, got " + Describe(field.node));
     }
     for (auto it = field.node.begin(); it != field.node.end(); ++it) {
       const YAML::Node key = it->first;
@@ -277,8 +276,8 @@ double ReadNumber(const Context& context, const Field& field,
                                     Describe(field.node)));
   }
   if (!std::isfinite(*value)) {
-    context.Fail(field, "expected a finite number, got " +
-                            Describe(field.node));
+    context.Fail(field,
+                 "expected a finite number, got " + Describe(field.node));
   }
   if (!rule.ok(*value)) {
     context.Fail(field, fmt::format("expected {}, got {}", rule.expected,
@@ -331,8 +330,7 @@ std::size_t ReadEnum(const Context& context, const Field& field,
                      std::size_t fallback) {
   if (!field.present) return fallback;
   if (field.node.IsScalar()) {
-    const auto it =
-        std::find(names.begin(), names.end(), field.node.Scalar());
+    const auto it = std::find(names.begin(), names.end(), field.node.Scalar());
     if (it != names.end()) return static_cast<std::size_t>(it - names.begin());
     context.Fail(field, fmt::format("expected one of {}, got {} (did you mean "
                                     "'{}'?)",
@@ -359,23 +357,31 @@ std::string ResolveModelFile(const Context& context, const Field& field,
   if (path.is_relative() && !(field.present && context.FromOverride(field))) {
     path = scenario_dir / path;
   }
-  path = fs::absolute(path).lexically_normal();
-  std::error_code error;
-  if (!fs::is_regular_file(path, error)) {
-    context.Fail(field, field.present
-                            ? "model file not found: " + path.string()
-                            : "default model file not found: " +
-                                  path.string() + " (set plant.model_file)");
-  }
-  return path.string();
+  return fs::absolute(path).lexically_normal().string();
 }
 
-const std::vector<std::string> kPlantKeys = {
-    "model_file",          "timestep_s",
-    "integrator",          "com_offset_m",
-    "joint_damping_nms_per_rad", "joint_frictionloss_nm",
-    "gyroscopic",          "motor_time_constant_s",
-    "collective_thrust_n", "tilt_limit_rad"};
+// Checked last: a missing file is about the machine, and every mistake in
+// the scenario itself should be reported first.
+void CheckModelFileExists(const Context& context, const Field& field,
+                          const std::string& path) {
+  std::error_code error;
+  if (!fs::is_regular_file(path, error)) {
+    context.Fail(field, field.present ? "model file not found: " + path
+                                      : "default model file not found: " +
+                                            path + " (set plant.model_file)");
+  }
+}
+
+const std::vector<std::string> kPlantKeys = {"model_file",
+                                             "timestep_s",
+                                             "integrator",
+                                             "com_offset_m",
+                                             "joint_damping_nms_per_rad",
+                                             "joint_frictionloss_nm",
+                                             "gyroscopic",
+                                             "motor_time_constant_s",
+                                             "collective_thrust_n",
+                                             "tilt_limit_rad"};
 
 PlantSettings ReadPlant(const Context& context, const MapView& map,
                         const fs::path& scenario_dir) {
@@ -390,10 +396,10 @@ PlantSettings ReadPlant(const Context& context, const MapView& map,
       ResolveModelFile(context, model, model_value, scenario_dir);
   plant.timestep_s =
       ReadNumber(context, map.Get("timestep_s"), kPositive, plant.timestep_s);
-  plant.integrator = ReadEnum(context, map.Get("integrator"), kIntegratorNames,
-                              0) == 0
-                         ? Integrator::kEuler
-                         : Integrator::kRk4;
+  plant.integrator =
+      ReadEnum(context, map.Get("integrator"), kIntegratorNames, 0) == 0
+          ? Integrator::kEuler
+          : Integrator::kRk4;
   plant.com_offset_m = ReadVec3(context, map.Get("com_offset_m"), kAnyNumber,
                                 plant.com_offset_m);
   plant.joint_damping_nms_per_rad =
@@ -402,8 +408,7 @@ PlantSettings ReadPlant(const Context& context, const MapView& map,
   plant.joint_frictionloss_nm =
       ReadNumber(context, map.Get("joint_frictionloss_nm"), kNonNegativeOrKeep,
                  plant.joint_frictionloss_nm);
-  plant.gyroscopic =
-      ReadBool(context, map.Get("gyroscopic"), plant.gyroscopic);
+  plant.gyroscopic = ReadBool(context, map.Get("gyroscopic"), plant.gyroscopic);
   plant.motor_time_constant_s =
       ReadNumber(context, map.Get("motor_time_constant_s"), kNonNegative,
                  plant.motor_time_constant_s);
@@ -428,9 +433,8 @@ TimingSettings ReadTiming(const Context& context, const Field& field,
 
   // The input is held over whole physics steps, so Ts must be k * dt.
   const double steps = std::round(timing.sample_period_s / timestep_s);
-  if (steps < 1 ||
-      std::abs(timing.sample_period_s - steps * timestep_s) >
-          kMultipleRelativeTolerance * timing.sample_period_s) {
+  if (steps < 1 || std::abs(timing.sample_period_s - steps * timestep_s) >
+                       kMultipleRelativeTolerance * timing.sample_period_s) {
     const Field& where = period.present ? period : timestep_field;
     context.Fail(where.present ? where.node : field.node, period.path,
                  fmt::format("expected an integer multiple of "
@@ -454,8 +458,8 @@ ChannelReference ReadChannel(const Context& context, const Field& field) {
   const MapView map(context, field,
                     {"type", "amplitude_rad", "start_s", "period_s"});
   ChannelReference channel;
-  channel.type = kReferenceTypes[ReadEnum(context, map.Get("type"),
-                                          kReferenceTypes, 0)];
+  channel.type =
+      kReferenceTypes[ReadEnum(context, map.Get("type"), kReferenceTypes, 0)];
   channel.amplitude_rad = ReadNumber(context, map.Get("amplitude_rad"),
                                      kAnyNumber, channel.amplitude_rad);
   channel.start_s =
@@ -493,13 +497,11 @@ ControllerModelSettings ReadControllerModel(const Context& context,
   const MapView map(context, field,
                     {"source", "discretisation", "relative_degree_tolerance"});
   ControllerModelSettings model;
-  model.source =
-      ReadEnum(context, map.Get("source"), kSourceNames, 1) == 0
-          ? ModelSource::kAnalytic
-          : ModelSource::kLinearised;
+  model.source = ReadEnum(context, map.Get("source"), kSourceNames, 1) == 0
+                     ? ModelSource::kAnalytic
+                     : ModelSource::kLinearised;
   model.discretisation =
-      ReadEnum(context, map.Get("discretisation"), kDiscretisationNames, 0) ==
-              0
+      ReadEnum(context, map.Get("discretisation"), kDiscretisationNames, 0) == 0
           ? Discretisation::kZeroOrderHold
           : Discretisation::kEuler;
   model.relative_degree_tolerance =
@@ -513,8 +515,7 @@ std::pair<std::string, std::string> SplitConfigMessage(
     const std::string& message) {
   const std::size_t colon = message.find(": ");
   if (colon == std::string::npos || colon == 0 ||
-      message.compare(0, 4, "law.") != 0 ||
-      message.find(' ') < colon) {
+      message.compare(0, 4, "law.") != 0 || message.find(' ') < colon) {
     return {"law.settings", message};
   }
   return {message.substr(0, colon), message.substr(colon + 2)};
@@ -571,9 +572,8 @@ LawSettings ReadLaw(const Context& context, const Field& field) {
               NumberRule{kExpected, kAnyNumber.ok}, 0.0));
         }
       } else if (value.node.IsScalar()) {
-        numbers.push_back(
-            ReadNumber(context, value, NumberRule{kExpected, kAnyNumber.ok},
-                       0.0));
+        numbers.push_back(ReadNumber(
+            context, value, NumberRule{kExpected, kAnyNumber.ok}, 0.0));
       } else {
         context.Fail(value, fmt::format("expected {}, got {}", kExpected,
                                         Describe(value.node)));
@@ -589,10 +589,10 @@ LawSettings ReadLaw(const Context& context, const Field& field) {
     registry.Create(law.name, law.settings, num_channels);
   } catch (const std::exception& error) {
     auto [path, rest] = SplitConfigMessage(error.what());
-    std::string key = path.size() > settings.path.size() + 1 &&
-                              IsUnder(path, settings.path)
-                          ? path.substr(settings.path.size() + 1)
-                          : "";
+    std::string key =
+        path.size() > settings.path.size() + 1 && IsUnder(path, settings.path)
+            ? path.substr(settings.path.size() + 1)
+            : "";
     key = key.substr(0, key.find('['));
     const auto it = entries.find(key);
     const YAML::Node where = it != entries.end() ? it->second.key
@@ -615,8 +615,8 @@ OutputSettings ReadOutput(const Context& context, const Field& field,
   const MapView map(context, field, {"directory", "time_series"});
   OutputSettings output;
   const Field directory = map.Get("directory");
-  output.directory =
-      ReadString(context, directory, (fs::path("runs") / scenario_name).string());
+  output.directory = ReadString(context, directory,
+                                (fs::path("runs") / scenario_name).string());
   if (output.directory.empty()) {
     context.Fail(directory, "expected a directory name, got nothing");
   }
@@ -628,10 +628,10 @@ OutputSettings ReadOutput(const Context& context, const Field& field,
 Scenario ReadScenario(const Context& context, const YAML::Node& root,
                       const std::string& source_name) {
   const Field root_field{true, root, YAML::Node(), ""};
-  const MapView map(context, root_field,
-                    {"name", "description", "seed", "trials", "plant",
-                     "timing", "reference", "feedback", "controller_model",
-                     "law", "output"});
+  const MapView map(
+      context, root_field,
+      {"name", "description", "seed", "trials", "plant", "timing", "reference",
+       "feedback", "controller_model", "law", "output"});
   Scenario scenario;
   scenario.source_file = source_name;
   const fs::path source_path(source_name);
@@ -641,8 +641,9 @@ Scenario ReadScenario(const Context& context, const YAML::Node& root,
   // The name becomes a directory (runs/<name>).
   if (scenario.name.empty() || scenario.name == "." || scenario.name == ".." ||
       scenario.name.find_first_of("/\\") != std::string::npos ||
-      std::any_of(scenario.name.begin(), scenario.name.end(),
-                  [](char c) { return static_cast<unsigned char>(c) < 0x20; })) {
+      std::any_of(scenario.name.begin(), scenario.name.end(), [](char c) {
+        return static_cast<unsigned char>(c) < 0x20;
+      })) {
     context.Fail(name.node, name.path,
                  fmt::format("expected a name usable as a directory name (no "
                              "'/'), got '{}'",
@@ -656,8 +657,8 @@ Scenario ReadScenario(const Context& context, const YAML::Node& root,
   if (seed.present) {
     const auto value = ParseInteger<std::uint64_t>(seed.node);
     if (!value) {
-      context.Fail(seed, "expected an integer in [0, 2^64), got " +
-                             Describe(seed.node));
+      context.Fail(
+          seed, "expected an integer in [0, 2^64), got " + Describe(seed.node));
     }
     scenario.seed = *value;
   }
@@ -665,24 +666,25 @@ Scenario ReadScenario(const Context& context, const YAML::Node& root,
   if (trials.present) {
     const auto value = ParseInteger<long long>(trials.node);
     if (!value || *value < 1 || *value > kMaxTrials) {
-      context.Fail(trials,
-                   fmt::format("expected an integer in [1, {}], got {}",
-                               kMaxTrials, Describe(trials.node)));
+      context.Fail(trials, fmt::format("expected an integer in [1, {}], got {}",
+                                       kMaxTrials, Describe(trials.node)));
     }
     scenario.trials = static_cast<int>(*value);
   }
 
   const MapView plant(context, map.Get("plant"), kPlantKeys);
   scenario.plant = ReadPlant(context, plant, source_path.parent_path());
-  scenario.timing = ReadTiming(context, map.Get("timing"),
-                               plant.Get("timestep_s"),
-                               scenario.plant.timestep_s);
+  scenario.timing =
+      ReadTiming(context, map.Get("timing"), plant.Get("timestep_s"),
+                 scenario.plant.timestep_s);
   scenario.reference = ReadReference(context, map.Get("reference"));
   scenario.feedback = ReadFeedback(context, map.Get("feedback"));
   scenario.controller_model =
       ReadControllerModel(context, map.Get("controller_model"));
   scenario.law = ReadLaw(context, map.Get("law"));
   scenario.output = ReadOutput(context, map.Get("output"), scenario.name);
+  CheckModelFileExists(context, plant.Get("model_file"),
+                       scenario.plant.model_file);
   return scenario;
 }
 
@@ -771,8 +773,8 @@ const char* Bool(bool value) { return value ? "true" : "false"; }
 // A map key: plain when it is an identifier, quoted otherwise.
 std::string Key(const std::string& key) {
   const bool plain =
-      !key.empty() && (std::isalpha(static_cast<unsigned char>(key[0])) ||
-                       key[0] == '_') &&
+      !key.empty() &&
+      (std::isalpha(static_cast<unsigned char>(key[0])) || key[0] == '_') &&
       std::all_of(key.begin(), key.end(), [](char c) {
         return std::isalnum(static_cast<unsigned char>(c)) || c == '_' ||
                c == '-';
@@ -833,16 +835,17 @@ Scenario ParseScenario(const std::string& yaml_text,
   }
   if (documents.size() > 1) {
     const YAML::Mark mark = documents[1].Mark();
-    throw ScenarioError(fmt::format(
-        "{}:{}:{}: expected one YAML document, got {}", source_name,
-        mark.line + 1, mark.column + 1, documents.size()));
+    throw ScenarioError(
+        fmt::format("{}:{}:{}: expected one YAML document, got {}", source_name,
+                    mark.line + 1, mark.column + 1, documents.size()));
   }
   YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
   if (!root.IsMap()) {
     const YAML::Mark mark = root.Mark();
     throw ScenarioError(fmt::format(
         "{}:{}:{}: expected a map of scenario settings, got {}", source_name,
-        mark.is_null() ? 1 : mark.line + 1, mark.is_null() ? 1 : mark.column + 1,
+        mark.is_null() ? 1 : mark.line + 1,
+        mark.is_null() ? 1 : mark.column + 1,
         root.IsNull() ? std::string("an empty document") : Describe(root)));
   }
   std::vector<OverrideOrigin> origins;
@@ -918,10 +921,11 @@ std::string EmitResolved(const Scenario& s, bool include_output_directory) {
   line("reference:");
   for (std::size_t i = 0; i < kChannelNames.size(); ++i) {
     const ChannelReference& c = s.reference.channels[i];
-    line(fmt::format("  {}: {{type: {}, amplitude_rad: {}, start_s: {}, "
-                     "period_s: {}}}",
-                     kChannelNames[i], c.type, Number(c.amplitude_rad),
-                     Number(c.start_s), Number(c.period_s)));
+    line(
+        fmt::format("  {}: {{type: {}, amplitude_rad: {}, start_s: {}, "
+                    "period_s: {}}}",
+                    kChannelNames[i], c.type, Number(c.amplitude_rad),
+                    Number(c.start_s), Number(c.period_s)));
   }
 
   line("feedback:");

@@ -3,6 +3,7 @@
 #define HBIRD_LAW_REGISTRY_H_
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>

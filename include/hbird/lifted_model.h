@@ -91,8 +91,10 @@ class StateSpaceLiftedModel final : public LiftedModel {
   std::vector<int> relative_degrees_;
 };
 
-// Largest singular value of G, by power iteration on G^T G (works on any
-// implementation; exact enough for step-size bounds).
+// Largest singular value of G, by restarted Lanczos on G^T G using only
+// Apply / Adjoint (so it works on any implementation). `max_iterations`
+// bounds the products with G^T G; stops when the Ritz residual is below
+// relative_tolerance * sigma^2. Never above the true value.
 double LargestSingularValue(const LiftedModel& g, int max_iterations = 500,
                             double relative_tolerance = 1e-10);
 

@@ -24,8 +24,8 @@
 namespace hbird {
 
 struct Provenance {
-  std::string hbird_version;   // hbird::kVersion
-  std::string mujoco_version;  // mj_versionString()
+  std::string hbird_version;    // hbird::kVersion
+  std::string mujoco_version;   // mj_versionString()
   std::string scenario_sha256;  // of scenario.yaml as written
   std::uint64_t seed = 0;
 };

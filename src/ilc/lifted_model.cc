@@ -178,25 +178,56 @@ Eigen::MatrixXd StateSpaceLiftedModel::ToDense() const {
 
 double LargestSingularValue(const LiftedModel& g, int max_iterations,
                             double relative_tolerance) {
+  // Restarted Lanczos on G^T G: the top singular values of a lifted
+  // Toeplitz G cluster, where plain power iteration stalls short of sigma_max.
+  constexpr int kKrylovDimension = 40;
+  const int size = g.input_size();
+  const int dimension = std::min(kKrylovDimension, size);
   // Fixed seed: the same model always gives the same bound and warnings.
   std::mt19937 generator(12345);
   std::uniform_real_distribution<double> uniform(0.5, 1.5);
-  Eigen::VectorXd v(g.input_size());
-  for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = uniform(generator);
-  v.normalize();
+  Eigen::VectorXd start(size);
+  for (int i = 0; i < size; ++i) start(i) = uniform(generator);
+  start.normalize();
+
   double sigma_squared = 0.0;
-  for (int k = 0; k < max_iterations; ++k) {
-    const Eigen::VectorXd gv = g.Apply(v);
-    // Rayleigh quotient of G^T G: a lower bound that converges fastest.
-    const double estimate = gv.squaredNorm();
-    Eigen::VectorXd next = g.Adjoint(gv);
-    const double next_norm = next.norm();
-    if (next_norm == 0.0) return 0.0;
-    v = next / next_norm;
-    const bool converged =
-        std::abs(estimate - sigma_squared) <= relative_tolerance * estimate;
-    sigma_squared = estimate;
-    if (converged) break;
+  int products = 0;  // applications of G^T G
+  Eigen::MatrixXd basis(size, dimension + 1);
+  while (products < std::max(1, max_iterations)) {
+    basis.col(0) = start;
+    Eigen::VectorXd alpha = Eigen::VectorXd::Zero(dimension);
+    Eigen::VectorXd beta = Eigen::VectorXd::Zero(dimension);
+    int steps = 0;
+    for (; steps < dimension; ++steps) {
+      Eigen::VectorXd w = g.Adjoint(g.Apply(basis.col(steps)));
+      ++products;
+      alpha(steps) = basis.col(steps).dot(w);
+      // Full re-orthogonalisation, twice: cheap at this dimension.
+      for (int pass = 0; pass < 2; ++pass) {
+        const auto previous = basis.leftCols(steps + 1);
+        w -= previous * (previous.transpose() * w);
+      }
+      beta(steps) = w.norm();
+      if (beta(steps) <= 1e-14 * std::abs(alpha(steps))) {
+        ++steps;  // invariant subspace: the Ritz values are exact
+        beta(steps - 1) = 0.0;
+        break;
+      }
+      basis.col(steps + 1) = w / beta(steps);
+    }
+    Eigen::MatrixXd tridiagonal = Eigen::MatrixXd::Zero(steps, steps);
+    tridiagonal.diagonal() = alpha.head(steps);
+    for (int i = 0; i + 1 < steps; ++i) {
+      tridiagonal(i, i + 1) = tridiagonal(i + 1, i) = beta(i);
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ritz(tridiagonal);
+    sigma_squared = ritz.eigenvalues()(steps - 1);  // ascending order
+    const Eigen::VectorXd top = ritz.eigenvectors().col(steps - 1);
+    if (!(sigma_squared > 0.0)) return 0.0;
+    // ||G^T G y - theta y|| for the Ritz vector y bounds the error in theta.
+    const double residual = beta(steps - 1) * std::abs(top(steps - 1));
+    if (residual <= relative_tolerance * sigma_squared) break;
+    start = (basis.leftCols(steps) * top).normalized();
   }
   return std::sqrt(sigma_squared);
 }

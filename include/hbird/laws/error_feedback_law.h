@@ -7,6 +7,7 @@
 #define HBIRD_LAWS_ERROR_FEEDBACK_LAW_H_
 
 #include <Eigen/Dense>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -37,7 +38,7 @@ class ErrorFeedbackLaw : public LearningLaw {
   Eigen::VectorXd kp_;
   Eigen::VectorXd kd_;
   int num_samples_ = 0;
-  double spectral_radius_ = 0.0 / 0.0;
+  double spectral_radius_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace hbird

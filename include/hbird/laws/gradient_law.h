@@ -5,6 +5,7 @@
 #define HBIRD_LAWS_GRADIENT_LAW_H_
 
 #include <Eigen/Dense>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,8 +36,8 @@ class GradientLaw final : public LearningLaw {
 
  private:
   std::optional<double> configured_beta_;
-  double beta_ = 0.0 / 0.0;
-  double bound_ = 0.0 / 0.0;
+  double beta_ = std::numeric_limits<double>::quiet_NaN();
+  double bound_ = std::numeric_limits<double>::quiet_NaN();
   const LiftedModel* model_ = nullptr;
 };
 

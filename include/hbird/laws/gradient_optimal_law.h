@@ -6,6 +6,7 @@
 #define HBIRD_LAWS_GRADIENT_OPTIMAL_LAW_H_
 
 #include <Eigen/Dense>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,7 @@ class GradientOptimalLaw final : public LearningLaw {
 
  private:
   double zeta_;
-  double beta_ = 0.0 / 0.0;
+  double beta_ = std::numeric_limits<double>::quiet_NaN();
   const LiftedModel* model_ = nullptr;
 };
 

@@ -1,0 +1,153 @@
+// Speed of the testbench, measured in one run so ratios are meaningful on a
+// shared machine:
+//  - raw mj_step of the stand model (the floor);
+//  - a full 16-trial campaign of each paper scenario, in physics steps/s;
+//  - the ILC update of every law at N = 1000 samples x 3 channels;
+//  - the norm-optimal factorisation (done once per campaign).
+// At the end it prints campaign-vs-raw stepping ratios.
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+
+#include <map>
+#include <random>
+
+#include "hbird/campaign.h"
+#include "hbird/controller_model.h"
+#include "hbird/law_registry.h"
+#include "hbird/lifted_model.h"
+#include "hbird/plant.h"
+#include "hbird/scenario_file.h"
+
+namespace hbird {
+namespace {
+
+std::string ScenarioPath(const std::string& name) {
+  return std::string(HBIRD_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+
+void BM_RawMjStep(benchmark::State& state) {
+  const Scenario scenario = LoadScenarioFile(ScenarioPath("paper_noilc"));
+  const Plant plant = Plant::Load(scenario.plant);
+  UniqueMjData data = MakeData(plant.model());
+  plant.ResetToInitialState(data.get());
+  for (auto _ : state) {
+    mj_step(plant.model(), data.get());
+  }
+  state.counters["steps_per_s"] =
+      benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RawMjStep)->MinTime(1.0);
+
+// One full campaign per iteration; counts physics steps.
+void BM_Campaign(benchmark::State& state, const std::string& scenario_name,
+                 const std::vector<std::string>& overrides) {
+  const Scenario scenario = LoadScenarioFile(ScenarioPath(scenario_name), overrides);
+  const double steps_per_trial =
+      scenario.timing.trial_length_s / scenario.plant.timestep_s;
+  for (auto _ : state) {
+    CampaignResult result = RunCampaign(scenario);
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(
+      state.iterations() * scenario.trials * steps_per_trial,
+      benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_Campaign, gradient_optimal, "paper_gilc",
+                  std::vector<std::string>{})
+    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_Campaign, gradient_fixed, "paper_gilc",
+                  std::vector<std::string>{"law.name=gradient", "law.settings={}"})
+    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_Campaign, norm_optimal_dense, "paper_noilc",
+                  std::vector<std::string>{})
+    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// The controller's lifted model of the paper scenario (N = 1000, 3 x 3).
+const StateSpaceLiftedModel& PaperLiftedModel() {
+  static const StateSpaceLiftedModel* model = [] {
+    const Scenario scenario = LoadScenarioFile(ScenarioPath("paper_noilc"));
+    const Plant plant = Plant::Load(scenario.plant);
+    const DiscreteLinearModel sampled = BuildControllerModel(scenario, plant);
+    const int n = static_cast<int>(scenario.timing.trial_length_s /
+                                   scenario.timing.sample_period_s + 0.5);
+    return new StateSpaceLiftedModel(sampled, n, RelativeDegrees(sampled));
+  }();
+  return *model;
+}
+
+void BM_LawUpdate(benchmark::State& state, const std::string& law_name,
+                  const std::map<std::string, std::vector<double>>& settings) {
+  const LiftedModel& g = PaperLiftedModel();
+  std::unique_ptr<LearningLaw> law =
+      LawRegistry::Builtin().Create(law_name, settings, 3);
+  law->Reset(g);
+  std::mt19937 rng(1);
+  std::normal_distribution<double> noise(0.0, 1e-2);
+  Eigen::VectorXd error(g.output_size()), input = Eigen::VectorXd::Zero(g.input_size());
+  for (int i = 0; i < error.size(); ++i) error[i] = noise(rng);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(input = law->Update(input, error));
+  }
+}
+BENCHMARK_CAPTURE(BM_LawUpdate, p_type, "p-type", {})->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_LawUpdate, d_type, "d-type", {})->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_LawUpdate, pd_type, "pd-type", {})->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_LawUpdate, gradient, "gradient", {})->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_LawUpdate, gradient_optimal, "gradient-optimal", {})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_LawUpdate, norm_optimal_dense, "norm-optimal", {})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_LawUpdate, norm_optimal_riccati, "norm-optimal",
+                  {{"solver", {1.0}}})
+    ->Unit(benchmark::kMicrosecond);
+
+void BM_NormOptimalReset(benchmark::State& state, double solver) {
+  const LiftedModel& g = PaperLiftedModel();
+  for (auto _ : state) {
+    std::unique_ptr<LearningLaw> law =
+        LawRegistry::Builtin().Create("norm-optimal", {{"solver", {solver}}}, 3);
+    law->Reset(g);
+    benchmark::DoNotOptimize(law);
+  }
+}
+BENCHMARK_CAPTURE(BM_NormOptimalReset, dense_factorisation, 0.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_NormOptimalReset, riccati, 1.0)->Unit(benchmark::kMillisecond);
+
+// Console output plus the ratios, from the same run.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      const auto it = run.counters.find("steps_per_s");
+      if (it != run.counters.end()) rates_[run.benchmark_name()] = it->second;
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    const auto raw = rates_.find("BM_RawMjStep/min_time:1.000");
+    if (raw == rates_.end()) return;
+    fmt::print("\nraw mj_step: {:.0f} steps/s\n", raw->second);
+    for (const auto& [name, rate] : rates_) {
+      if (name.rfind("BM_Campaign", 0) != 0) continue;
+      fmt::print("{}: {:.0f} steps/s, cost {:.2f}x raw stepping\n", name, rate,
+                 raw->second / rate);
+    }
+  }
+
+ private:
+  std::map<std::string, double> rates_;
+};
+
+}  // namespace
+}  // namespace hbird
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  hbird::RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}
