@@ -13,13 +13,12 @@ TEST(ErrorMetricsTest, ChannelsAreInterleavedSampleBySample) {
   // Two channels, three samples: ch0 = (3, 0, 4), ch1 = (1, 1, 1).
   Eigen::VectorXd lifted(6);
   lifted << 3, 1, 0, 1, 4, 1;
-  EXPECT_LT((ChannelTwoNorms(lifted, 2) - Eigen::Vector2d(5, std::sqrt(3.0)))
-                .norm(),
-            1e-15);
-  EXPECT_LT((ChannelRms(lifted, 2) -
-             Eigen::Vector2d(5 / std::sqrt(3.0), 1.0))
-                .norm(),
-            1e-15);
+  EXPECT_LT(
+      (ChannelTwoNorms(lifted, 2) - Eigen::Vector2d(5, std::sqrt(3.0))).norm(),
+      1e-15);
+  EXPECT_LT(
+      (ChannelRms(lifted, 2) - Eigen::Vector2d(5 / std::sqrt(3.0), 1.0)).norm(),
+      1e-15);
   EXPECT_DOUBLE_EQ(TotalTwoNorm(lifted), std::sqrt(28.0));
 }
 

@@ -34,11 +34,14 @@ std::string ErrorOf(Make make) {
 }
 
 TEST(LawConfigTest, UnknownKeyGetsTheNearestValidKey) {
-  EXPECT_EQ(ErrorOf([] { LawConfig(Specs(), {{"bta", {1}}}, 3); }),
+  EXPECT_EQ(ErrorOf([] {
+              LawConfig(Specs(), {{"bta", {1}}}, 3);
+            }),
             "law.settings.bta: unknown setting (did you mean 'beta'?); valid: "
             "beta, zeta, kp, offset, derived");
-  EXPECT_NE(ErrorOf([] { LawConfig(Specs(), {{"zeat", {1}}}, 3); })
-                .find("(did you mean 'zeta'?)"),
+  EXPECT_NE(ErrorOf([] {
+              LawConfig(Specs(), {{"zeat", {1}}}, 3);
+            }).find("(did you mean 'zeta'?)"),
             std::string::npos);
 }
 
@@ -50,9 +53,13 @@ TEST(LawConfigTest, PrefixIsUsedInMessages) {
 }
 
 TEST(LawConfigTest, OutOfRangeValueIsRejectedWithItsKey) {
-  EXPECT_EQ(ErrorOf([] { LawConfig(Specs(), {{"beta", {-1}}}, 3); }),
+  EXPECT_EQ(ErrorOf([] {
+              LawConfig(Specs(), {{"beta", {-1}}}, 3);
+            }),
             "law.settings.beta: expected a number > 0, got -1");
-  EXPECT_EQ(ErrorOf([] { LawConfig(Specs(), {{"zeta", {0}}}, 3); }),
+  EXPECT_EQ(ErrorOf([] {
+              LawConfig(Specs(), {{"zeta", {0}}}, 3);
+            }),
             "law.settings.zeta: expected a number > 0, got 0");
   // The bound is exclusive but anything above it passes.
   EXPECT_EQ(ErrorOf([] { LawConfig(Specs(), {{"zeta", {1e-300}}}, 3); }), "");
@@ -61,14 +68,20 @@ TEST(LawConfigTest, OutOfRangeValueIsRejectedWithItsKey) {
 TEST(LawConfigTest, NonFiniteValuesAreRejected) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(ErrorOf([&] { LawConfig(Specs(), {{"beta", {nan}}}, 3); }),
+  EXPECT_EQ(ErrorOf([&] {
+              LawConfig(Specs(), {{"beta", {nan}}}, 3);
+            }),
             "law.settings.beta: expected a number > 0, got nan");
-  EXPECT_EQ(ErrorOf([&] { LawConfig(Specs(), {{"offset", {inf}}}, 3); }),
+  EXPECT_EQ(ErrorOf([&] {
+              LawConfig(Specs(), {{"offset", {inf}}}, 3);
+            }),
             "law.settings.offset: expected a finite number, got inf");
 }
 
 TEST(LawConfigTest, PerChannelElementErrorsNameTheIndex) {
-  EXPECT_EQ(ErrorOf([] { LawConfig(Specs(), {{"kp", {1, -2, 3}}}, 3); }),
+  EXPECT_EQ(ErrorOf([] {
+              LawConfig(Specs(), {{"kp", {1, -2, 3}}}, 3);
+            }),
             "law.settings.kp[1]: expected a number > 0, got -2");
 }
 
@@ -85,11 +98,17 @@ TEST(LawConfigTest, OneValuePerChannelIsKept) {
 }
 
 TEST(LawConfigTest, WrongCountIsRejected) {
-  EXPECT_EQ(ErrorOf([] { LawConfig(Specs(), {{"kp", {1, 2}}}, 3); }),
+  EXPECT_EQ(ErrorOf([] {
+              LawConfig(Specs(), {{"kp", {1, 2}}}, 3);
+            }),
             "law.settings.kp: expected 1 value or 3 (one per channel), got 2");
-  EXPECT_EQ(ErrorOf([] { LawConfig(Specs(), {{"kp", {}}}, 3); }),
+  EXPECT_EQ(ErrorOf([] {
+              LawConfig(Specs(), {{"kp", {}}}, 3);
+            }),
             "law.settings.kp: expected 1 value or 3 (one per channel), got 0");
-  EXPECT_EQ(ErrorOf([] { LawConfig(Specs(), {{"beta", {1, 2, 3}}}, 3); }),
+  EXPECT_EQ(ErrorOf([] {
+              LawConfig(Specs(), {{"beta", {1, 2, 3}}}, 3);
+            }),
             "law.settings.beta: expected 1 value, got 3");
 }
 
@@ -117,7 +136,9 @@ TEST(LawConfigTest, NearestKeyIsLevenshteinNearest) {
 
 TEST(LawConfigTest, RegistryValidatesEachLawsSettings) {
   const LawRegistry registry = LawRegistry::Builtin();
-  EXPECT_EQ(ErrorOf([&] { registry.Create("gradient", {{"bta", {1}}}, 3); }),
+  EXPECT_EQ(ErrorOf([&] {
+              registry.Create("gradient", {{"bta", {1}}}, 3);
+            }),
             "law.settings.bta: unknown setting (did you mean 'beta'?); valid: "
             "beta");
   EXPECT_EQ(ErrorOf([&] {
@@ -128,7 +149,9 @@ TEST(LawConfigTest, RegistryValidatesEachLawsSettings) {
               registry.Create("norm-optimal", {{"solver", {0.5}}}, 3);
             }),
             "law.settings.solver: expected 0 (dense) or 1 (riccati), got 0.5");
-  EXPECT_EQ(ErrorOf([&] { registry.Create("p-type", {{"kp", {-3}}}, 3); }),
+  EXPECT_EQ(ErrorOf([&] {
+              registry.Create("p-type", {{"kp", {-3}}}, 3);
+            }),
             "law.settings.kp: expected a number > 0, got -3");
   EXPECT_NE(registry.Create("pd-type", {{"kp", {1, 2, 3}}}, 3), nullptr);
 }

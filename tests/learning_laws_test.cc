@@ -79,7 +79,8 @@ TEST_F(LawsOnStandTest, GradientInsideBoundIsMonotone) {
   const double sigma = SigmaMax(plant_);
   auto law = MakeLaw("gradient", {{"beta", {1.5 / (sigma * sigma)}}}, 3);
   EXPECT_TRUE(law->Reset(plant_).empty());
-  const std::vector<double> norms = ErrorNorms(law.get(), plant_, reference_, 40);
+  const std::vector<double> norms =
+      ErrorNorms(law.get(), plant_, reference_, 40);
   for (size_t k = 1; k < norms.size(); ++k) {
     EXPECT_LT(norms[k], norms[k - 1]) << "trial " << k;
   }
@@ -96,7 +97,8 @@ TEST_F(LawsOnStandTest, GradientAboveBoundDivergesAndWarns) {
   std::ostringstream beta_text, bound_text;
   beta_text << beta;
   bound_text << bound;
-  EXPECT_NE(warnings[0].find(beta_text.str()), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find(beta_text.str()), std::string::npos)
+      << warnings[0];
   EXPECT_NE(warnings[0].find(bound_text.str()), std::string::npos)
       << warnings[0];
   const std::vector<double> norms =
@@ -108,8 +110,7 @@ TEST_F(LawsOnStandTest, GradientDefaultStepIsHalfTheBound) {
   auto law = MakeLaw("gradient", {}, 3);
   EXPECT_TRUE(law->Reset(plant_).empty());
   const double sigma = SigmaMax(plant_);
-  EXPECT_NEAR(law->last_gain(), 1 / (sigma * sigma),
-              1e-8 / (sigma * sigma));
+  EXPECT_NEAR(law->last_gain(), 1 / (sigma * sigma), 1e-8 / (sigma * sigma));
   const auto* gradient = dynamic_cast<const GradientLaw*>(law.get());
   ASSERT_NE(gradient, nullptr);
   EXPECT_NEAR(gradient->convergence_bound(), 2 / (sigma * sigma),
@@ -126,15 +127,16 @@ TEST_F(LawsOnStandTest, GradientOptimalSatisfiesEq43EveryTrial) {
   Eigen::VectorXd e = reference_;
   for (int k = 0; k < 30; ++k) {
     const Eigen::VectorXd g_gt_e = g * (g.transpose() * e);
-    const double expected_beta = (g.transpose() * e).squaredNorm() /
-                                 (g_gt_e.squaredNorm() + zeta);
+    const double expected_beta =
+        (g.transpose() * e).squaredNorm() / (g_gt_e.squaredNorm() + zeta);
     u = law->Update(u, e);
     EXPECT_NEAR(law->last_gain(), expected_beta, 1e-12 * expected_beta);
     const Eigen::VectorXd next = reference_ - g * u;
     const double change = next.squaredNorm() - e.squaredNorm();
     const double predicted =
         -expected_beta * expected_beta * (2 * zeta + g_gt_e.squaredNorm());
-    EXPECT_NEAR(change, predicted, 1e-10 * std::abs(predicted)) << "trial " << k;
+    EXPECT_NEAR(change, predicted, 1e-10 * std::abs(predicted))
+        << "trial " << k;
     EXPECT_LT(next.norm(), e.norm()) << "trial " << k;
     e = next;
   }
@@ -187,7 +189,8 @@ TEST(NormOptimalLawTest, ErrorMapIsEq48ForAnArbitraryMatrix) {
 
 TEST_F(LawsOnStandTest, NormOptimalIsMonotoneInTheQNorm) {
   const Eigen::Vector3d q(1.0, 2.0, 0.5);
-  auto law = MakeLaw("norm-optimal", {{"q", {q(0), q(1), q(2)}}, {"r", {1e-3}}}, 3);
+  auto law =
+      MakeLaw("norm-optimal", {{"q", {q(0), q(1), q(2)}}, {"r", {1e-3}}}, 3);
   law->Reset(plant_);
   const Eigen::VectorXd q_lifted = q.replicate(kSamples, 1);
   Eigen::VectorXd u = Eigen::VectorXd::Zero(plant_.input_size());
@@ -241,8 +244,8 @@ DiscreteLinearModel MixedDegreeModel() {
 // Riccati solver and the law's dense path against the normal equations
 // solved independently, for the true degrees and for over-estimated ones
 // (which put non-zero blocks above the block diagonal of G).
-class NormOptimalMimoTest
-    : public ::testing::TestWithParam<std::vector<int>> {};
+class NormOptimalMimoTest : public ::testing::TestWithParam<std::vector<int>> {
+};
 
 TEST_P(NormOptimalMimoTest, RiccatiAndDenseMatchNormalEquations) {
   const DiscreteLinearModel model = MixedDegreeModel();
@@ -315,7 +318,8 @@ TEST(PTypeLawTest, ShiftedPTypeConvergesOnRelativeDegreeTwoPlant) {
   auto law = MakeLaw("p-type", {{"kp", {0.2 / first_markov}}}, 1);
   EXPECT_TRUE(law->Reset(plant).empty());
   const Eigen::VectorXd reference = SineReference(samples, 1);
-  const std::vector<double> norms = ErrorNorms(law.get(), plant, reference, 400);
+  const std::vector<double> norms =
+      ErrorNorms(law.get(), plant, reference, 400);
   EXPECT_LT(norms.back(), 1e-9 * norms.front());
 }
 
@@ -343,9 +347,9 @@ TEST(PTypeLawTest, RejectsNonSquarePlant) {
 
 // A one-state plant y(n+1) = u(n): G = I, so updates can be checked by hand.
 DenseLiftedModel IdentityPlant(int samples, int channels) {
-  return DenseLiftedModel(Eigen::MatrixXd::Identity(samples * channels,
-                                                    samples * channels),
-                          channels, channels, std::vector<int>(channels, 1));
+  return DenseLiftedModel(
+      Eigen::MatrixXd::Identity(samples * channels, samples * channels),
+      channels, channels, std::vector<int>(channels, 1));
 }
 
 TEST(ErrorFeedbackLawTest, DTypeUsesBackwardDifferenceWithZeroBefore) {
@@ -377,9 +381,9 @@ TEST(LawRegistryTest, BuiltinListsEveryLawOnce) {
   const LawRegistry registry = LawRegistry::Builtin();
   std::vector<std::string> names;
   for (const LawInfo& info : registry.laws()) names.push_back(info.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"p-type", "d-type", "pd-type",
-                                             "gradient", "gradient-optimal",
-                                             "norm-optimal"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"p-type", "d-type", "pd-type", "gradient",
+                                      "gradient-optimal", "norm-optimal"}));
   LawRegistry copy = registry;
   EXPECT_THROW(copy.Register(GradientLaw::Info()), std::invalid_argument);
   EXPECT_EQ(registry.Find("no-such-law"), nullptr);

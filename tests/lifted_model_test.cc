@@ -97,9 +97,9 @@ TEST_F(LiftedModelTest, StateSpaceApplyEqualsDirectSimulation) {
   Eigen::VectorXd x = Eigen::VectorXd::Zero(5);
   outputs.col(0) = model_.c * x;
   for (int t = 0; t < horizon; ++t) {
-    const Eigen::VectorXd input =
-        t < kSamples ? Eigen::VectorXd(u.segment(t * 2, 2))
-                     : Eigen::VectorXd::Zero(2);
+    const Eigen::VectorXd input = t < kSamples
+                                      ? Eigen::VectorXd(u.segment(t * 2, 2))
+                                      : Eigen::VectorXd::Zero(2);
     x = model_.a * x + model_.b * input;
     outputs.col(t + 1) = model_.c * x;
   }
@@ -142,7 +142,8 @@ TEST_F(LiftedModelTest, StateSpaceToDenseMatchesColumnsOfApply) {
   ASSERT_EQ(matrix.cols(), kSamples * 2);
   Eigen::MatrixXd from_apply(kSamples * 3, kSamples * 2);
   for (int j = 0; j < kSamples * 2; ++j) {
-    from_apply.col(j) = state_space.Apply(Eigen::VectorXd::Unit(kSamples * 2, j));
+    from_apply.col(j) =
+        state_space.Apply(Eigen::VectorXd::Unit(kSamples * 2, j));
   }
   EXPECT_LT(RelativeError(matrix, from_apply), 1e-12);
   EXPECT_LT(RelativeError(dense.matrix(), from_apply), 1e-12);
@@ -180,10 +181,10 @@ TEST_F(LiftedModelTest, RejectsWrongSizes) {
 TEST(LiftedShiftTest, EulerDoubleIntegratorDiagonalIsNonzeroOnlyWithShift) {
   const double ts = 0.01;
   const double inertia = 10.7e-3;
-  const DiscreteLinearModel model = DiscretiseEuler(
-      (Eigen::MatrixXd(2, 2) << 0, 1, 0, 0).finished(),
-      (Eigen::MatrixXd(2, 1) << 0, 1 / inertia).finished(),
-      (Eigen::MatrixXd(1, 2) << 1, 0).finished(), ts);
+  const DiscreteLinearModel model =
+      DiscretiseEuler((Eigen::MatrixXd(2, 2) << 0, 1, 0, 0).finished(),
+                      (Eigen::MatrixXd(2, 1) << 0, 1 / inertia).finished(),
+                      (Eigen::MatrixXd(1, 2) << 1, 0).finished(), ts);
   const DenseLiftedModel shifted(model, 30, {2});
   const DenseLiftedModel unshifted(model, 30, {1});
   for (int n = 0; n < 30; ++n) {

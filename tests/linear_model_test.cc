@@ -32,8 +32,10 @@ TEST(LinearModelTest, ZeroOrderHoldOfDoubleIntegratorIsExact) {
   const DiscreteLinearModel model =
       DiscretiseZeroOrderHold(plant.a, plant.b, plant.c, kSamplePeriodS);
   const double ts = kSamplePeriodS;
-  const Eigen::Matrix2d expected_a = (Eigen::Matrix2d() << 1, ts, 0, 1).finished();
-  const Eigen::Vector2d expected_b(ts * ts / (2 * kInertiaKgm2), ts / kInertiaKgm2);
+  const Eigen::Matrix2d expected_a =
+      (Eigen::Matrix2d() << 1, ts, 0, 1).finished();
+  const Eigen::Vector2d expected_b(ts * ts / (2 * kInertiaKgm2),
+                                   ts / kInertiaKgm2);
   EXPECT_LT(RelativeError(model.a, expected_a), 1e-14);
   EXPECT_LT(RelativeError(model.b, expected_b), 1e-13);
   EXPECT_NEAR(model.b(0, 0), ts * ts / (2 * kInertiaKgm2), 1e-15);
@@ -63,8 +65,8 @@ TEST(LinearModelTest, ComposingHeldStepsEqualsOneLongStep) {
   const Eigen::MatrixXd c = Eigen::MatrixXd::Identity(3, 3);
   const double step_s = 0.001;
   const int steps = 10;
-  const DiscreteLinearModel composed = ComposeHeldInput(
-      DiscretiseZeroOrderHold(a, b, c, step_s), steps);
+  const DiscreteLinearModel composed =
+      ComposeHeldInput(DiscretiseZeroOrderHold(a, b, c, step_s), steps);
   const DiscreteLinearModel direct =
       DiscretiseZeroOrderHold(a, b, c, steps * step_s);
   EXPECT_LT(RelativeError(composed.a, direct.a), 1e-12);
@@ -138,9 +140,9 @@ TEST(LinearModelTest, CheckDimensionsNamesTheMismatch) {
 
 TEST(AnalyticModelTest, OpenLoopRollFirstMarkovParameterIsZohValue) {
   const AnalyticStandParameters plant;
-  const DiscreteLinearModel model = AnalyticAttitudeModel(
-      plant, PdGains{}, 0.001, kSamplePeriodS,
-      AnalyticDiscretisation::kZeroOrderHold);
+  const DiscreteLinearModel model =
+      AnalyticAttitudeModel(plant, PdGains{}, 0.001, kSamplePeriodS,
+                            AnalyticDiscretisation::kZeroOrderHold);
   ASSERT_EQ(model.num_states(), 6);
   ASSERT_EQ(model.num_inputs(), 3);
   ASSERT_EQ(model.num_outputs(), 3);
@@ -158,9 +160,8 @@ TEST(AnalyticModelTest, OpenLoopRollFirstMarkovParameterIsZohValue) {
 
 TEST(AnalyticModelTest, EulerFormHasRelativeDegreeTwo) {
   const AnalyticStandParameters plant;
-  const DiscreteLinearModel model =
-      AnalyticAttitudeModel(plant, PdGains{}, 0.001, kSamplePeriodS,
-                            AnalyticDiscretisation::kEuler);
+  const DiscreteLinearModel model = AnalyticAttitudeModel(
+      plant, PdGains{}, 0.001, kSamplePeriodS, AnalyticDiscretisation::kEuler);
   EXPECT_EQ(RelativeDegrees(model), (std::vector<int>{2, 2, 2}));
   EXPECT_NEAR(MarkovParameter(model, 1)(2, 2),
               kSamplePeriodS * kSamplePeriodS / plant.inertia_kgm2[2], 1e-15);
@@ -173,11 +174,11 @@ TEST(AnalyticModelTest, PdClosedLoopIsStableWithDcGainOneOverKp) {
   gains.kp_nm_per_rad = {0.5, 0.6, 0.8};
   gains.kd_nms_per_rad = {0.05, 0.06, 0.09};
   for (const AnalyticDiscretisation method :
-       {AnalyticDiscretisation::kZeroOrderHold, AnalyticDiscretisation::kEuler}) {
+       {AnalyticDiscretisation::kZeroOrderHold,
+        AnalyticDiscretisation::kEuler}) {
     const DiscreteLinearModel model =
         AnalyticAttitudeModel(plant, gains, 0.001, kSamplePeriodS, method);
-    const double spectral_radius =
-        model.a.eigenvalues().cwiseAbs().maxCoeff();
+    const double spectral_radius = model.a.eigenvalues().cwiseAbs().maxCoeff();
     EXPECT_LT(spectral_radius, 1.0);
     // Steady state of x = A x + B u: y = C (I - A)^{-1} B u = u / kp.
     const Eigen::MatrixXd dc_gain =
@@ -187,8 +188,9 @@ TEST(AnalyticModelTest, PdClosedLoopIsStableWithDcGainOneOverKp) {
     for (int axis = 0; axis < 3; ++axis) {
       EXPECT_NEAR(dc_gain(axis, axis), 1.0 / gains.kp_nm_per_rad[axis], 1e-9);
     }
-    EXPECT_LT((dc_gain - Eigen::MatrixXd(dc_gain.diagonal().asDiagonal())).norm(),
-              1e-12);
+    EXPECT_LT(
+        (dc_gain - Eigen::MatrixXd(dc_gain.diagonal().asDiagonal())).norm(),
+        1e-12);
   }
 }
 
@@ -201,13 +203,13 @@ TEST(AnalyticModelTest, OpenLoopIsNotStable) {
 }
 
 TEST(AnalyticModelTest, RejectsSamplePeriodNotAWholeNumberOfSteps) {
-  EXPECT_THROW(AnalyticAttitudeModel(AnalyticStandParameters{}, PdGains{},
-                                     0.001, 0.0105,
-                                     AnalyticDiscretisation::kZeroOrderHold),
-               std::invalid_argument);
-  EXPECT_NO_THROW(AnalyticAttitudeModel(AnalyticStandParameters{}, PdGains{},
-                                        0.001, 0.003,
-                                        AnalyticDiscretisation::kZeroOrderHold));
+  EXPECT_THROW(
+      AnalyticAttitudeModel(AnalyticStandParameters{}, PdGains{}, 0.001, 0.0105,
+                            AnalyticDiscretisation::kZeroOrderHold),
+      std::invalid_argument);
+  EXPECT_NO_THROW(
+      AnalyticAttitudeModel(AnalyticStandParameters{}, PdGains{}, 0.001, 0.003,
+                            AnalyticDiscretisation::kZeroOrderHold));
 }
 
 }  // namespace

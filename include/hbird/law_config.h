@@ -24,8 +24,8 @@ struct SettingSpec {
   std::string description;  // with units
   // One value = scalar (broadcast); empty = derived from the model in Reset.
   std::vector<double> default_value;
-  double min_exclusive = -1e300;      // values must be > this
-  bool per_channel = false;           // true: 1 value or one per channel
+  double min_exclusive = -1e300;  // values must be > this
+  bool per_channel = false;       // true: 1 value or one per channel
 };
 
 class LawConfig {

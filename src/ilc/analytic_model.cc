@@ -43,7 +43,8 @@ ContinuousAttitude BuildContinuous(const AnalyticStandParameters& plant,
 void CheckPeriod(double period_s, const char* name) {
   if (!(period_s > 0.0) || !std::isfinite(period_s)) {
     throw std::invalid_argument(std::string("analytic model: ") + name +
-                                " must be > 0, got " + std::to_string(period_s));
+                                " must be > 0, got " +
+                                std::to_string(period_s));
   }
 }
 
@@ -71,8 +72,8 @@ DiscreteLinearModel AnalyticAttitudeModel(const AnalyticStandParameters& plant,
   }
   // The simulator holds the torque over one physics step and recomputes the
   // PD term every step: exact ZOH of the open loop, discrete feedback.
-  DiscreteLinearModel step = DiscretiseZeroOrderHold(model.a, model.b, model.c,
-                                                     physics_timestep_s);
+  DiscreteLinearModel step =
+      DiscretiseZeroOrderHold(model.a, model.b, model.c, physics_timestep_s);
   step.a += step.b * model.feedback;
   return ComposeHeldInput(step, static_cast<int>(steps));
 }

@@ -15,7 +15,9 @@ const LawInfo& DTypeLaw::Info() {
       {{"kd",
         "learning gain per channel on the error change over one sample, N m "
         "per rad",
-        {1.0}, 0.0, true}},
+        {1.0},
+        0.0,
+        true}},
       [](const LawConfig& config) -> std::unique_ptr<LearningLaw> {
         return std::make_unique<DTypeLaw>(config);
       }};

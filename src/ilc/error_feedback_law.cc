@@ -11,9 +11,9 @@ ErrorFeedbackLaw::ErrorFeedbackLaw(std::string name, Eigen::VectorXd kp,
                                    Eigen::VectorXd kd)
     : name_(std::move(name)), kp_(std::move(kp)), kd_(std::move(kd)) {
   if (kp_.size() != kd_.size()) {
-    throw std::invalid_argument(name_ + ": " + std::to_string(kp_.size()) +
-                                " proportional but " +
-                                std::to_string(kd_.size()) + " derivative gains");
+    throw std::invalid_argument(
+        name_ + ": " + std::to_string(kp_.size()) + " proportional but " +
+        std::to_string(kd_.size()) + " derivative gains");
   }
 }
 
@@ -22,9 +22,11 @@ std::vector<std::string> ErrorFeedbackLaw::Reset(const LiftedModel& model) {
   const int p = model.num_outputs();
   if (m != p || m != kp_.size()) {
     throw std::invalid_argument(
-        name_ + ": needs one input per output channel and one gain per "
-        "channel, got " + std::to_string(m) + " inputs, " + std::to_string(p) +
-        " outputs, " + std::to_string(kp_.size()) + " gains");
+        name_ +
+        ": needs one input per output channel and one gain per "
+        "channel, got " +
+        std::to_string(m) + " inputs, " + std::to_string(p) + " outputs, " +
+        std::to_string(kp_.size()) + " gains");
   }
   num_samples_ = model.num_samples();
   // First Markov block g_1 = diagonal block (0, 0) of G, column by column.

@@ -12,10 +12,10 @@ Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic,
                                Eigen::RowMajor>>
 SamplesByChannel(const Eigen::VectorXd& lifted, int num_channels) {
   if (num_channels < 1 || lifted.size() % num_channels != 0) {
-    throw std::invalid_argument(
-        "error metrics: a lifted vector of size " +
-        std::to_string(lifted.size()) + " is not whole samples of " +
-        std::to_string(num_channels) + " channels");
+    throw std::invalid_argument("error metrics: a lifted vector of size " +
+                                std::to_string(lifted.size()) +
+                                " is not whole samples of " +
+                                std::to_string(num_channels) + " channels");
   }
   return {lifted.data(), lifted.size() / num_channels, num_channels};
 }

@@ -18,7 +18,9 @@ const LawInfo& GradientLaw::Info() {
       {{"beta",
         "step size, (N m / rad)^2; default 1 / sigma_max(G)^2, half the "
         "monotone-convergence bound",
-        {}, 0.0, false}},
+        {},
+        0.0,
+        false}},
       [](const LawConfig& config) -> std::unique_ptr<LearningLaw> {
         return std::make_unique<GradientLaw>(config);
       }};
@@ -48,7 +50,8 @@ std::vector<std::string> GradientLaw::Reset(const LiftedModel& model) {
 
 Eigen::VectorXd GradientLaw::Update(const Eigen::VectorXd& input,
                                     const Eigen::VectorXd& error) {
-  if (model_ == nullptr) throw std::logic_error("gradient: Update before Reset");
+  if (model_ == nullptr)
+    throw std::logic_error("gradient: Update before Reset");
   if (input.size() != model_->input_size()) {
     throw std::invalid_argument("gradient: input has size " +
                                 std::to_string(input.size()) + ", expected " +

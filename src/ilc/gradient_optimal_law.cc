@@ -17,8 +17,11 @@ const LawInfo& GradientOptimalLaw::Info() {
       "gradient-optimal",
       "u += beta_k G^T e, beta_k = ||G^T e||^2 / (||G G^T e||^2 + zeta): "
       "paper eq. 35, monotone",
-      {{"zeta", "regularisation of the optimal gain, rad^6 / (N m)^4", {1e-8},
-        0.0, false}},
+      {{"zeta",
+        "regularisation of the optimal gain, rad^6 / (N m)^4",
+        {1e-8},
+        0.0,
+        false}},
       [](const LawConfig& config) -> std::unique_ptr<LearningLaw> {
         return std::make_unique<GradientOptimalLaw>(config);
       }};

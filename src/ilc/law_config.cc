@@ -33,7 +33,8 @@ int EditDistance(const std::string& a, const std::string& b) {
     current[0] = static_cast<int>(i);
     for (size_t j = 1; j <= b.size(); ++j) {
       const int substitution = previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-      current[j] = std::min({previous[j] + 1, current[j - 1] + 1, substitution});
+      current[j] =
+          std::min({previous[j] + 1, current[j - 1] + 1, substitution});
     }
     std::swap(previous, current);
   }
@@ -50,7 +51,8 @@ void CheckValues(const SettingSpec& spec, const std::vector<double>& values,
                         " (one per channel), got " + std::to_string(count));
     }
   } else if (count != 1) {
-    throw ConfigError(name + ": expected 1 value, got " + std::to_string(count));
+    throw ConfigError(name + ": expected 1 value, got " +
+                      std::to_string(count));
   }
   for (int i = 0; i < count; ++i) {
     const double value = values[i];
@@ -134,8 +136,8 @@ Eigen::VectorXd LawConfig::PerChannel(const std::string& key) const {
   if (values.size() == 1) {
     return Eigen::VectorXd::Constant(num_channels_, values.front());
   }
-  return Eigen::Map<const Eigen::VectorXd>(values.data(),
-                                           static_cast<Eigen::Index>(values.size()));
+  return Eigen::Map<const Eigen::VectorXd>(
+      values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
 }  // namespace hbird

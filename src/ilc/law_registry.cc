@@ -26,7 +26,8 @@ LawRegistry LawRegistry::Builtin() {
 
 void LawRegistry::Register(LawInfo info) {
   if (info.name.empty() || !info.create) {
-    throw std::invalid_argument("law registry: a law needs a name and a factory");
+    throw std::invalid_argument(
+        "law registry: a law needs a name and a factory");
   }
   if (Find(info.name) != nullptr) {
     throw std::invalid_argument("law registry: a law named '" + info.name +
@@ -58,7 +59,8 @@ std::unique_ptr<LearningLaw> LawRegistry::Create(
     if (!names.empty()) {
       message += " (did you mean '" + NearestKey(name, names) + "'?)";
     }
-    throw ConfigError(message + "; known: " + (known.empty() ? "(none)" : known));
+    throw ConfigError(message +
+                      "; known: " + (known.empty() ? "(none)" : known));
   }
   const LawConfig config(info->settings, settings, num_channels);
   return info->create(config);

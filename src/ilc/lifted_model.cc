@@ -167,7 +167,8 @@ Eigen::VectorXd StateSpaceLiftedModel::Adjoint(const Eigen::VectorXd& e) const {
       }
     }
     const int t = time - 1;
-    if (t < num_samples_) v.segment(t * m, m).noalias() = model_.b.transpose() * costate;
+    if (t < num_samples_)
+      v.segment(t * m, m).noalias() = model_.b.transpose() * costate;
   }
   return v;
 }

@@ -19,8 +19,9 @@ void CheckContinuous(const Eigen::MatrixXd& a_cont,
   DiscreteLinearModel probe{a_cont, b_cont, c, sample_period_s};
   CheckDimensions(probe);
   if (!(sample_period_s > 0.0) || !std::isfinite(sample_period_s)) {
-    throw std::invalid_argument("discretisation: sample period must be > 0, got " +
-                                std::to_string(sample_period_s));
+    throw std::invalid_argument(
+        "discretisation: sample period must be > 0, got " +
+        std::to_string(sample_period_s));
   }
 }
 
@@ -74,10 +75,10 @@ std::vector<int> RelativeDegrees(const DiscreteLinearModel& model,
   for (int c = 0; c < p; ++c) {
     const double scale = row_norms.row(c).maxCoeff();
     if (!(scale > 0.0) || !std::isfinite(scale)) {
-      throw std::runtime_error(
-          "RelativeDegrees: output channel " + std::to_string(c) +
-          " does not respond to any input within " +
-          std::to_string(max_degree) + " samples");
+      throw std::runtime_error("RelativeDegrees: output channel " +
+                               std::to_string(c) +
+                               " does not respond to any input within " +
+                               std::to_string(max_degree) + " samples");
     }
     int j = 0;
     while (row_norms(c, j) <= relative_tolerance * scale) ++j;

@@ -12,8 +12,8 @@ NormOptimalSolver ParseSolver(const LawConfig& config) {
   if (value == 0.0) return NormOptimalSolver::kDenseCholesky;
   if (value == 1.0) return NormOptimalSolver::kRiccati;
   std::ostringstream message;
-  message << config.prefix() << ".solver: expected 0 (dense) or 1 (riccati), got "
-          << value;
+  message << config.prefix()
+          << ".solver: expected 0 (dense) or 1 (riccati), got " << value;
   throw ConfigError(message.str());
 }
 
@@ -28,7 +28,8 @@ bool IsBlockToeplitz(const Eigen::MatrixXd& g, int p, int m) {
   const int samples = static_cast<int>(g.rows() / p);
   for (int n = 1; n < samples; ++n) {
     for (int j = 1; j < samples; ++j) {
-      if (g.block(n * p, j * m, p, m) != g.block((n - 1) * p, (j - 1) * m, p, m)) {
+      if (g.block(n * p, j * m, p, m) !=
+          g.block((n - 1) * p, (j - 1) * m, p, m)) {
         return false;
       }
     }
@@ -48,7 +49,9 @@ Eigen::MatrixXd ToeplitzGramian(const Eigen::MatrixXd& weighted_g, int p,
     h[k + samples - 1] = weighted_g.block(k * p, 0, p, m);
     h[samples - 1 - k] = weighted_g.block(0, k * m, p, m);
   }
-  auto block = [&](int k) -> const Eigen::MatrixXd& { return h[k + samples - 1]; };
+  auto block = [&](int k) -> const Eigen::MatrixXd& {
+    return h[k + samples - 1];
+  };
   Eigen::MatrixXd gramian(samples * m, samples * m);
   const int last = samples - 1;
   for (int j = 0; j < samples; ++j) {  // last block row: sum over samples n
@@ -83,12 +86,17 @@ const LawInfo& NormOptimalLaw::Info() {
       "norm-optimal",
       "u += (R + G^T Q G)^{-1} G^T Q e: norm-optimal ILC, paper eq. 11",
       {{"q", "error weight per output channel, 1 / rad^2", {1.0}, 0.0, true},
-       {"r", "input-change weight per input channel, 1 / (N m)^2", {1e-4},
-        0.0, true},
+       {"r",
+        "input-change weight per input channel, 1 / (N m)^2",
+        {1e-4},
+        0.0,
+        true},
        {"solver",
         "0: dense Cholesky (any model); 1: Riccati / LQ tracking, O(N), needs "
         "a state-space lifted model",
-        {0.0}, -1.0, false}},
+        {0.0},
+        -1.0,
+        false}},
       [](const LawConfig& config) -> std::unique_ptr<LearningLaw> {
         return std::make_unique<NormOptimalLaw>(config);
       }};
@@ -110,7 +118,8 @@ std::vector<std::string> NormOptimalLaw::Reset(const LiftedModel& model) {
   riccati_.reset();
   dense_factor_ = Eigen::LLT<Eigen::MatrixXd>();
   if (solver_ == NormOptimalSolver::kRiccati) {
-    const auto* state_space = dynamic_cast<const StateSpaceLiftedModel*>(&model);
+    const auto* state_space =
+        dynamic_cast<const StateSpaceLiftedModel*>(&model);
     if (state_space == nullptr) {
       throw std::invalid_argument(
           "norm-optimal: solver 1 (riccati) needs a state-space lifted model");

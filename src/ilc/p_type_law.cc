@@ -12,7 +12,10 @@ const LawInfo& PTypeLaw::Info() {
   static const LawInfo info{
       "p-type",
       "u(n) += Kp e(n + r): P-type, paper eq. 1 shifted by the relative degree",
-      {{"kp", "learning gain per channel, N m per rad of error", {1.0}, 0.0,
+      {{"kp",
+        "learning gain per channel, N m per rad of error",
+        {1.0},
+        0.0,
         true}},
       [](const LawConfig& config) -> std::unique_ptr<LearningLaw> {
         return std::make_unique<PTypeLaw>(config);

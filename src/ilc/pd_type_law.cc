@@ -11,13 +11,19 @@ PdTypeLaw::PdTypeLaw(const LawConfig& config)
 const LawInfo& PdTypeLaw::Info() {
   static const LawInfo info{
       "pd-type",
-      "u(n) += Kp e(n + r) + Kd (e(n + r) - e(n + r - 1)): PD-type, paper eq. 3",
-      {{"kp", "proportional learning gain per channel, N m per rad", {1.0},
-        0.0, true},
+      "u(n) += Kp e(n + r) + Kd (e(n + r) - e(n + r - 1)): PD-type, paper eq. "
+      "3",
+      {{"kp",
+        "proportional learning gain per channel, N m per rad",
+        {1.0},
+        0.0,
+        true},
        {"kd",
         "learning gain per channel on the error change over one sample, N m "
         "per rad",
-        {1.0}, 0.0, true}},
+        {1.0},
+        0.0,
+        true}},
       [](const LawConfig& config) -> std::unique_ptr<LearningLaw> {
         return std::make_unique<PdTypeLaw>(config);
       }};
