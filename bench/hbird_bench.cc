@@ -25,18 +25,32 @@ std::string ScenarioPath(const std::string& name) {
   return std::string(HBIRD_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
 }
 
-void BM_RawMjStep(benchmark::State& state) {
+// Raw mj_step of the stand model, reset every 10 s of simulated time like a
+// trial. At rest the joint-friction constraints are idle and a step is about
+// a third cheaper than in a trial; "turning" starts each 10 s at 0.05 rad/s
+// per axis (the reference peaks at 0.075 rad/s), which keeps them active as
+// in a real trial. Both are reported; ratios are quoted against both.
+void BM_RawMjStep(benchmark::State& state, double initial_rate_rad_s) {
   const Scenario scenario = LoadScenarioFile(ScenarioPath("paper_noilc"));
   const Plant plant = Plant::Load(scenario.plant);
   UniqueMjData data = MakeData(plant.model());
-  plant.ResetToInitialState(data.get());
+  const int steps_per_trial =
+      static_cast<int>(scenario.timing.trial_length_s / scenario.plant.timestep_s);
+  int step = 0;
   for (auto _ : state) {
+    if (step++ % steps_per_trial == 0) {
+      plant.ResetToInitialState(data.get());
+      for (int i = 0; i < 3; ++i) {
+        data->qvel[plant.dof_address() + i] = initial_rate_rad_s;
+      }
+    }
     mj_step(plant.model(), data.get());
   }
   state.counters["steps_per_s"] =
       benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_RawMjStep)->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_RawMjStep, at_rest, 0.0)->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_RawMjStep, turning, 0.05)->MinTime(1.0);
 
 // One full campaign per iteration; counts physics steps.
 void BM_Campaign(benchmark::State& state, const std::string& scenario_name,
@@ -126,13 +140,24 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
-    const auto raw = rates_.find("BM_RawMjStep/min_time:1.000");
-    if (raw == rates_.end()) return;
-    fmt::print("\nraw mj_step: {:.0f} steps/s\n", raw->second);
+    std::map<std::string, double> raw;
+    for (const auto& [name, rate] : rates_) {
+      if (name.rfind("BM_RawMjStep/", 0) == 0) {
+        raw[name.substr(13, name.find('/', 13) - 13)] = rate;
+      }
+    }
+    if (raw.empty()) return;
+    fmt::print("\n");
+    for (const auto& [kind, rate] : raw) {
+      fmt::print("raw mj_step ({}): {:.0f} steps/s\n", kind, rate);
+    }
     for (const auto& [name, rate] : rates_) {
       if (name.rfind("BM_Campaign", 0) != 0) continue;
-      fmt::print("{}: {:.0f} steps/s, cost {:.2f}x raw stepping\n", name, rate,
-                 raw->second / rate);
+      fmt::print("{}: {:.0f} steps/s", name.substr(0, name.find("/min_time")), rate);
+      for (const auto& [kind, raw_rate] : raw) {
+        fmt::print(", {:.2f}x raw ({})", raw_rate / rate, kind);
+      }
+      fmt::print("\n");
     }
   }
 

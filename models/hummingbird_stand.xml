@@ -39,6 +39,9 @@
 
   <!-- 1 ms physics step; hbird scenarios override timestep and integrator. -->
   <option timestep="0.001" integrator="Euler" gravity="0 0 -9.81"/>
+  <!-- One body, three dofs: a small stack (mjtNums) keeps mj_makeData and
+       mj_resetData cheap; the default would be about 10 MB. -->
+  <size nstack="100000"/>
 
   <custom>
     <!-- Paper, Table 2: rotor moment of inertia about its spin axis. -->

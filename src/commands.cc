@@ -116,7 +116,10 @@ int RunCommand(const RunOptions& options, std::ostream& out, std::ostream& err,
   for (const std::string& warning : result.warnings) {
     err << "hbird: warning: " << warning << "\n";
   }
-  out << "results: " << writer->summary_path() << "\n";
+  // Absolute, so the path is right whichever directory the user is in.
+  out << "results: "
+      << std::filesystem::absolute(writer->summary_path()).lexically_normal().string()
+      << "\n";
   if (result.diverged || any_diverged) {
     err << kErrorPrefix
         << (result.divergence_message.empty() ? std::string("a trial diverged")

@@ -94,9 +94,11 @@ class StateSpaceLiftedModel final : public LiftedModel {
 // Largest singular value of G, by restarted Lanczos on G^T G using only
 // Apply / Adjoint (so it works on any implementation). `max_iterations`
 // bounds the products with G^T G; stops when the Ritz residual is below
-// relative_tolerance * sigma^2. Never above the true value.
-double LargestSingularValue(const LiftedModel& g, int max_iterations = 500,
-                            double relative_tolerance = 1e-10);
+// relative_tolerance * sigma^2. Never above the true value. The default
+// 120 products give sigma to about 1e-6 relative on the stand's G (the top
+// singular values cluster), ample for a step-size bound, in ~15 ms at N=1000.
+double LargestSingularValue(const LiftedModel& g, int max_iterations = 120,
+                            double relative_tolerance = 1e-8);
 
 }  // namespace hbird
 
