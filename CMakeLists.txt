@@ -54,9 +54,20 @@ target_link_libraries(hbird PUBLIC hbird_ilc mujoco::mujoco fmt::fmt yaml-cpp
                       nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads)
 target_compile_options(hbird PRIVATE ${HBIRD_WARNINGS})
 
+# --- Rendering: OSMesa (no display) + FFmpeg; only the executables link it --
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET
+                  libavcodec libavformat libavutil libswscale)
+file(GLOB HBIRD_RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cc)
+add_library(hbird_render STATIC ${HBIRD_RENDER_SOURCES})
+target_link_libraries(hbird_render PUBLIC hbird PkgConfig::OSMESA
+                      PkgConfig::FFMPEG Threads::Threads)
+target_compile_options(hbird_render PRIVATE ${HBIRD_WARNINGS})
+
 add_executable(hbird_cli apps/hbird_main.cc)
 set_target_properties(hbird_cli PROPERTIES OUTPUT_NAME hbird)
-target_link_libraries(hbird_cli PRIVATE hbird CLI11::CLI11)
+target_link_libraries(hbird_cli PRIVATE hbird hbird_render CLI11::CLI11)
 target_compile_options(hbird_cli PRIVATE ${HBIRD_WARNINGS})
 
 if(HBIRD_BUILD_TESTS)
@@ -64,7 +75,8 @@ if(HBIRD_BUILD_TESTS)
   find_package(GTest REQUIRED)
   file(GLOB HBIRD_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cc)
   add_executable(hbird_tests ${HBIRD_TEST_SOURCES})
-  target_link_libraries(hbird_tests PRIVATE hbird GTest::gtest GTest::gtest_main)
+  target_link_libraries(hbird_tests PRIVATE hbird hbird_render GTest::gtest
+                        GTest::gtest_main)
   target_compile_definitions(hbird_tests PRIVATE
     HBIRD_TEST_BINARY="$<TARGET_FILE:hbird_cli>"
     HBIRD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -79,7 +91,8 @@ if(HBIRD_BUILD_BENCHMARKS)
   file(GLOB HBIRD_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cc)
   if(HBIRD_BENCH_SOURCES)
     add_executable(hbird_bench ${HBIRD_BENCH_SOURCES})
-    target_link_libraries(hbird_bench PRIVATE hbird benchmark::benchmark)
+    target_link_libraries(hbird_bench PRIVATE hbird hbird_render
+                          benchmark::benchmark)
     target_compile_definitions(hbird_bench PRIVATE
       HBIRD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()

@@ -10,6 +10,7 @@
 
 #include "hbird/commands.h"
 #include "hbird/law_registry.h"
+#include "hbird/render_command.h"
 #include "hbird/version.h"
 
 int main(int argc, char** argv) {
@@ -50,6 +51,38 @@ int main(int argc, char** argv) {
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
   run->add_flag("--quiet,-q", run_options.quiet, "No per-trial progress");
+  bool run_render = false;
+  run->add_flag("--render", run_render,
+                "Also render videos of render.trials when the run is written");
+  bool run_no_plots = false;
+  run->add_flag("--no-plots", run_no_plots,
+                "Skip convergence.png, tracking.png, input.png");
+
+  CLI::App* render = app.add_subcommand(
+      "render", "Render videos of a run directory from its recorded states");
+  hbird::RenderOptions render_options;
+  std::string render_layout;
+  render->add_option("RUN_DIR", render_options.run_directory,
+                     "Run directory written by hbird run")
+      ->required();
+  render->add_option("--trials", render_options.trials,
+                     "Trials to render, e.g. 1,16 or 1,last (default: "
+                     "render.trials)");
+  render->add_option("--layout", render_layout,
+                     "single (a video per trial) or side-by-side (two trials "
+                     "in one video); default: render.layout")
+      ->check(CLI::IsMember({"single", "side-by-side"}));
+  render->add_option("--out", render_options.output_file,
+                     "Output file (one video or still only)");
+  render->add_option("--still", render_options.still_time_s,
+                     "Write one PNG frame at this time (s) instead of a video");
+  render->add_option("--jobs,-j", render_options.jobs,
+                     "Videos rendered at once (default: one per 2 cores)");
+  render->add_option("--set", render_options.overrides,
+                     "Override a setting of the run's scenario, e.g. --set "
+                     "render.width_px=1280 (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
 
   try {
     app.parse(argc, argv);
@@ -67,6 +100,25 @@ int main(int argc, char** argv) {
     if (validate->parsed()) {
       return hbird::ValidateCommand(validate_files, validate_overrides,
                                     std::cout, std::cerr);
+    }
+    if (render->parsed()) {
+      if (!render_layout.empty()) {
+        render_options.layout = render_layout == "single"
+                                    ? hbird::RenderLayout::kSingle
+                                    : hbird::RenderLayout::kSideBySide;
+      }
+      return hbird::RenderCommand(render_options, std::cout, std::cerr);
+    }
+    run_options.plots = !run_no_plots;
+    if (run_render) {
+      // After the campaign, from the files it wrote: one replay path for
+      // `run --render` and `render`.
+      run_options.after_run = [](const std::string& run_directory,
+                                 std::ostream& out, std::ostream& err) {
+        hbird::RenderOptions options;
+        options.run_directory = run_directory;
+        return hbird::RenderCommand(options, out, err);
+      };
     }
     return hbird::RunCommand(run_options, std::cout, std::cerr);
   } catch (const std::exception& error) {

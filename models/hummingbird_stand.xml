@@ -104,10 +104,11 @@
     <body name="hummingbird" pos="0 0 1.0">
       <!-- Spherical bearing. Damping (N m s/rad per axis) gives a decay time
            I / c of about 50 s, negligible over a 10 s trial; the friction
-           (N m) is about 2% of the torque the shipped reference needs. The
-           0.8 rad stop is the stand's mechanical tilt limit. -->
-      <joint name="stand_ball" type="ball" damping="2e-4" frictionloss="1e-5"
-             range="0 0.8"/>
+           (N m) is about 2% of the torque the shipped reference needs. No
+           joint range: MuJoCo's ball-joint limit bounds the total rotation
+           angle, yaw included, while a stand's stop limits tilt only; hbird
+           ends a trial at plant.tilt_limit_rad instead. -->
+      <joint name="stand_ball" type="ball" damping="2e-4" frictionloss="1e-5"/>
       <!-- Paper, Table 2 (whole vehicle, rotors included), CoM at the pivot. -->
       <inertial pos="0 0 0" mass="0.547" diaginertia="10.7e-3 10.7e-3 18.4e-3"/>
 

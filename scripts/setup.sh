@@ -9,6 +9,7 @@ packages=(
   libmujoco-dev libqhull-dev libeigen3-dev libosmesa6-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libssl-dev
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev gnuplot-nox
 )
 
 missing=()

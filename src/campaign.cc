@@ -4,10 +4,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "hbird/controller_model.h"
+#include "hbird/disturbances/disturbance_set.h"
 #include "hbird/law_registry.h"
 #include "hbird/lifted_model.h"
+#include "hbird/measurement_model.h"
 #include "hbird/plant.h"
 #include "hbird/reference.h"
 #include "hbird/trial_runner.h"
@@ -25,7 +28,7 @@ Eigen::VectorXd Lift(const Eigen::MatrixXd& rows, const std::vector<int>& degree
   return lifted;
 }
 
-TrialMetrics Measure(const TrialRecord& record, const Eigen::VectorXd& error,
+TrialMetrics TrialMetricsOf(const TrialRecord& record, const Eigen::VectorXd& error,
                      const Eigen::VectorXd& input, int num_samples) {
   TrialMetrics metrics;
   metrics.trial = record.trial;
@@ -46,12 +49,20 @@ TrialMetrics Measure(const TrialRecord& record, const Eigen::VectorXd& error,
 CampaignResult RunCampaign(const Scenario& scenario,
                            const TrialObserver& observer) {
   using Clock = std::chrono::steady_clock;
-  const Plant plant = Plant::Load(scenario.plant);
+  // The controller's model comes from the nominal plant; the trials fly the
+  // true one, which differs from it only by scenario.perturbation.
+  const Plant nominal = Plant::Load(scenario.plant);
+  const std::optional<Plant> perturbed =
+      scenario.perturbation == PerturbationSettings{}
+          ? std::nullopt
+          : std::optional<Plant>(Plant::Perturbed(nominal, scenario.perturbation));
+  const Plant& plant = perturbed ? *perturbed : nominal;
+  const int delay = scenario.perturbation.input_delay_samples;
   const double ts = scenario.timing.sample_period_s;
   const int num_samples =
       static_cast<int>(std::lround(scenario.timing.trial_length_s / ts));
 
-  const DiscreteLinearModel model = BuildControllerModel(scenario, plant);
+  const DiscreteLinearModel model = BuildControllerModel(scenario, nominal);
   CampaignResult result;
   result.relative_degrees =
       RelativeDegrees(model, scenario.controller_model.relative_degree_tolerance);
@@ -65,6 +76,9 @@ CampaignResult RunCampaign(const Scenario& scenario,
 
   const int rows = num_samples + max_degree;
   TrialRunner runner(plant, {ts, rows, scenario.feedback});
+  DisturbanceSet disturbances(scenario, plant.rotor_positions_m(),
+                              plant.model()->opt.timestep);
+  runner.set_disturbances(&disturbances);
   const Eigen::MatrixXd reference = SampleReference(scenario.reference, ts, rows);
   const Eigen::VectorXd lifted_reference =
       Lift(reference, result.relative_degrees, num_samples);
@@ -73,19 +87,34 @@ CampaignResult RunCampaign(const Scenario& scenario,
   Eigen::MatrixXd torque = Eigen::MatrixXd::Zero(rows, 3);
   for (int k = 1; k <= scenario.trials; ++k) {
     const auto start = Clock::now();
-    for (int n = 0; n < num_samples; ++n) {
-      torque.row(n) = input.segment<3>(3 * n).transpose();
+    // An input delay of d samples: the plant receives u(n - d), zero before.
+    for (int n = delay; n < num_samples; ++n) {
+      torque.row(n) = input.segment<3>(3 * (n - delay)).transpose();
     }
-    const TrialRecord record = runner.Run(k, torque, reference);
+    const std::vector<std::uint64_t> seeds = disturbances.BeginTrial(k);
+    TrialRecord record = runner.Run(k, torque, reference);
+    record.disturbance_seeds = seeds;
+    // Stream 0 of the scenario seed is the measurement noise's.
+    record.measurement_seed =
+        DeriveSeed(scenario.seed, 0, scenario.measurement.repeating ? 0 : k);
+    record.measured_rad = IsIdeal(scenario.measurement)
+                              ? record.output_rad
+                              : Measure(record.output_rad, scenario.measurement,
+                                        record.measurement_seed);
+    // The metrics are of the true tracking error; the law learns from what
+    // it measured.
     Eigen::VectorXd error = Eigen::VectorXd::Constant(num_samples * 3, std::nan(""));
+    Eigen::VectorXd measured_error = error;
     if (!record.diverged) {
       error = lifted_reference - Lift(record.output_rad, result.relative_degrees,
                                       num_samples);
+      measured_error = lifted_reference - Lift(record.measured_rad,
+                                               result.relative_degrees, num_samples);
     }
-    TrialMetrics metrics = Measure(record, error, input, num_samples);
+    TrialMetrics metrics = TrialMetricsOf(record, error, input, num_samples);
     metrics.law_gain = std::nan("");  // the last trial has no successor
     if (!record.diverged && k < scenario.trials) {
-      input = law->Update(input, error);
+      input = law->Update(input, measured_error);
       metrics.law_gain = law->last_gain();
     }
     metrics.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();

@@ -11,6 +11,7 @@
 
 #include "hbird/atomic_file.h"
 #include "hbird/law_config.h"
+#include "hbird/plots.h"
 #include "hbird/run_writer.h"
 #include "hbird/scenario_file.h"
 
@@ -116,6 +117,11 @@ int RunCommand(const RunOptions& options, std::ostream& out, std::ostream& err,
   for (const std::string& warning : result.warnings) {
     err << "hbird: warning: " << warning << "\n";
   }
+  // From the files just written, as `hbird render` would read them.
+  if (options.plots) WriteRunPlotsOrWarn(writer->directory(), err);
+  const int after_run_code =
+      options.after_run ? options.after_run(writer->directory(), out, err)
+                        : kExitOk;
   // Absolute, so the path is right whichever directory the user is in.
   out << "results: "
       << std::filesystem::absolute(writer->summary_path()).lexically_normal().string()
@@ -127,7 +133,7 @@ int RunCommand(const RunOptions& options, std::ostream& out, std::ostream& err,
         << "\n";
     return kExitDiverged;
   }
-  return kExitOk;
+  return after_run_code;
 }
 
 }  // namespace hbird

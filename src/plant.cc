@@ -135,6 +135,15 @@ Plant Plant::Load(const PlantSettings& settings) {
   return plant;
 }
 
+std::array<Eigen::Vector3d, 4> Plant::rotor_positions_m() const {
+  std::array<Eigen::Vector3d, 4> positions;
+  for (int i = 0; i < 4; ++i) {
+    const int site = model_->actuator_trnid[2 * actuator_ids_[i]];
+    positions[i] = Eigen::Map<const Eigen::Vector3d>(model_->site_pos + 3 * site);
+  }
+  return positions;
+}
+
 void Plant::ResetToInitialState(mjData* data) const {
   mj_resetData(model_.get(), data);  // level (qpos0), at rest, t = 0
   const Eigen::Vector4d trim = TrimControl();

@@ -13,13 +13,6 @@ namespace {
 using RowMajorMatrix =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// Skew matrix [h]x, so that [h]x w = h x w.
-Eigen::Matrix3d Skew(const Eigen::Vector3d& h) {
-  Eigen::Matrix3d s;
-  s << 0, -h.z(), h.y(), h.z(), 0, -h.x(), -h.y(), h.x(), 0;
-  return s;
-}
-
 }  // namespace
 
 PhysicsStepModel LinearisePhysicsStep(const Plant& plant) {

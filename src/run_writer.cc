@@ -69,7 +69,8 @@ std::string TimeSeriesCsv(const TrialRecord& record) {
   fmt::memory_buffer out;
   auto inserter = std::back_inserter(out);
   fmt::format_to(inserter, "t_s");
-  for (const char* prefix : {"r", "y"}) {
+  // ym: the measured angles the law learnt from (y plus noise and delay).
+  for (const char* prefix : {"r", "y", "ym"}) {
     for (const char* channel : kChannelNames) {
       fmt::format_to(inserter, ",{}_{}_rad", prefix, channel);
     }
@@ -85,10 +86,12 @@ std::string TimeSeriesCsv(const TrialRecord& record) {
   fmt::format_to(inserter, "\n");
 
   const bool has_wrench = record.disturbance_wrench.size() != 0;
+  const Eigen::MatrixXd& measured =
+      record.measured_rad.rows() == samples ? record.measured_rad : record.output_rad;
   for (Eigen::Index n = 0; n < samples; ++n) {
     fmt::format_to(inserter, "{}", record.time_s(n));
     for (const Eigen::MatrixXd* m :
-         {&record.reference_rad, &record.output_rad,
+         {&record.reference_rad, &record.output_rad, &measured,
           &record.requested_torque_nm, &record.applied_torque_nm}) {
       for (int j = 0; j < 3; ++j) fmt::format_to(inserter, ",{}", (*m)(n, j));
     }
@@ -192,7 +195,8 @@ void RunWriter::AddTrial(const TrialRecord& record,
     WriteFileAtomically(PathOf(TrialFileName(metrics.trial)),
                         TimeSeriesCsv(record));
   }
-  trials_.push_back({metrics, record.divergence_reason});
+  trials_.push_back({metrics, record.divergence_reason,
+                     record.disturbance_seeds, record.measurement_seed});
   trials_csv_ += TrialsCsvRow(metrics);
   WriteTrialsCsv();
   WriteTiming();
@@ -231,6 +235,8 @@ void RunWriter::WriteSummary() const {
     // Extras, after the documented keys.
     trial["law_gain"] = Number(m.law_gain);
     if (m.diverged) trial["divergence_reason"] = entry.divergence_reason;
+    trial["disturbance_seeds"] = entry.disturbance_seeds;
+    trial["measurement_seed"] = entry.measurement_seed;
     any_diverged = any_diverged || m.diverged;
     trials.push_back(std::move(trial));
   }

@@ -610,6 +610,129 @@ LawSettings ReadLaw(const Context& context, const Field& field) {
   return law;
 }
 
+constexpr NumberRule kScale{"a scale factor > 0",
+                            [](double v) { return v > 0; }};
+
+PerturbationSettings ReadPerturbation(const Context& context,
+                                      const Field& field) {
+  const MapView map(context, field,
+                    {"inertia_scale", "mass_scale", "com_offset_m",
+                     "thrust_coefficient_scale", "drag_coefficient_scale",
+                     "arm_length_scale", "joint_damping_nms_per_rad",
+                     "joint_frictionloss_nm", "motor_time_constant_s",
+                     "input_delay_samples"});
+  PerturbationSettings p;
+  p.inertia_scale =
+      ReadVec3(context, map.Get("inertia_scale"), kScale, p.inertia_scale);
+  p.mass_scale = ReadNumber(context, map.Get("mass_scale"), kScale, p.mass_scale);
+  p.com_offset_m =
+      ReadVec3(context, map.Get("com_offset_m"), kAnyNumber, p.com_offset_m);
+  p.thrust_coefficient_scale =
+      ReadNumber(context, map.Get("thrust_coefficient_scale"), kScale,
+                 p.thrust_coefficient_scale);
+  p.drag_coefficient_scale =
+      ReadNumber(context, map.Get("drag_coefficient_scale"), kScale,
+                 p.drag_coefficient_scale);
+  p.arm_length_scale =
+      ReadNumber(context, map.Get("arm_length_scale"), kScale, p.arm_length_scale);
+  constexpr NumberRule kNominalOr{"a number >= 0 (or -1: the nominal plant's)",
+                                  kNonNegativeOrKeep.ok};
+  p.joint_damping_nms_per_rad =
+      ReadNumber(context, map.Get("joint_damping_nms_per_rad"), kNominalOr,
+                 p.joint_damping_nms_per_rad);
+  p.joint_frictionloss_nm = ReadNumber(
+      context, map.Get("joint_frictionloss_nm"), kNominalOr, p.joint_frictionloss_nm);
+  p.motor_time_constant_s = ReadNumber(
+      context, map.Get("motor_time_constant_s"), kNominalOr, p.motor_time_constant_s);
+  const Field delay = map.Get("input_delay_samples");
+  if (delay.present) {
+    constexpr int kMaxDelaySamples = 100000;
+    const auto value = ParseInteger<long long>(delay.node);
+    if (!value || *value < 0 || *value > kMaxDelaySamples) {
+      context.Fail(delay, fmt::format("expected an integer in [0, {}], got {}",
+                                      kMaxDelaySamples, Describe(delay.node)));
+    }
+    p.input_delay_samples = static_cast<int>(*value);
+  }
+  return p;
+}
+
+const std::vector<std::string> kLayoutNames = {"single", "side-by-side"};
+
+// An integer in [low, high] (even, for the video's 4:2:0 chroma, if asked).
+int ReadBoundedInt(const Context& context, const Field& field, int low,
+                   int high, bool even, int fallback) {
+  if (!field.present) return fallback;
+  const auto value = ParseInteger<long long>(field.node);
+  if (!value || *value < low || *value > high || (even && *value % 2 != 0)) {
+    context.Fail(field, fmt::format("expected {} in [{}, {}], got {}",
+                                    even ? "an even integer" : "an integer",
+                                    low, high, Describe(field.node)));
+  }
+  return static_cast<int>(*value);
+}
+
+RenderSettings ReadRender(const Context& context, const Field& field,
+                          int trials) {
+  const MapView map(context, field,
+                    {"width_px", "height_px", "fps", "camera", "shadows",
+                     "reflections", "trials", "layout"});
+  RenderSettings render;
+  constexpr int kMinSidePx = 16;
+  constexpr int kMaxSidePx = 8192;  // the GL context may allow less
+  render.width_px = ReadBoundedInt(context, map.Get("width_px"), kMinSidePx,
+                                   kMaxSidePx, true, render.width_px);
+  render.height_px = ReadBoundedInt(context, map.Get("height_px"), kMinSidePx,
+                                    kMaxSidePx, true, render.height_px);
+  render.fps = ReadBoundedInt(context, map.Get("fps"), 1, 240, false,
+                              render.fps);
+  const Field camera = map.Get("camera");
+  render.camera = ReadString(context, camera, render.camera);
+  if (render.camera.empty()) {
+    context.Fail(camera, "expected a camera name (or free), got nothing");
+  }
+  render.shadows = ReadBool(context, map.Get("shadows"), render.shadows);
+  render.reflections =
+      ReadBool(context, map.Get("reflections"), render.reflections);
+  const Field list = map.Get("trials");
+  if (list.present) {
+    if (!list.node.IsSequence() || list.node.size() == 0) {
+      context.Fail(list, "expected a list of trial numbers (or last), got " +
+                             Describe(list.node));
+    }
+    render.trials.clear();
+    for (std::size_t i = 0; i < list.node.size(); ++i) {
+      const YAML::Node element = list.node[i];
+      const Field item{true, element, list.node,
+                       fmt::format("{}[{}]", list.path, i)};
+      if (element.IsScalar() && !IsQuoted(element) &&
+          element.Scalar() == "last") {
+        render.trials.push_back(kLastTrial);
+        continue;
+      }
+      const auto value = ParseInteger<long long>(element);
+      if (!value || *value < 1 || *value > trials) {
+        context.Fail(item,
+                     fmt::format("expected a trial number in [1, {}] or last, "
+                                 "got {}",
+                                 trials, Describe(element)));
+      }
+      render.trials.push_back(static_cast<int>(*value));
+    }
+  }
+  const Field layout = map.Get("layout");
+  render.layout = ReadEnum(context, layout, kLayoutNames, 1) == 0
+                      ? RenderLayout::kSingle
+                      : RenderLayout::kSideBySide;
+  if (render.layout == RenderLayout::kSideBySide && render.trials.size() != 2) {
+    context.Fail(list.present ? list : layout,
+                 fmt::format("expected 2 trials for layout side-by-side, got "
+                             "{}",
+                             render.trials.size()));
+  }
+  return render;
+}
+
 OutputSettings ReadOutput(const Context& context, const Field& field,
                           const std::string& scenario_name) {
   const MapView map(context, field, {"directory", "time_series"});
@@ -625,13 +748,130 @@ OutputSettings ReadOutput(const Context& context, const Field& field,
   return output;
 }
 
+// --- Disturbances, aerodynamics, measurement --------------------------------
+
+const std::vector<std::string> kDisturbanceTypes = {
+    "paper_gust", "rectangular_gust", "one_minus_cosine", "dryden",
+    "constant_wind"};
+const std::vector<std::string> kSeverities = {"light", "moderate", "severe"};
+const std::vector<std::string> kTorqueFrames = {"body", "world"};
+
+// The keys each disturbance type takes (besides type and repeating).
+std::vector<std::string> DisturbanceKeys(const std::string& type) {
+  std::vector<std::string> keys = {"type", "repeating"};
+  std::vector<std::string> extra;
+  if (type == "paper_gust") extra = {"scale_nm", "frame"};
+  if (type == "rectangular_gust") {
+    extra = {"force_n", "application_point_m", "start_s", "duration_s"};
+  }
+  if (type == "one_minus_cosine") {
+    extra = {"peak_wind_mps", "start_s", "ramp_s", "hold_s"};
+  }
+  if (type == "dryden") {
+    extra = {"severity", "height_m", "airspeed_floor_mps", "wind_mps"};
+  }
+  if (type == "constant_wind") extra = {"wind_mps"};
+  keys.insert(keys.end(), extra.begin(), extra.end());
+  return keys;
+}
+
+constexpr NumberRule kDrydenHeight{
+    "a height in [3.048, 304.8] m (10 to 1000 ft, the low-altitude model)",
+    [](double v) { return v >= 3.048 - 1e-12 && v <= 304.8 + 1e-12; }};
+
+DisturbanceSettings ReadDisturbance(const Context& context, const Field& field) {
+  if (!field.node.IsMap()) {
+    context.Fail(field, "expected a map with a 'type', got " + Describe(field.node));
+  }
+  const Field type_field{field.node["type"].IsDefined(), field.node["type"],
+                         field.node, JoinPath(field.path, "type")};
+  if (!type_field.present) {
+    context.Fail(field, fmt::format("missing key 'type' (one of {})",
+                                    JoinNames(kDisturbanceTypes)));
+  }
+  DisturbanceSettings d;
+  d.type = kDisturbanceTypes[ReadEnum(context, type_field, kDisturbanceTypes, 0)];
+  const MapView map(context, field, DisturbanceKeys(d.type));
+  d.repeating = ReadBool(context, map.Get("repeating"), d.repeating);
+  d.scale_nm = ReadNumber(context, map.Get("scale_nm"), kAnyNumber, d.scale_nm);
+  d.frame = ReadEnum(context, map.Get("frame"), kTorqueFrames, 0) == 0
+                ? TorqueFrame::kBody
+                : TorqueFrame::kWorld;
+  d.force_n = ReadVec3(context, map.Get("force_n"), kAnyNumber, d.force_n);
+  d.application_point_m = ReadVec3(context, map.Get("application_point_m"),
+                                   kAnyNumber, d.application_point_m);
+  d.start_s = ReadNumber(context, map.Get("start_s"), kNonNegative, d.start_s);
+  d.duration_s = ReadNumber(context, map.Get("duration_s"), kPositive, d.duration_s);
+  d.peak_wind_mps =
+      ReadVec3(context, map.Get("peak_wind_mps"), kAnyNumber, d.peak_wind_mps);
+  d.ramp_s = ReadNumber(context, map.Get("ramp_s"), kPositive, d.ramp_s);
+  d.hold_s = ReadNumber(context, map.Get("hold_s"), kNonNegative, d.hold_s);
+  d.severity = kSeverities[ReadEnum(context, map.Get("severity"), kSeverities, 1)];
+  d.height_m = ReadNumber(context, map.Get("height_m"), kDrydenHeight, d.height_m);
+  d.airspeed_floor_mps = ReadNumber(context, map.Get("airspeed_floor_mps"),
+                                    kPositive, d.airspeed_floor_mps);
+  d.wind_mps = ReadVec3(context, map.Get("wind_mps"), kAnyNumber, d.wind_mps);
+  return d;
+}
+
+std::vector<DisturbanceSettings> ReadDisturbances(const Context& context,
+                                                  const Field& field) {
+  std::vector<DisturbanceSettings> list;
+  if (!field.present || field.node.IsNull()) return list;
+  if (!field.node.IsSequence()) {
+    context.Fail(field, "expected a list of disturbances, got " +
+                            Describe(field.node));
+  }
+  for (std::size_t i = 0; i < field.node.size(); ++i) {
+    list.push_back(ReadDisturbance(
+        context, Field{true, field.node[i], field.node,
+                       fmt::format("{}[{}]", field.path, i)}));
+  }
+  return list;
+}
+
+AerodynamicsSettings ReadAerodynamics(const Context& context, const Field& field) {
+  const MapView map(context, field,
+                    {"air_density_kgpm3", "drag_area_m2", "centre_of_pressure_m",
+                     "rotor_drag_coefficient"});
+  AerodynamicsSettings a;
+  a.air_density_kgpm3 = ReadNumber(context, map.Get("air_density_kgpm3"),
+                                   kPositive, a.air_density_kgpm3);
+  a.drag_area_m2 =
+      ReadNumber(context, map.Get("drag_area_m2"), kNonNegative, a.drag_area_m2);
+  a.centre_of_pressure_m = ReadVec3(context, map.Get("centre_of_pressure_m"),
+                                    kAnyNumber, a.centre_of_pressure_m);
+  a.rotor_drag_coefficient = ReadNumber(context, map.Get("rotor_drag_coefficient"),
+                                        kNonNegative, a.rotor_drag_coefficient);
+  return a;
+}
+
+MeasurementSettings ReadMeasurement(const Context& context, const Field& field) {
+  const MapView map(context, field, {"noise_std_rad", "delay_samples", "repeating"});
+  MeasurementSettings m;
+  m.noise_std_rad =
+      ReadVec3(context, map.Get("noise_std_rad"), kNonNegative, m.noise_std_rad);
+  const Field delay = map.Get("delay_samples");
+  if (delay.present) {
+    const auto value = ParseInteger<long long>(delay.node);
+    if (!value || *value < 0 || *value > 100000) {
+      context.Fail(delay, "expected an integer in [0, 100000], got " +
+                              Describe(delay.node));
+    }
+    m.delay_samples = static_cast<int>(*value);
+  }
+  m.repeating = ReadBool(context, map.Get("repeating"), m.repeating);
+  return m;
+}
+
 Scenario ReadScenario(const Context& context, const YAML::Node& root,
                       const std::string& source_name) {
   const Field root_field{true, root, YAML::Node(), ""};
   const MapView map(
       context, root_field,
       {"name", "description", "seed", "trials", "plant", "timing", "reference",
-       "feedback", "controller_model", "law", "output"});
+       "feedback", "controller_model", "law", "output", "render", "perturbation",
+       "sweep", "disturbances", "aerodynamics", "measurement"});
   Scenario scenario;
   scenario.source_file = source_name;
   const fs::path source_path(source_name);
@@ -682,6 +922,12 @@ Scenario ReadScenario(const Context& context, const YAML::Node& root,
   scenario.controller_model =
       ReadControllerModel(context, map.Get("controller_model"));
   scenario.law = ReadLaw(context, map.Get("law"));
+  // `sweep` belongs to sweep files (sweep_spec.h); a scenario ignores it.
+  scenario.perturbation = ReadPerturbation(context, map.Get("perturbation"));
+  scenario.render = ReadRender(context, map.Get("render"), scenario.trials);
+  scenario.disturbances = ReadDisturbances(context, map.Get("disturbances"));
+  scenario.aerodynamics = ReadAerodynamics(context, map.Get("aerodynamics"));
+  scenario.measurement = ReadMeasurement(context, map.Get("measurement"));
   scenario.output = ReadOutput(context, map.Get("output"), scenario.name);
   CheckModelFileExists(context, plant.Get("model_file"),
                        scenario.plant.model_file);
@@ -953,6 +1199,81 @@ std::string EmitResolved(const Scenario& s, bool include_output_directory) {
                                : List(values.data(), values.size())));
     }
   }
+
+  const PerturbationSettings& q = s.perturbation;
+  line("perturbation:  # the true plant relative to the nominal `plant`");
+  line("  inertia_scale: " + List(q.inertia_scale.data(), 3));
+  line("  mass_scale: " + Number(q.mass_scale));
+  line("  com_offset_m: " + List(q.com_offset_m.data(), 3));
+  line("  thrust_coefficient_scale: " + Number(q.thrust_coefficient_scale));
+  line("  drag_coefficient_scale: " + Number(q.drag_coefficient_scale));
+  line("  arm_length_scale: " + Number(q.arm_length_scale));
+  line("  joint_damping_nms_per_rad: " + Number(q.joint_damping_nms_per_rad) +
+       "  # -1: the nominal plant's");
+  line("  joint_frictionloss_nm: " + Number(q.joint_frictionloss_nm) +
+       "  # -1: the nominal plant's");
+  line("  motor_time_constant_s: " + Number(q.motor_time_constant_s) +
+       "  # -1: the nominal plant's");
+  line(fmt::format("  input_delay_samples: {}", q.input_delay_samples));
+
+  const RenderSettings& v = s.render;
+  line("render:  # hbird run --render, hbird render");
+  line(fmt::format("  width_px: {}", v.width_px));
+  line(fmt::format("  height_px: {}", v.height_px));
+  line(fmt::format("  fps: {}", v.fps));
+  line("  camera: " + Quote(v.camera));
+  line(std::string("  shadows: ") + Bool(v.shadows));
+  line(std::string("  reflections: ") + Bool(v.reflections));
+  std::string trial_list;
+  for (int trial : v.trials) {
+    if (!trial_list.empty()) trial_list += ", ";
+    trial_list += trial == kLastTrial ? "last" : fmt::format("{}", trial);
+  }
+  line("  trials: [" + trial_list + "]");
+  line(std::string("  layout: ") +
+       (v.layout == RenderLayout::kSingle ? "single" : "side-by-side"));
+
+  if (s.disturbances.empty()) {
+    line("disturbances: []");
+  } else {
+    line("disturbances:");
+    for (const DisturbanceSettings& d : s.disturbances) {
+      line("  - type: " + d.type);
+      line(std::string("    repeating: ") + Bool(d.repeating));
+      if (d.type == "paper_gust") {
+        line("    scale_nm: " + Number(d.scale_nm));
+        line(std::string("    frame: ") +
+             (d.frame == TorqueFrame::kBody ? "body" : "world"));
+      } else if (d.type == "rectangular_gust") {
+        line("    force_n: " + List(d.force_n.data(), 3));
+        line("    application_point_m: " + List(d.application_point_m.data(), 3));
+        line("    start_s: " + Number(d.start_s));
+        line("    duration_s: " + Number(d.duration_s));
+      } else if (d.type == "one_minus_cosine") {
+        line("    peak_wind_mps: " + List(d.peak_wind_mps.data(), 3));
+        line("    start_s: " + Number(d.start_s));
+        line("    ramp_s: " + Number(d.ramp_s));
+        line("    hold_s: " + Number(d.hold_s));
+      } else if (d.type == "dryden") {
+        line("    severity: " + d.severity);
+        line("    height_m: " + Number(d.height_m));
+        line("    airspeed_floor_mps: " + Number(d.airspeed_floor_mps));
+        line("    wind_mps: " + List(d.wind_mps.data(), 3));
+      } else if (d.type == "constant_wind") {
+        line("    wind_mps: " + List(d.wind_mps.data(), 3));
+      }
+    }
+  }
+  const AerodynamicsSettings& aero = s.aerodynamics;
+  line("aerodynamics:");
+  line("  air_density_kgpm3: " + Number(aero.air_density_kgpm3));
+  line("  drag_area_m2: " + Number(aero.drag_area_m2));
+  line("  centre_of_pressure_m: " + List(aero.centre_of_pressure_m.data(), 3));
+  line("  rotor_drag_coefficient: " + Number(aero.rotor_drag_coefficient));
+  line("measurement:");
+  line("  noise_std_rad: " + List(s.measurement.noise_std_rad.data(), 3));
+  line(fmt::format("  delay_samples: {}", s.measurement.delay_samples));
+  line(std::string("  repeating: ") + Bool(s.measurement.repeating));
 
   line("output:");
   if (include_output_directory) {

@@ -40,8 +40,32 @@ TrialRunner::TrialRunner(const Plant& plant, const TrialSettings& settings)
   lag_blend_ = tau > 0 ? 1.0 - std::exp(-plant.model()->opt.timestep / tau) : 1.0;
 }
 
+Wrench TrialRunner::ApplyDisturbances() {
+  const mjModel* m = plant_.model();
+  mjData* d = data_.get();
+  const int body = plant_.body_id();
+  // Frames must be those of the current state: mj_step1 computed them on
+  // the Euler path; RK4 steps without it, so compute them here.
+  if (m->opt.integrator != mjINT_EULER) mj_kinematics(m, d);
+  BodyState state;
+  state.time_s = d->time;
+  state.body_to_world =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * body);
+  state.pivot_m = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body);
+  state.com_m = Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * body);
+  state.angular_velocity_radps =
+      state.body_to_world *
+      Eigen::Map<const Eigen::Vector3d>(d->qvel + plant_.dof_address());
+  state.rotor_speed_radps = rotor_control_.cwiseMax(0.0).cwiseSqrt();
+  const Wrench wrench = disturbances_->Evaluate(state);
+  Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * body) = wrench.force_n;
+  Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * body + 3) = wrench.torque_nm;
+  return wrench;
+}
+
 bool TrialRunner::Step(const Eigen::Vector3d& torque_nm,
-                       Eigen::Vector3d* applied_sum) {
+                       Eigen::Vector3d* applied_sum,
+                       Eigen::Matrix<double, 6, 1>* wrench_sum) {
   const mjModel* m = plant_.model();
   mjData* d = data_.get();
   const bool euler = m->opt.integrator == mjINT_EULER;
@@ -78,6 +102,12 @@ bool TrialRunner::Step(const Eigen::Vector3d& torque_nm,
     joint_force = rotors.GyroscopicTorque(body_rate, rotor_control_);
   } else {
     joint_force.setZero();
+  }
+
+  if (disturbances_ != nullptr && !disturbances_->empty()) {
+    const Wrench wrench = ApplyDisturbances();
+    wrench_sum->head<3>() += wrench.force_n;
+    wrench_sum->tail<3>() += wrench.torque_nm;
   }
 
   if (euler) {
@@ -145,11 +175,13 @@ TrialRecord TrialRunner::Run(int trial, const Eigen::MatrixXd& ilc_torque_nm,
 
     const Eigen::Vector3d torque = ilc_torque_nm.row(n).transpose();
     Eigen::Vector3d applied_sum = Eigen::Vector3d::Zero();
+    Eigen::Matrix<double, 6, 1> wrench_sum = Eigen::Matrix<double, 6, 1>::Zero();
     bool clipped = false;
     for (int s = 0; s < steps_per_sample_; ++s) {
-      clipped |= Step(torque, &applied_sum);
+      clipped |= Step(torque, &applied_sum, &wrench_sum);
     }
     record.applied_torque_nm.row(n) = (applied_sum / steps_per_sample_).transpose();
+    record.disturbance_wrench.row(n) = (wrench_sum / steps_per_sample_).transpose();
     if (clipped) ++record.saturated_samples;
   }
   return record;

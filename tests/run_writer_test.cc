@@ -229,7 +229,8 @@ TEST_F(RunWriterTest, TrialCsvHasDocumentedColumnsAndExactValues) {
   std::getline(csv, header);
   EXPECT_EQ(header,
             "t_s,r_roll_rad,r_pitch_rad,r_yaw_rad,y_roll_rad,y_pitch_rad,"
-            "y_yaw_rad,u_req_roll_nm,u_req_pitch_nm,u_req_yaw_nm,"
+            "y_yaw_rad,ym_roll_rad,ym_pitch_rad,ym_yaw_rad,"
+            "u_req_roll_nm,u_req_pitch_nm,u_req_yaw_nm,"
             "u_applied_roll_nm,u_applied_pitch_nm,u_applied_yaw_nm,fx_n,fy_n,"
             "fz_n,tx_nm,ty_nm,tz_nm,qpos_0,qpos_1");
   std::vector<std::string> rows;

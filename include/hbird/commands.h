@@ -37,6 +37,13 @@ struct RunOptions {
   std::vector<std::string> overrides;  // --set key=value, in order
   std::string output_directory;        // --out; empty: output.directory
   bool quiet = false;                  // no per-trial progress lines
+  bool plots = true;  // convergence.png, tracking.png, input.png (gnuplot)
+  // Called with the run directory once the campaign has written it, e.g. to
+  // render videos (`hbird run --render`; rendering lives outside this
+  // library). Returns an ExitCode.
+  std::function<int(const std::string& run_directory, std::ostream& out,
+                    std::ostream& err)>
+      after_run;
 };
 
 // Same signature as RunCampaign (tests substitute a fake).

@@ -20,6 +20,13 @@ class Plant {
   // std::runtime_error with one line naming the file and the problem.
   static Plant Load(const PlantSettings& settings);
 
+  // The true plant of a model-mismatch study: its own copy of `nominal`'s
+  // mjModel with `perturbation` applied (src/plant_perturbation.cc). The
+  // mixer (rotors()) stays the nominal one: it is the controller's belief
+  // about the rotors, while the physics uses the perturbed gears and sites.
+  static Plant Perturbed(const Plant& nominal,
+                         const PerturbationSettings& perturbation);
+
   Plant(Plant&&) = default;
   Plant& operator=(Plant&&) = default;
 
@@ -30,6 +37,8 @@ class Plant {
   int qpos_address() const { return qpos_address_; }  // ball joint quaternion
   int dof_address() const { return dof_address_; }    // its 3 dofs
   std::array<int, 4> actuator_ids() const { return actuator_ids_; }
+  // Rotor thrust points in body axes from the pivot (m).
+  std::array<Eigen::Vector3d, 4> rotor_positions_m() const;
 
   // Total thrust around which torques are mixed (N).
   double collective_thrust_n() const { return collective_thrust_n_; }

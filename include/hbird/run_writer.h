@@ -56,6 +56,8 @@ class RunWriter {
   struct TrialEntry {
     TrialMetrics metrics;
     std::string divergence_reason;
+    std::vector<std::uint64_t> disturbance_seeds;
+    std::uint64_t measurement_seed = 0;
   };
 
   std::string PathOf(const std::string& file_name) const;

@@ -3,7 +3,9 @@
 #define HBIRD_TRIAL_RECORD_H_
 
 #include <Eigen/Dense>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace hbird {
 
@@ -14,6 +16,9 @@ struct TrialRecord {
   Eigen::VectorXd time_s;
   Eigen::MatrixXd reference_rad;        // S x 3, r(t)
   Eigen::MatrixXd output_rad;           // S x 3, ZYX Euler angles at t
+  // S x 3, what the law saw: output_rad delayed and with noise
+  // (measurement_model.h); equal to output_rad for an ideal measurement.
+  Eigen::MatrixXd measured_rad;
   Eigen::MatrixXd requested_torque_nm;  // S x 3, ILC input held over sample
   // S x 3, mean body torque actually produced by the rotors over the sample
   // (ILC + feedback, after clipping Omega^2 to [0, Omega_max^2]).
@@ -23,6 +28,8 @@ struct TrialRecord {
   Eigen::MatrixXd disturbance_wrench;
   Eigen::MatrixXd qpos;  // S x nq, state at t (for replay and rendering)
   int saturated_samples = 0;  // ILC samples in which any rotor was clipped
+  std::vector<std::uint64_t> disturbance_seeds;  // one per disturbance
+  std::uint64_t measurement_seed = 0;
   bool diverged = false;
   std::string divergence_reason;  // empty unless diverged
 };

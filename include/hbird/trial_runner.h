@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 
+#include "hbird/disturbances/disturbance_set.h"
 #include "hbird/mujoco_handles.h"
 #include "hbird/plant.h"
 #include "hbird/scenario.h"
@@ -33,10 +34,19 @@ class TrialRunner {
 
   int steps_per_sample() const { return steps_per_sample_; }
 
+  // Disturbances summed into xfrc_applied every physics step (not owned;
+  // nullptr or empty: none). The caller seeds them before each Run.
+  void set_disturbances(DisturbanceSet* disturbances) {
+    disturbances_ = disturbances;
+  }
+
  private:
   // One physics step with body torque command `torque_nm`; returns true if
   // any rotor was clipped. Accumulates the applied torque.
-  bool Step(const Eigen::Vector3d& torque_nm, Eigen::Vector3d* applied_sum);
+  bool Step(const Eigen::Vector3d& torque_nm, Eigen::Vector3d* applied_sum,
+            Eigen::Matrix<double, 6, 1>* wrench_sum);
+  // Writes the disturbances' wrench at the current state into xfrc_applied.
+  Wrench ApplyDisturbances();
 
   const Plant& plant_;
   TrialSettings settings_;
@@ -44,6 +54,7 @@ class TrialRunner {
   int steps_per_sample_ = 1;
   double lag_blend_ = 1.0;  // per-step first-order motor lag factor (1 = none)
   Eigen::Vector4d rotor_control_;  // lagged W_i actually applied
+  DisturbanceSet* disturbances_ = nullptr;
 };
 
 }  // namespace hbird

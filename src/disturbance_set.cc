@@ -1,0 +1,85 @@
+#include "hbird/disturbances/disturbance_set.h"
+
+#include <stdexcept>
+
+#include "hbird/disturbances/aerodynamic_model.h"
+#include "hbird/disturbances/dryden_turbulence.h"
+#include "hbird/disturbances/paper_gust.h"
+#include "hbird/disturbances/rectangular_gust.h"
+#include "hbird/disturbances/wind_disturbance.h"
+
+namespace hbird {
+namespace {
+
+Eigen::Vector3d ToVector(const Vec3& v) { return {v[0], v[1], v[2]}; }
+
+std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+std::unique_ptr<Disturbance> MakeSource(const DisturbanceSettings& s,
+                                        const AerodynamicModel& aerodynamics,
+                                        double timestep_s) {
+  if (s.type == "paper_gust") return std::make_unique<PaperGust>(s.scale_nm, s.frame);
+  if (s.type == "rectangular_gust") {
+    return std::make_unique<RectangularGust>(ToVector(s.force_n),
+                                             ToVector(s.application_point_m),
+                                             s.start_s, s.duration_s);
+  }
+  std::unique_ptr<WindField> field;
+  if (s.type == "constant_wind") {
+    field = std::make_unique<ConstantWind>(ToVector(s.wind_mps));
+  } else if (s.type == "one_minus_cosine") {
+    field = std::make_unique<OneMinusCosineGust>(ToVector(s.peak_wind_mps), s.start_s,
+                                                 s.ramp_s, s.hold_s);
+  } else if (s.type == "dryden") {
+    const DrydenIntensity intensity =
+        LowAltitudeDryden(s.height_m, W20ForSeverity(s.severity));
+    field = std::make_unique<DrydenTurbulence>(intensity, s.airspeed_floor_mps,
+                                               timestep_s, ToVector(s.wind_mps));
+  } else {
+    throw std::invalid_argument("unknown disturbance type '" + s.type + "'");
+  }
+  return std::make_unique<WindDisturbance>(std::move(field), aerodynamics);
+}
+
+}  // namespace
+
+std::uint64_t DeriveSeed(std::uint64_t scenario_seed, std::uint64_t stream,
+                         std::uint64_t trial) {
+  return SplitMix64(SplitMix64(SplitMix64(scenario_seed) ^ stream) ^ trial);
+}
+
+DisturbanceSet::DisturbanceSet(const Scenario& scenario,
+                               const std::array<Eigen::Vector3d, 4>& rotor_positions_m,
+                               double timestep_s)
+    : scenario_seed_(scenario.seed) {
+  const AerodynamicModel aerodynamics(scenario.aerodynamics, rotor_positions_m);
+  for (const DisturbanceSettings& settings : scenario.disturbances) {
+    sources_.push_back(MakeSource(settings, aerodynamics, timestep_s));
+    repeating_.push_back(settings.repeating);
+  }
+}
+
+std::vector<std::uint64_t> DisturbanceSet::BeginTrial(int trial) {
+  std::vector<std::uint64_t> seeds;
+  for (std::size_t i = 0; i < sources_.size(); ++i) {
+    // Stream 0 is the measurement noise's.
+    const std::uint64_t seed =
+        DeriveSeed(scenario_seed_, i + 1, repeating_[i] ? 0 : trial);
+    sources_[i]->BeginTrial(seed);
+    seeds.push_back(seed);
+  }
+  return seeds;
+}
+
+Wrench DisturbanceSet::Evaluate(const BodyState& state) {
+  Wrench total;
+  for (const auto& source : sources_) total += source->Evaluate(state);
+  return total;
+}
+
+}  // namespace hbird
