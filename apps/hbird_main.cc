@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "hbird/commands.h"
+#include "hbird/paper_report.h"
 #include "hbird/law_registry.h"
+#include "hbird/sweep_commands.h"
 #include "hbird/render_command.h"
 #include "hbird/version.h"
 
@@ -84,6 +86,45 @@ int main(int argc, char** argv) {
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
 
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "Run a model-mismatch sweep: many campaigns, in parallel");
+  hbird::SweepOptions sweep_options;
+  std::string sweep_shard;
+  sweep->add_option("FILE", sweep_options.file, "Sweep YAML file")->required();
+  sweep->add_option("--out", sweep_options.output_directory,
+                    "Output directory (default: <output.directory>_sweep)");
+  sweep->add_option("--workers,-j", sweep_options.workers,
+                    "Campaigns at once (default: every hardware thread)");
+  sweep->add_option("--shard", sweep_shard,
+                    "Run only shard i of N (cases with index % N == i - 1)")
+      ->type_name("i/N");
+  sweep->add_flag("--resume", sweep_options.resume,
+                  "Skip cases whose case file is already written");
+  sweep->add_option("--set", sweep_options.overrides, kSetHelp)
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  sweep->add_flag("--quiet,-q", sweep_options.quiet, "No progress bar");
+
+  CLI::App* merge = app.add_subcommand(
+      "merge", "Combine the outputs of a sweep's shards into one table");
+  std::vector<std::string> merge_directories;
+  std::string merge_output;
+  merge->add_option("DIR", merge_directories, "Shard output directories")
+      ->required();
+  merge->add_option("--out", merge_output, "Output directory")->required();
+
+  CLI::App* paper = app.add_subcommand(
+      "paper",
+      "Run the paper scenarios and print Tables 3 and 4 beside the paper's");
+  hbird::PaperOptions paper_options;
+  paper->add_option("--scenarios", paper_options.scenario_directory,
+                    "Directory of the paper scenarios")
+      ->capture_default_str();
+  paper->add_option("--out", paper_options.output_directory,
+                    "Output directory (a run per scenario, table3.csv, table4.csv)")
+      ->capture_default_str();
+  paper->add_flag("--quiet,-q", paper_options.quiet, "No per-trial progress");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -97,9 +138,20 @@ int main(int argc, char** argv) {
       hbird::PrintLaws(hbird::LawRegistry::Builtin(), std::cout);
       return hbird::kExitOk;
     }
+    if (paper->parsed()) {
+      return hbird::PaperCommand(paper_options, std::cout, std::cerr);
+    }
     if (validate->parsed()) {
       return hbird::ValidateCommand(validate_files, validate_overrides,
                                     std::cout, std::cerr);
+    }
+    if (sweep->parsed()) {
+      return hbird::SweepCommand(sweep_options, sweep_shard, std::cout,
+                                 std::cerr);
+    }
+    if (merge->parsed()) {
+      return hbird::MergeCommand(merge_directories, merge_output, std::cout,
+                                 std::cerr);
     }
     if (render->parsed()) {
       if (!render_layout.empty()) {

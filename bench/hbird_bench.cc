@@ -73,7 +73,18 @@ BENCHMARK_CAPTURE(BM_Campaign, gradient_fixed, "paper_gilc",
                   std::vector<std::string>{"law.name=gradient", "law.settings={}"})
     ->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_Campaign, norm_optimal_dense, "paper_noilc",
+                  std::vector<std::string>{"law.settings.solver=0"})
+    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_Campaign, norm_optimal_riccati, "paper_noilc",
                   std::vector<std::string>{})
+    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+// The same campaigns with disturbances evaluated every physics step.
+BENCHMARK_CAPTURE(BM_Campaign, gradient_optimal_paper_gust, "paper_gilc_gust",
+                  std::vector<std::string>{"trials=16"})
+    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_Campaign, gradient_optimal_dryden, "paper_gilc",
+                  std::vector<std::string>{
+                      "disturbances=[{type: dryden, severity: light}]"})
     ->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 // The controller's lifted model of the paper scenario (N = 1000, 3 x 3).

@@ -1,15 +1,18 @@
 // Rendering throughput, in one run so the ratios hold on a shared machine:
-//  - raw: mjv_updateScene + mjr_render + mjr_readPixels of the stand scene;
-//  - full: hbird's frames (ghost, text, live plot, arrow) encoded to H.264
-//    on the encoder thread; the same scene, resolution and quality.
-// Each benchmark measures both, alternating, and reports raw_fps, full_fps
-// and full_vs_raw (the target is >= 0.8). Then a 16-trial paper_gilc run's
+//  - bare: mjv_updateScene + mjr_render + mjr_readPixels of the model alone;
+//  - raw: mjr_render + mjr_readPixels of the scene a frame shows (stand,
+//    body, ghost, arrow), no text, plot or encoding;
+//  - full: hbird's frames (that scene plus text and live plot) encoded to
+//    H.264 on the encoder thread; same resolution and quality.
+// Each benchmark measures all three, alternating, and reports their fps and
+// full_vs_raw (the target is >= 0.8) and full_vs_bare. Then a 16-trial paper_gilc run's
 // trials 1 and 16 side by side, as `hbird render` would.
 #include <benchmark/benchmark.h>
 #include <stdlib.h>
 
 #include <chrono>
 #include <filesystem>
+#include <memory>
 
 #include "../tests/render_test_support.h"
 #include "hbird/campaign.h"
@@ -39,8 +42,8 @@ double Seconds(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// Raw: the scene only, as fast as MuJoCo renders and reads it back.
-double RawSeconds(const mjModel* model, const TrialRecord& record, int width,
+// The model's own scene (no ghost or arrow), rendered and read back.
+double BareSceneSeconds(const mjModel* model, const TrialRecord& record, int width,
                   int height, bool shadows) {
   OffscreenContext context(model, width, height);
   UniqueMjData data = MakeData(model);
@@ -72,9 +75,12 @@ double RawSeconds(const mjModel* model, const TrialRecord& record, int width,
   return seconds;
 }
 
-// Full: hbird frames, encoded on the encoder thread.
-double FullSeconds(const mjModel* model, const TrialRecord& record, int width,
-                   int height, bool shadows, const std::string& path) {
+// hbird's renderer: with `content`, and encoded on the encoder thread if
+// `path` is not empty. Without text, plot or encoder this is the raw render
+// of the same scene (stand, body, ghost, arrow).
+double RendererSeconds(const mjModel* model, const TrialRecord& record,
+                       int width, int height, bool shadows,
+                       const FrameContent& content, const std::string& path) {
   RenderSettings settings;
   settings.width_px = width;
   settings.height_px = height;
@@ -84,14 +90,18 @@ double FullSeconds(const mjModel* model, const TrialRecord& record, int width,
   const TrialReplay replay(record);
   const TrialReplay* panes[] = {&replay};
   TrialRenderer renderer(model, settings, {"bench", "norm-optimal", 16});
-  VideoEncoder encoder(path, VideoFormat{width, height, settings.fps});
+  std::unique_ptr<VideoEncoder> encoder;
+  if (!path.empty()) {
+    encoder = std::make_unique<VideoEncoder>(
+        path, VideoFormat{width, height, settings.fps});
+  }
   std::vector<std::uint8_t> rgb;
   const auto start = Clock::now();
   for (int i = 0; i < kFramesPerRound; ++i) {
-    renderer.RenderFrame(panes, i / 30.0, FrameContent{}, &rgb);
-    encoder.AddFrame(rgb);
+    renderer.RenderFrame(panes, i / 30.0, content, &rgb);
+    if (encoder) encoder->AddFrame(rgb);
   }
-  encoder.Finish();  // the encoder's tail counts too
+  if (encoder) encoder->Finish();  // the encoder's tail counts too
   return Seconds(start);
 }
 
@@ -104,17 +114,25 @@ void BM_RenderThroughput(benchmark::State& state) {
   const TrialRecord record = testing::SyntheticTrial(10.0, 0.01, 0.1);
   const std::string path =
       (fs::temp_directory_path() / "hbird_render_bench.mp4").string();
-  double raw_s = 0, full_s = 0;
+  FrameContent scene_only;
+  scene_only.overlay = false;
+  scene_only.plot = false;
+  double bare_s = 0, raw_s = 0, full_s = 0;
   for (auto _ : state) {
-    raw_s += RawSeconds(model.get(), record, width, height, shadows);
-    full_s += FullSeconds(model.get(), record, width, height, shadows, path);
+    bare_s += BareSceneSeconds(model.get(), record, width, height, shadows);
+    raw_s += RendererSeconds(model.get(), record, width, height, shadows,
+                             scene_only, "");
+    full_s += RendererSeconds(model.get(), record, width, height, shadows,
+                              FrameContent{}, path);
   }
   fs::remove(path);
   const double frames = static_cast<double>(state.iterations()) *
                         kFramesPerRound;
+  state.counters["bare_fps"] = frames / bare_s;
   state.counters["raw_fps"] = frames / raw_s;
   state.counters["full_fps"] = frames / full_s;
   state.counters["full_vs_raw"] = raw_s / full_s;
+  state.counters["full_vs_bare"] = bare_s / full_s;
 }
 BENCHMARK(BM_RenderThroughput)
     ->ArgNames({"w", "h", "shadows"})

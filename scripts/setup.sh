@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libssl-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev gnuplot-nox
+  parallel  # GNU parallel: the sharded-sweep test and docs
 )
 
 missing=()

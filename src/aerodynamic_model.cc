@@ -16,7 +16,7 @@ Wrench AerodynamicModel::FromWind(const Eigen::Vector3d& wind_mps,
                                   const BodyState& state) const {
   Wrench wrench;
   // Air velocity relative to a point of the body turning about the pivot.
-  auto relative_air = [&](const Eigen::Vector3d& arm_world) {
+  auto relative_air = [&](const Eigen::Vector3d& arm_world) -> Eigen::Vector3d {
     return wind_mps - state.angular_velocity_radps.cross(arm_world);
   };
   const Eigen::Vector3d cp_arm = state.body_to_world * centre_of_pressure_m_;

@@ -256,7 +256,7 @@ std::string SweepTableCsv(const Json& table) {
   std::string csv = "case";
   for (const std::string& key : keys) csv += "," + Csv(Json(key));
   csv +=
-      ",law,diverged,monotone,final_ratio,rate,last_ratio,trials_to_10_percent,"
+      ",law_name,diverged,monotone,final_ratio,rate,last_ratio,trials_to_10_percent,"
       "trials_to_1_percent,predicted_final_ratio,predicted_rate,"
       "predicted_spectral_radius,predicted_norm_2,predicted_monotone,agree,error\n";
   for (const Json& c : table["cases"]) {

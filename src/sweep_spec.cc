@@ -300,7 +300,8 @@ SweepSpec LoadSweepSpec(const std::string& path,
   spec.id = Sha256Hex(identity);
 
   const SpecReader reader(path);
-  const YAML::Node root = YAML::Load(spec.text);
+  YAML::Node root = YAML::Load(spec.text);
+  for (const std::string& o : overrides) ApplyOverride(root, o);  // sweep.* too
   const YAML::Node sweep = root["sweep"];
   if (!sweep || !sweep.IsMap()) {
     reader.Fail(root, "sweep", "expected a sweep section (a map with grid or monte_carlo)");
@@ -313,11 +314,16 @@ SweepSpec LoadSweepSpec(const std::string& path,
                                         "sweep.prediction.max_dense_size", 100000);
     }
   }
-  if (static_cast<bool>(sweep["grid"]) == static_cast<bool>(sweep["monte_carlo"])) {
+  // A null section (e.g. --set sweep.grid=) counts as absent.
+  const auto given = [&sweep](const char* key) {
+    return sweep[key] && !sweep[key].IsNull();
+  };
+  if (given("grid") == given("monte_carlo")) {
     reader.Fail(sweep, "sweep", "expected exactly one of grid or monte_carlo");
   }
 
-  if (const YAML::Node grid = sweep["grid"]) {
+  if (given("grid")) {
+    const YAML::Node grid = sweep["grid"];
     spec.mode = SweepSpec::Mode::kGrid;
     if (!grid.IsMap() || grid.size() == 0) {
       reader.Fail(grid, "sweep.grid", "expected a map of key.path: values");

@@ -198,6 +198,30 @@ TEST(DisturbanceFrameTest, ForceAtAPointBecomesForcePlusMomentAtTheCom) {
   EXPECT_EQ(gust.Evaluate(state).force_n, Eigen::Vector3d::Zero());
 }
 
+TEST(AerodynamicModelTest, SideWindPushesAndRollsTheBodyAwayFromIt) {
+  // 6 m/s along +y on a level body at rest, rotors at 141 rad/s. Body drag
+  // 0.5 rho CdA v^2 at the centre of pressure plus rotor drag |Omega| lambda v
+  // at each hub, all along +y and 0.02 m above the pivot, so the moment about
+  // the pivot (the CoM) is -0.02 m * F about x.
+  const AerodynamicsSettings settings;  // rho 1.225, CdA 0.01, cp z 0.02
+  const std::array<Eigen::Vector3d, 4> hubs = {
+      Eigen::Vector3d(-0.168, 0, 0.02), Eigen::Vector3d(0, 0.168, 0.02),
+      Eigen::Vector3d(0.168, 0, 0.02), Eigen::Vector3d(0, -0.168, 0.02)};
+  const AerodynamicModel model(settings, hubs);
+  BodyState state;
+  state.rotor_speed_radps.setConstant(141.0);
+  const Wrench wrench = model.FromWind(Eigen::Vector3d(0, 6, 0), state);
+  const double body = 0.5 * 1.225 * 0.01 * 36.0;
+  const double rotors = 4 * 141.0 * 8.06428e-5 * 6.0;
+  EXPECT_NEAR(wrench.force_n.y(), body + rotors, 1e-12);
+  EXPECT_NEAR(wrench.force_n.x(), 0.0, 1e-15);
+  EXPECT_NEAR(wrench.torque_nm.x(), -0.02 * (body + rotors), 1e-12);
+  // Rotor drag acts only across the rotor axis: a vertical wind meets body
+  // drag alone.
+  const Wrench up = model.FromWind(Eigen::Vector3d(0, 0, 6), state);
+  EXPECT_NEAR(up.force_n.z(), body, 1e-12);
+}
+
 TEST(DisturbanceSetTest, RepeatingSeedsStayAndNonRepeatingSeedsChange) {
   Scenario scenario;
   scenario.seed = 42;

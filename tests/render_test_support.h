@@ -17,11 +17,11 @@ inline std::string StandModelPath() {
 }
 
 // Roll and pitch follow one sine period of `amplitude_rad` over the trial;
-// the output is the reference plus `pitch_offset_rad` on pitch (0: perfect
-// tracking). qpos is the ball joint quaternion of the output attitude, and a
+// the output is the reference plus `offset_rad` on roll and on pitch (0:
+// perfect tracking). qpos is the ball joint quaternion of the output attitude, and a
 // torque disturbance (about world x) acts in the middle third of the trial.
 inline TrialRecord SyntheticTrial(double duration_s, double sample_period_s,
-                                  double pitch_offset_rad,
+                                  double offset_rad,
                                   double amplitude_rad = 0.2, int trial = 1) {
   const int samples = static_cast<int>(std::lround(duration_s / sample_period_s)) + 1;
   TrialRecord r;
@@ -40,7 +40,8 @@ inline TrialRecord SyntheticTrial(double duration_s, double sample_period_s,
     r.reference_rad(n, 0) = amplitude_rad * std::sin(phase);
     r.reference_rad(n, 1) = amplitude_rad * std::sin(phase);
     r.output_rad.row(n) = r.reference_rad.row(n);
-    r.output_rad(n, 1) += pitch_offset_rad;
+    r.output_rad(n, 0) += offset_rad;
+    r.output_rad(n, 1) += offset_rad;
     const mjtNum x[3] = {1, 0, 0}, y[3] = {0, 1, 0}, z[3] = {0, 0, 1};
     mjtNum qx[4], qy[4], qz[4], qzy[4], q[4];
     mju_axisAngle2Quat(qx, x, r.output_rad(n, 0));
