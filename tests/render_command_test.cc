@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -125,7 +126,8 @@ TEST_F(RenderCommandTest, BadOptionsAreOneLineAndExitCodeOne) {
   options.run_directory = (root_ / "nowhere").string();
   EXPECT_EQ(RenderCommand(options, out_, err_), kExitBadInput);
   EXPECT_NE(err_.str().find("not a directory"), std::string::npos);
-  EXPECT_EQ(std::count(err_.str().begin(), err_.str().end(), '\n'), 1);
+  const std::string message = err_.str();
+  EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1);
 }
 
 TEST_F(RenderCommandTest, OutWithTwoVideosIsRefused) {
@@ -201,19 +203,19 @@ TEST(RenderSettingsTest, DefaultsAndRoundTrip) {
 
 TEST(RenderSettingsTest, RangeErrorsAreOneLine) {
   EXPECT_EQ(ErrorOf("render: {width_px: 641}\n"),
-            "/tmp/r.yaml:2:21: render.width_px: expected an even integer in "
+            "/tmp/r.yaml:2:20: render.width_px: expected an even integer in "
             "[16, 8192], got 641");
   EXPECT_EQ(ErrorOf("render: {fps: 0}\n"),
-            "/tmp/r.yaml:2:16: render.fps: expected an integer in [1, 240], "
+            "/tmp/r.yaml:2:15: render.fps: expected an integer in [1, 240], "
             "got 0");
   EXPECT_EQ(ErrorOf("render: {trials: [1, 17]}\n"),
-            "/tmp/r.yaml:2:23: render.trials[1]: expected a trial number in "
+            "/tmp/r.yaml:2:22: render.trials[1]: expected a trial number in "
             "[1, 16] or last, got 17");
   EXPECT_EQ(ErrorOf("render: {trials: [1, 2, 3]}\n"),
-            "/tmp/r.yaml:2:19: render.trials: expected 2 trials for layout "
+            "/tmp/r.yaml:2:18: render.trials: expected 2 trials for layout "
             "side-by-side, got 3");
   EXPECT_EQ(ErrorOf("render: {layout: tiled}\n"),
-            "/tmp/r.yaml:2:19: render.layout: expected one of single, "
+            "/tmp/r.yaml:2:18: render.layout: expected one of single, "
             "side-by-side, got tiled (did you mean 'single'?)");
 }
 

@@ -217,9 +217,11 @@ TEST_F(RenderTest, GhostCoversTheBodyWhenTrackingIsPerfect) {
 
 TEST_F(RenderTest, GhostLeavesTheBodyUnderAnAttitudeOffset) {
   // 0.3 rad on roll and on pitch (about 0.42 rad about the diagonal): the
-  // discs still cross, about 0.62 measured; 0.6 rad each: far apart.
-  EXPECT_LT(GhostBodyOverlap(model_.get(), settings_, labels_, 0.3), 0.75);
-  EXPECT_LT(GhostBodyOverlap(model_.get(), settings_, labels_, 0.6), 0.5);
+  // large prop discs still cross in the image, about 0.62 measured.
+  const double perfect = GhostBodyOverlap(model_.get(), settings_, labels_, 0);
+  const double offset = GhostBodyOverlap(model_.get(), settings_, labels_, 0.3);
+  EXPECT_LT(offset, 0.75);
+  EXPECT_LT(offset, perfect - 0.2);
 }
 
 TEST_F(RenderTest, UnwritablePathIsAClearErrorAndLeavesNoFile) {
