@@ -78,7 +78,19 @@ BENCHMARK_CAPTURE(BM_Campaign, norm_optimal_dense, "paper_noilc",
 BENCHMARK_CAPTURE(BM_Campaign, norm_optimal_riccati, "paper_noilc",
                   std::vector<std::string>{})
     ->Unit(benchmark::kMillisecond)->MinTime(2.0);
-// The same campaigns with disturbances evaluated every physics step.
+// The same campaigns with disturbances evaluated every physics step. The
+// "_no_effect" variants evaluate everything but apply a zero wrench, so the
+// motion is the undisturbed one and only the evaluation cost differs.
+BENCHMARK_CAPTURE(BM_Campaign, gradient_optimal_paper_gust_no_effect, "paper_gilc_gust",
+                  std::vector<std::string>{"trials=16",
+                                           "disturbances=[{type: paper_gust, scale_nm: 0}]"})
+    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_Campaign, gradient_optimal_dryden_no_effect, "paper_gilc",
+                  std::vector<std::string>{
+                      "disturbances=[{type: dryden, severity: light}]",
+                      "aerodynamics.drag_area_m2=0",
+                      "aerodynamics.rotor_drag_coefficient=0"})
+    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_Campaign, gradient_optimal_paper_gust, "paper_gilc_gust",
                   std::vector<std::string>{"trials=16"})
     ->Unit(benchmark::kMillisecond)->MinTime(2.0);

@@ -5,8 +5,8 @@
 //  - full: hbird's frames (that scene plus text and live plot) encoded to
 //    H.264 on the encoder thread; same resolution and quality.
 // Each benchmark measures all three, alternating, and reports their fps and
-// full_vs_raw (the target is >= 0.8) and full_vs_bare. Then a 16-trial paper_gilc run's
-// trials 1 and 16 side by side, as `hbird render` would.
+// full_vs_raw (the target is >= 0.8) and full_vs_bare. Then a 16-trial
+// paper_gilc run's trials 1 and 16 side by side, as `hbird render` would.
 #include <benchmark/benchmark.h>
 #include <stdlib.h>
 
@@ -43,8 +43,8 @@ double Seconds(Clock::time_point start) {
 }
 
 // The model's own scene (no ghost or arrow), rendered and read back.
-double BareSceneSeconds(const mjModel* model, const TrialRecord& record, int width,
-                  int height, bool shadows) {
+double BareSceneSeconds(const mjModel* model, const TrialRecord& record,
+                        int width, int height, bool shadows) {
   OffscreenContext context(model, width, height);
   UniqueMjData data = MakeData(model);
   mjvScene scene;
@@ -126,8 +126,8 @@ void BM_RenderThroughput(benchmark::State& state) {
                               FrameContent{}, path);
   }
   fs::remove(path);
-  const double frames = static_cast<double>(state.iterations()) *
-                        kFramesPerRound;
+  const double frames =
+      static_cast<double>(state.iterations()) * kFramesPerRound;
   state.counters["bare_fps"] = frames / bare_s;
   state.counters["raw_fps"] = frames / raw_s;
   state.counters["full_fps"] = frames / full_s;

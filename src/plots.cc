@@ -49,12 +49,14 @@ PaperMarkers PaperValues(const std::string& scenario, bool disturbed) {
   const bool noilc = scenario.starts_with("paper_noilc");
   if (!gilc && !noilc) return {};
   if (disturbed) {
-    return gilc ? PaperMarkers{"paper Table 4, G-ILC",
-                               {},
-                               {{1, 1.277}, {3, 0.920}, {7, 0.612}, {10, 0.574}}}
-                : PaperMarkers{"paper Table 4, NO-ILC",
-                               {},
-                               {{1, 1.283}, {3, 0.926}, {7, 0.562}, {10, 0.434}}};
+    return gilc
+               ? PaperMarkers{"paper Table 4, G-ILC",
+                              {},
+                              {{1, 1.277}, {3, 0.920}, {7, 0.612}, {10, 0.574}}}
+               : PaperMarkers{
+                     "paper Table 4, NO-ILC",
+                     {},
+                     {{1, 1.283}, {3, 0.926}, {7, 0.562}, {10, 0.434}}};
   }
   return gilc ? PaperMarkers{"paper Table 3, G-ILC",
                              {{1, 1.92}, {3, 1.38}, {6, 0.532}, {16, 0.303}},
@@ -122,8 +124,8 @@ std::vector<int> ChosenTrials(const RunDirectory& run) {
 std::string SeriesRows(const TrialRecord& record, const Eigen::MatrixXd& m,
                        int channel) {
   const std::size_t samples = static_cast<std::size_t>(record.time_s.size());
-  const std::size_t stride = std::max<std::size_t>(
-      1, (samples + kMaxPlotPoints - 1) / kMaxPlotPoints);
+  const std::size_t stride =
+      std::max<std::size_t>(1, (samples + kMaxPlotPoints - 1) / kMaxPlotPoints);
   std::string rows;
   for (std::size_t n = 0; n < samples; n += stride) {
     rows += fmt::format("{} {}\n", record.time_s(n), m(n, channel));
@@ -138,8 +140,7 @@ std::string Script(const RunDirectory& run, const std::string& directory) {
   std::string plots;
   auto output = [&](const char* file) {
     return "set output " +
-           GnuplotString((fs::path(directory) / file).string() + ".tmp") +
-           "\n";
+           GnuplotString((fs::path(directory) / file).string() + ".tmp") + "\n";
   };
   const std::string title =
       Label(fmt::format("{} ({})", run.scenario.name, run.scenario.law.name));
@@ -148,9 +149,9 @@ std::string Script(const RunDirectory& run, const std::string& directory) {
   for (int trial : ChosenTrials(run)) records[trial] = ReadTrial(run, trial);
   bool disturbed = false;
   for (const auto& [trial, record] : records) {
-    disturbed = disturbed || (record.disturbance_wrench.size() > 0 &&
-                              record.disturbance_wrench.cwiseAbs().maxCoeff() >
-                                  0);
+    disturbed =
+        disturbed || (record.disturbance_wrench.size() > 0 &&
+                      record.disturbance_wrench.cwiseAbs().maxCoeff() > 0);
   }
 
   // Convergence: log scale, so only positive norms.
@@ -170,10 +171,10 @@ std::string Script(const RunDirectory& run, const std::string& directory) {
       }
     }
     if (rows.empty()) continue;
-    curves.push_back(fmt::format("{} with linespoints lw 2 pt 7 ps 0.6 lc "
-                                 "rgb '{}' title '{}'",
-                                 data.Add(rows), kChannelColours[c],
-                                 kChannelNames[c]));
+    curves.push_back(
+        fmt::format("{} with linespoints lw 2 pt 7 ps 0.6 lc "
+                    "rgb '{}' title '{}'",
+                    data.Add(rows), kChannelColours[c], kChannelNames[c]));
   }
   const PaperMarkers paper = PaperValues(run.scenario.name, disturbed);
   for (const auto& [points, channel, colour] :
@@ -189,9 +190,10 @@ std::string Script(const RunDirectory& run, const std::string& directory) {
         data.Add(rows), colour, paper.label, channel));
   }
   if (curves.empty()) {
-    plots += "set label 1 'no positive error norms to plot' at graph 0.5, "
-             "graph 0.5 center\nset xrange [0:1]\nset yrange [0.1:1]\n"
-             "plot 1/0 notitle\n";
+    plots +=
+        "set label 1 'no positive error norms to plot' at graph 0.5, "
+        "graph 0.5 center\nset xrange [0:1]\nset yrange [0.1:1]\n"
+        "plot 1/0 notitle\n";
   } else {
     std::string plot = "plot ";
     for (std::size_t i = 0; i < curves.size(); ++i) {
@@ -199,8 +201,9 @@ std::string Script(const RunDirectory& run, const std::string& directory) {
     }
     plots += plot + "\n";
   }
-  plots += "unset label\nunset logscale y\nset format y '%g'\n"
-           "set xrange [*:*]\nset yrange [*:*]\n";
+  plots +=
+      "unset label\nunset logscale y\nset format y '%g'\n"
+      "set xrange [*:*]\nset yrange [*:*]\n";
 
   // Tracking and input: one panel per channel, the chosen trials overlaid.
   auto panels = [&](const char* file, const char* what, bool reference,
@@ -225,10 +228,10 @@ std::string Script(const RunDirectory& run, const std::string& directory) {
       for (const auto& [trial, r] : records) {
         const Eigen::MatrixXd& m =
             reference ? r.output_rad : r.requested_torque_nm;
-        lines.push_back(fmt::format(
-            "{} with lines lw 1.5 lc rgb '{}' title 'trial {}'",
-            data.Add(SeriesRows(r, m, static_cast<int>(c))),
-            kTrialColours[colour++ % 3], trial));
+        lines.push_back(
+            fmt::format("{} with lines lw 1.5 lc rgb '{}' title 'trial {}'",
+                        data.Add(SeriesRows(r, m, static_cast<int>(c))),
+                        kTrialColours[colour++ % 3], trial));
       }
       if (lines.empty()) {
         plots += "plot 1/0 title 'no time series in this run'\n";
@@ -255,12 +258,14 @@ std::string Script(const RunDirectory& run, const std::string& directory) {
       norms += fmt::format("{} {}\n", m.trial, m.input_2norm);
     }
   }
-  plots += "set title 'input 2-norm per trial'\nset xlabel 'trial'\n"
-           "set ylabel 'N m'\nset grid\nset key outside right\n";
+  plots +=
+      "set title 'input 2-norm per trial'\nset xlabel 'trial'\n"
+      "set ylabel 'N m'\nset grid\nset key outside right\n";
   plots += norms.empty() ? "plot 1/0 notitle\n"
-                         : fmt::format("plot {} with linespoints lw 2 pt 7 "
-                                       "lc rgb 'black' title '||u_k||'\n",
-                                       data.Add(norms));
+                         : fmt::format(
+                               "plot {} with linespoints lw 2 pt 7 "
+                               "lc rgb 'black' title '||u_k||'\n",
+                               data.Add(norms));
   for (std::size_t c = 0; c < kChannelNames.size(); ++c) {
     plots += fmt::format(
         "set title '{} input (requested torque)'\nset xlabel 't (s)'\n"
@@ -269,11 +274,11 @@ std::string Script(const RunDirectory& run, const std::string& directory) {
     std::string plot;
     int colour = 0;
     for (const auto& [trial, r] : records) {
-      plot += fmt::format("{}{} with lines lw 1.5 lc rgb '{}' title 'trial {}'",
-                          plot.empty() ? "plot " : ", ",
-                          data.Add(SeriesRows(r, r.requested_torque_nm,
-                                              static_cast<int>(c))),
-                          kTrialColours[colour++ % 3], trial);
+      plot += fmt::format(
+          "{}{} with lines lw 1.5 lc rgb '{}' title 'trial {}'",
+          plot.empty() ? "plot " : ", ",
+          data.Add(SeriesRows(r, r.requested_torque_nm, static_cast<int>(c))),
+          kTrialColours[colour++ % 3], trial);
     }
     plots += plot.empty() ? "plot 1/0 title 'no time series in this run'\n"
                           : plot + "\n";
@@ -286,9 +291,9 @@ std::string Script(const RunDirectory& run, const std::string& directory) {
 class TempFile {
  public:
   explicit TempFile(const char* suffix) {
-    path_ = (fs::temp_directory_path() /
-             fmt::format("hbird_plot_XXXXXX{}", suffix))
-                .string();
+    path_ =
+        (fs::temp_directory_path() / fmt::format("hbird_plot_XXXXXX{}", suffix))
+            .string();
     fd_ = ::mkstemps(path_.data(), static_cast<int>(std::strlen(suffix)));
     if (fd_ < 0) {
       throw std::runtime_error(fmt::format("cannot create a temporary file: {}",

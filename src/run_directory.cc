@@ -86,8 +86,8 @@ RunDirectory ReadRunDirectory(const std::string& path,
   run.path = path;
   const fs::path scenario_file = fs::path(path) / "scenario.yaml";
   if (!fs::is_regular_file(scenario_file, error)) {
-    throw RunDirectoryError(fmt::format(
-        "'{}': no scenario.yaml (not a run directory?)", path));
+    throw RunDirectoryError(
+        fmt::format("'{}': no scenario.yaml (not a run directory?)", path));
   }
   run.scenario = LoadScenarioFile(scenario_file.string(), overrides);
   run.trials = ReadSummary(fs::path(path) / "summary.json");
@@ -122,8 +122,7 @@ TrialRecord ReadTrialCsv(const std::string& path, int trial) {
   auto index_of = [&](const std::string& name) {
     const auto it = column.find(name);
     if (it == column.end()) {
-      throw RunDirectoryError(
-          fmt::format("'{}': no column '{}'", path, name));
+      throw RunDirectoryError(fmt::format("'{}': no column '{}'", path, name));
     }
     return it->second;
   };
@@ -135,9 +134,9 @@ TrialRecord ReadTrialCsv(const std::string& path, int trial) {
     if (line.empty()) continue;
     const std::vector<std::string_view> fields = SplitCommas(line);
     if (fields.size() != header.size()) {
-      throw RunDirectoryError(fmt::format(
-          "'{}':{}: expected {} fields, got {}", path, line_number,
-          header.size(), fields.size()));
+      throw RunDirectoryError(fmt::format("'{}':{}: expected {} fields, got {}",
+                                          path, line_number, header.size(),
+                                          fields.size()));
     }
     std::vector<double> values(fields.size());
     for (std::size_t j = 0; j < fields.size(); ++j) {
@@ -150,8 +149,8 @@ TrialRecord ReadTrialCsv(const std::string& path, int trial) {
         } else if (fields[j] == "inf" || fields[j] == "-inf") {
           values[j] = fields[j][0] == '-' ? -INFINITY : INFINITY;
         } else {
-          throw RunDirectoryError(fmt::format(
-              "'{}':{}: '{}' is not a number", path, line_number, fields[j]));
+          throw RunDirectoryError(fmt::format("'{}':{}: '{}' is not a number",
+                                              path, line_number, fields[j]));
         }
       }
     }

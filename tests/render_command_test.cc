@@ -1,6 +1,8 @@
 // hbird render on a run directory written by RunWriter (synthetic trials, no
 // campaign): videos and stills land where documented, bad options are one
 // line with exit code 1. Also the render: scenario section and the plots.
+#include "hbird/render_command.h"
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
@@ -12,7 +14,6 @@
 
 #include "hbird/commands.h"
 #include "hbird/plots.h"
-#include "hbird/render_command.h"
 #include "hbird/run_directory.h"
 #include "hbird/run_writer.h"
 #include "hbird/scenario_file.h"

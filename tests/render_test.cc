@@ -168,7 +168,8 @@ std::vector<bool> Changed(const std::vector<std::uint8_t>& a,
   std::vector<bool> mask(a.size() / 3);
   for (std::size_t p = 0; p < mask.size(); ++p) {
     int difference = 0;
-    for (int c = 0; c < 3; ++c) difference += std::abs(a[3 * p + c] - b[3 * p + c]);
+    for (int c = 0; c < 3; ++c)
+      difference += std::abs(a[3 * p + c] - b[3 * p + c]);
     mask[p] = difference > 24;
   }
   return mask;
@@ -250,9 +251,10 @@ TEST_F(RenderTest, ResolutionBeyondTheGlContextIsAClearErrorAndLeavesNoFile) {
     RenderVideo(model_.get(), settings_, labels_, {{&record}, path, 1.0});
     FAIL() << "expected an error";
   } catch (const RenderError& error) {
-    EXPECT_NE(std::string(error.what()).find(
-                  "resolution 40000x120 exceeds what the GL context allows"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(error.what())
+            .find("resolution 40000x120 exceeds what the GL context allows"),
+        std::string::npos)
         << error.what();
   }
   EXPECT_TRUE(fs::is_empty(directory_));

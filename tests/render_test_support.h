@@ -18,12 +18,14 @@ inline std::string StandModelPath() {
 
 // Roll and pitch follow one sine period of `amplitude_rad` over the trial;
 // the output is the reference plus `offset_rad` on roll and on pitch (0:
-// perfect tracking). qpos is the ball joint quaternion of the output attitude, and a
-// torque disturbance (about world x) acts in the middle third of the trial.
+// perfect tracking). qpos is the ball joint quaternion of the output attitude,
+// and a torque disturbance (about world x) acts in the middle third of the
+// trial.
 inline TrialRecord SyntheticTrial(double duration_s, double sample_period_s,
-                                  double offset_rad,
-                                  double amplitude_rad = 0.2, int trial = 1) {
-  const int samples = static_cast<int>(std::lround(duration_s / sample_period_s)) + 1;
+                                  double offset_rad, double amplitude_rad = 0.2,
+                                  int trial = 1) {
+  const int samples =
+      static_cast<int>(std::lround(duration_s / sample_period_s)) + 1;
   TrialRecord r;
   r.trial = trial;
   r.time_s.resize(samples);

@@ -17,7 +17,7 @@ struct RenderOptions {
   std::string run_directory;
   std::string trials;  // --trials "1,16" or "1,last"; empty: render.trials
   std::optional<RenderLayout> layout;  // --layout; empty: render.layout
-  std::string output_file;  // --out: one video (or still) only
+  std::string output_file;             // --out: one video (or still) only
   std::vector<std::string> overrides;  // --set render.width_px=1280, ...
   double still_time_s = -1.0;  // >= 0: one PNG frame at this time instead
   int jobs = 0;                // videos rendered at once; 0: one per 2 cores

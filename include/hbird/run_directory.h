@@ -24,8 +24,8 @@ class RunDirectoryError : public std::runtime_error {
 
 struct RunDirectory {
   std::string path;
-  Scenario scenario;                 // scenario.yaml, with `overrides`
-  std::vector<TrialMetrics> trials;  // summary.json, in trial order
+  Scenario scenario;                       // scenario.yaml, with `overrides`
+  std::vector<TrialMetrics> trials;        // summary.json, in trial order
   std::map<int, std::string> trial_files;  // trial -> trial_NNN.csv path
 };
 

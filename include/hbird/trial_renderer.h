@@ -45,12 +45,12 @@ class TrialReplay {
   explicit TrialReplay(const TrialRecord& record);
 
   struct Sample {
-    std::vector<double> qpos;            // interpolated (quaternions nlerp'd)
+    std::vector<double> qpos;             // interpolated (quaternions nlerp'd)
     std::array<double, 3> reference_rad;  // roll, pitch, yaw
     std::array<double, 3> output_rad;
     std::array<double, 3> error_2norm_so_far;  // over samples up to t, rad
-    std::array<double, 6> wrench;  // world force (N), torque (N m)
-    std::size_t sample_index = 0;  // last sample at or before t
+    std::array<double, 6> wrench;              // world force (N), torque (N m)
+    std::size_t sample_index = 0;              // last sample at or before t
   };
   Sample At(double time_s) const;
 
@@ -83,8 +83,7 @@ class TrialRenderer {
   // The frame at `time_s` with one pane per trial (1 or 2, left to right),
   // packed RGB with row 0 at the bottom, width x height x 3 bytes.
   void RenderFrame(std::span<const TrialReplay* const> panes, double time_s,
-                   const FrameContent& content,
-                   std::vector<std::uint8_t>* rgb);
+                   const FrameContent& content, std::vector<std::uint8_t>* rgb);
 
   int width_px() const { return width_px_; }
   int height_px() const { return height_px_; }

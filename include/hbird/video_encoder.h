@@ -56,11 +56,11 @@ class VideoEncoder {
   std::unique_ptr<Codec> codec_;
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<std::vector<std::uint8_t>> queue_;  // frames to encode
+  std::deque<std::vector<std::uint8_t>> queue_;   // frames to encode
   std::vector<std::vector<std::uint8_t>> spare_;  // buffers to reuse
   bool closing_ = false;
   bool aborted_ = false;  // destructor before Finish: drop queued frames
-  std::string error_;  // set by the encoding thread
+  std::string error_;     // set by the encoding thread
   int frames_queued_ = 0;
   bool finished_ = false;
   std::thread thread_;

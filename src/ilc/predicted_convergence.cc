@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace hbird {
 namespace {
@@ -24,6 +25,32 @@ Eigen::VectorXd ShiftEarlier(const Eigen::VectorXd& v, int samples, int width) {
 
 // Slack for "did not grow": round-off in a norm of ~1e3 terms.
 constexpr double kMonotoneSlack = 1e-12;
+
+// If no channel of `map` (stacked sample by sample, `channels` wide) feeds
+// another, the per-channel blocks, whose eigenvalues and singular values
+// together are the map's; otherwise empty. The stand's axes decouple at
+// level attitude, and three N x N decompositions cost a ninth of one
+// 3N x 3N decomposition.
+std::vector<Eigen::MatrixXd> DecoupledChannelBlocks(const Eigen::MatrixXd& map,
+                                                    int channels) {
+  if (channels < 2 || map.rows() != map.cols() || map.rows() % channels != 0) {
+    return {};
+  }
+  const double scale = map.cwiseAbs().maxCoeff();
+  for (Eigen::Index j = 0; j < map.cols(); ++j) {
+    for (Eigen::Index i = 0; i < map.rows(); ++i) {
+      if (i % channels != j % channels && std::abs(map(i, j)) > 1e-13 * scale) {
+        return {};
+      }
+    }
+  }
+  std::vector<Eigen::MatrixXd> blocks;
+  const Eigen::Index n = map.rows() / channels;
+  for (int c = 0; c < channels; ++c) {
+    blocks.push_back(map(Eigen::seqN(c, n, channels), Eigen::seqN(c, n, channels)));
+  }
+  return blocks;
+}
 
 }  // namespace
 
@@ -111,8 +138,20 @@ ContractionPrediction PredictContraction(LearningLaw& law,
     const Eigen::MatrixXd map =
         ErrorMap(g_true.ToDense(), LearningMatrix(law, g_true.input_size(),
                                                   g_true.output_size()));
-    prediction.spectral_radius = SpectralRadius(map);
-    prediction.norm_2 = SpectralNorm(map);
+    const std::vector<Eigen::MatrixXd> blocks =
+        DecoupledChannelBlocks(map, g_true.num_outputs());
+    if (blocks.empty()) {
+      prediction.spectral_radius = SpectralRadius(map);
+      prediction.norm_2 = SpectralNorm(map);
+    } else {
+      prediction.spectral_radius = 0.0;
+      prediction.norm_2 = 0.0;
+      for (const Eigen::MatrixXd& block : blocks) {
+        prediction.spectral_radius =
+            std::max(prediction.spectral_radius, SpectralRadius(block));
+        prediction.norm_2 = std::max(prediction.norm_2, SpectralNorm(block));
+      }
+    }
   }
   return prediction;
 }

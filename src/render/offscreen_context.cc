@@ -36,9 +36,8 @@ OffscreenContext::OffscreenContext(const mjModel* model, int width_px,
                                    int height_px)
     : width_px_(width_px), height_px_(height_px) {
   if (width_px <= 0 || height_px <= 0) {
-    throw RenderError(
-        fmt::format("resolution {}x{}: expected positive sizes", width_px,
-                    height_px));
+    throw RenderError(fmt::format("resolution {}x{}: expected positive sizes",
+                                  width_px, height_px));
   }
   osmesa_.reset(OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr));
   if (!osmesa_) throw RenderError("OSMesa could not create a GL context");
@@ -50,8 +49,8 @@ OffscreenContext::OffscreenContext(const mjModel* model, int width_px,
   const auto [max_width, max_height] = MaxSizePx();
   if (width_px > max_width || height_px > max_height) {
     throw RenderError(fmt::format(
-        "resolution {}x{} exceeds what the GL context allows ({}x{})",
-        width_px, height_px, max_width, max_height));
+        "resolution {}x{} exceeds what the GL context allows ({}x{})", width_px,
+        height_px, max_width, max_height));
   }
 
   sized_model_ = CopyModel(model);
@@ -69,10 +68,10 @@ OffscreenContext::OffscreenContext(const mjModel* model, int width_px,
   if (mujoco_context_->currentBuffer != mjFB_OFFSCREEN ||
       mujoco_context_->offWidth != width_px ||
       mujoco_context_->offHeight != height_px) {
-    throw RenderError(fmt::format(
-        "GL offscreen buffer is {}x{}, asked for {}x{}",
-        mujoco_context_->offWidth, mujoco_context_->offHeight, width_px,
-        height_px));
+    throw RenderError(
+        fmt::format("GL offscreen buffer is {}x{}, asked for {}x{}",
+                    mujoco_context_->offWidth, mujoco_context_->offHeight,
+                    width_px, height_px));
   }
 }
 
@@ -83,8 +82,8 @@ OffscreenContext::~OffscreenContext() {
 }
 
 void OffscreenContext::MakeCurrent() {
-  if (!OSMesaMakeCurrent(osmesa_.get(), window_buffer_.data(),
-                         GL_UNSIGNED_BYTE, kWindowSidePx, kWindowSidePx)) {
+  if (!OSMesaMakeCurrent(osmesa_.get(), window_buffer_.data(), GL_UNSIGNED_BYTE,
+                         kWindowSidePx, kWindowSidePx)) {
     throw RenderError("OSMesa could not make its GL context current");
   }
 }

@@ -35,9 +35,9 @@ void WritePng(const std::string& path, int width_px, int height_px,
   const std::size_t row_bytes = static_cast<std::size_t>(width_px) * 3;
   if (width_px <= 0 || height_px <= 0 ||
       rgb_bottom_up.size() != row_bytes * height_px) {
-    throw std::invalid_argument(fmt::format(
-        "PNG {}x{}: got {} bytes of RGB", width_px, height_px,
-        rgb_bottom_up.size()));
+    throw std::invalid_argument(fmt::format("PNG {}x{}: got {} bytes of RGB",
+                                            width_px, height_px,
+                                            rgb_bottom_up.size()));
   }
   const AVCodec* png = avcodec_find_encoder(AV_CODEC_ID_PNG);
   if (png == nullptr) throw std::runtime_error("FFmpeg has no PNG encoder");
@@ -63,10 +63,9 @@ void WritePng(const std::string& path, int width_px, int height_px,
     throw std::runtime_error("FFmpeg ran out of memory");
   }
   for (int row = 0; row < height_px; ++row) {  // GL rows are bottom-up
-    std::memcpy(frame->data[0] + static_cast<std::size_t>(row) *
-                                     frame->linesize[0],
-                rgb_bottom_up.data() + (height_px - 1 - row) * row_bytes,
-                row_bytes);
+    std::memcpy(
+        frame->data[0] + static_cast<std::size_t>(row) * frame->linesize[0],
+        rgb_bottom_up.data() + (height_px - 1 - row) * row_bytes, row_bytes);
   }
   if (avcodec_send_frame(encoder.get(), frame.get()) < 0 ||
       avcodec_receive_packet(encoder.get(), packet.get()) < 0) {

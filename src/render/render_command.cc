@@ -26,8 +26,7 @@ constexpr const char* kErrorPrefix = "hbird: error: ";
 
 UniqueMjModel LoadModel(const std::string& path) {
   char error[1000] = "";
-  UniqueMjModel model(
-      mj_loadXML(path.c_str(), nullptr, error, sizeof error));
+  UniqueMjModel model(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
   if (!model) {
     throw RenderError(fmt::format("cannot load model '{}': {}", path, error));
   }
@@ -145,9 +144,9 @@ int RenderCommand(const RenderOptions& options, std::ostream& out,
     if (side_by_side) {
       requests.push_back(
           {{&records.at(trials[0]), &records.at(trials[1])},
-           (fs::path(run.path) /
-            fmt::format("trials_{}_vs_{}.mp4", Stem(run, trials[0]).substr(6),
-                        Stem(run, trials[1]).substr(6)))
+           (fs::path(run.path) / fmt::format("trials_{}_vs_{}.mp4",
+                                             Stem(run, trials[0]).substr(6),
+                                             Stem(run, trials[1]).substr(6)))
                .string(),
            duration_s});
     } else {
@@ -161,9 +160,10 @@ int RenderCommand(const RenderOptions& options, std::ostream& out,
     if (!options.output_file.empty()) {
       if (requests.size() != 1) {
         err << kErrorPrefix
-            << fmt::format("--out names one file, but {} videos were asked "
-                           "for (use --layout side-by-side or one trial)",
-                           requests.size())
+            << fmt::format(
+                   "--out names one file, but {} videos were asked "
+                   "for (use --layout side-by-side or one trial)",
+                   requests.size())
             << "\n";
         return kExitBadInput;
       }
@@ -172,8 +172,8 @@ int RenderCommand(const RenderOptions& options, std::ostream& out,
     const int jobs =
         options.jobs > 0
             ? options.jobs
-            : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) /
-                              2);
+            : std::max(
+                  1, static_cast<int>(std::thread::hardware_concurrency()) / 2);
     const std::vector<VideoStats> stats =
         RenderVideos(model.get(), settings, labels, requests, jobs);
     for (std::size_t i = 0; i < requests.size(); ++i) {

@@ -67,8 +67,7 @@ int FrameCount(double duration_s, int fps) {
 
 TrialReplay::TrialReplay(const TrialRecord& record) : record_(record) {
   const Eigen::Index samples = record.time_s.size();
-  if (samples == 0 || record.qpos.rows() != samples ||
-      record.qpos.cols() < 4) {
+  if (samples == 0 || record.qpos.rows() != samples || record.qpos.cols() < 4) {
     throw RenderError(fmt::format(
         "trial {}: no recorded qpos to replay ({} samples, qpos {}x{})",
         record.trial, samples, record.qpos.rows(), record.qpos.cols()));
@@ -81,25 +80,26 @@ TrialReplay::TrialReplay(const TrialRecord& record) : record_(record) {
     cumulative_error_sq_.row(n) = sum;
   }
   if (record.disturbance_wrench.rows() == samples) {
-    max_force_n_ = record.disturbance_wrench.leftCols(3).rowwise().norm()
-                       .maxCoeff();
-    max_torque_nm_ = record.disturbance_wrench.rightCols(3).rowwise().norm()
-                         .maxCoeff();
+    max_force_n_ =
+        record.disturbance_wrench.leftCols(3).rowwise().norm().maxCoeff();
+    max_torque_nm_ =
+        record.disturbance_wrench.rightCols(3).rowwise().norm().maxCoeff();
   }
   const auto angles = [&](const Eigen::MatrixXd& m) { return m.leftCols(2); };
-  angle_range_rad_ = {
-      std::min(angles(record.reference_rad).minCoeff(),
-               angles(record.output_rad).minCoeff()),
-      std::max(angles(record.reference_rad).maxCoeff(),
-               angles(record.output_rad).maxCoeff())};
+  angle_range_rad_ = {std::min(angles(record.reference_rad).minCoeff(),
+                               angles(record.output_rad).minCoeff()),
+                      std::max(angles(record.reference_rad).maxCoeff(),
+                               angles(record.output_rad).maxCoeff())};
 }
 
 TrialReplay::Sample TrialReplay::At(double time_s) const {
   const Eigen::VectorXd& t = record_.time_s;
   const Eigen::Index last = t.size() - 1;
   // Samples are uniform, but search anyway: the CSV is the truth.
-  Eigen::Index n = static_cast<Eigen::Index>(
-      std::upper_bound(t.data(), t.data() + t.size(), time_s) - t.data()) - 1;
+  Eigen::Index n =
+      static_cast<Eigen::Index>(
+          std::upper_bound(t.data(), t.data() + t.size(), time_s) - t.data()) -
+      1;
   n = std::clamp<Eigen::Index>(n, 0, last);
   const Eigen::Index next = std::min(n + 1, last);
   const double span = t(next) - t(n);
@@ -111,8 +111,8 @@ TrialReplay::Sample TrialReplay::At(double time_s) const {
   const Eigen::Index nq = record_.qpos.cols();
   s.qpos.resize(nq);
   for (Eigen::Index j = 0; j < nq; ++j) {
-    s.qpos[j] = (1 - fraction) * record_.qpos(n, j) +
-                fraction * record_.qpos(next, j);
+    s.qpos[j] =
+        (1 - fraction) * record_.qpos(n, j) + fraction * record_.qpos(next, j);
   }
   // Ball joint quaternion (the first four entries): same hemisphere, then
   // normalised (nlerp).
@@ -140,7 +140,8 @@ TrialReplay::Sample TrialReplay::At(double time_s) const {
   return s;
 }
 
-// --- TrialRenderer -------------------------------------------------------------
+// --- TrialRenderer
+// -------------------------------------------------------------
 
 void TrialRenderer::SceneDeleter::operator()(mjvScene* scene) const {
   mjv_freeScene(scene);
@@ -148,8 +149,7 @@ void TrialRenderer::SceneDeleter::operator()(mjvScene* scene) const {
 }
 
 TrialRenderer::TrialRenderer(const mjModel* model,
-                             const RenderSettings& settings,
-                             VideoLabels labels)
+                             const RenderSettings& settings, VideoLabels labels)
     : model_(model),
       settings_(settings),
       labels_(std::move(labels)),
@@ -162,9 +162,9 @@ TrialRenderer::TrialRenderer(const mjModel* model,
   body_id_ = mj_name2id(model, mjOBJ_BODY, kBodyName);
   const int joint = mj_name2id(model, mjOBJ_JOINT, kJointName);
   if (body_id_ < 0 || joint < 0 || model->jnt_type[joint] != mjJNT_BALL) {
-    throw RenderError(fmt::format(
-        "model has no body '{}' on a ball joint '{}' to render", kBodyName,
-        kJointName));
+    throw RenderError(
+        fmt::format("model has no body '{}' on a ball joint '{}' to render",
+                    kBodyName, kJointName));
   }
   ball_qpos_address_ = model->jnt_qposadr[joint];
   for (int g = 0; g < model->ngeom; ++g) {
@@ -178,9 +178,10 @@ TrialRenderer::TrialRenderer(const mjModel* model,
   } else {
     const int id = mj_name2id(model, mjOBJ_CAMERA, settings.camera.c_str());
     if (id < 0) {
-      throw RenderError(fmt::format("render.camera: no camera '{}' in the "
-                                    "model (cameras: {})",
-                                    settings.camera, CameraNames(model)));
+      throw RenderError(
+          fmt::format("render.camera: no camera '{}' in the "
+                      "model (cameras: {})",
+                      settings.camera, CameraNames(model)));
     }
     camera_.type = mjCAMERA_FIXED;
     camera_.fixedcamid = id;
@@ -218,8 +219,8 @@ void TrialRenderer::AddGhost(const TrialReplay::Sample& sample) {
       size[i] = kGhostScale * model_->geom_size[3 * g + i] + kGhostMarginM;
     }
     mjv_initGeom(geom, model_->geom_type[g], size,
-                 ghost_data_->geom_xpos + 3 * g,
-                 ghost_data_->geom_xmat + 9 * g, kGhostRgba);
+                 ghost_data_->geom_xpos + 3 * g, ghost_data_->geom_xmat + 9 * g,
+                 kGhostRgba);
     MarkDecoration(geom);
   }
 }
@@ -247,8 +248,8 @@ void TrialRenderer::AddDisturbanceArrow(const TrialReplay& pane,
   mjvGeom* geom = AppendGeom(scene_.get());
   if (geom == nullptr) return;
   mjv_initGeom(geom, mjGEOM_ARROW, nullptr, nullptr, nullptr, kArrowRgba);
-  mjv_makeConnector(geom, mjGEOM_ARROW, kArrowWidthM, from[0], from[1],
-                    from[2], to[0], to[1], to[2]);
+  mjv_makeConnector(geom, mjGEOM_ARROW, kArrowWidthM, from[0], from[1], from[2],
+                    to[0], to[1], to[2]);
   MarkDecoration(geom);
 }
 
@@ -328,8 +329,8 @@ void TrialRenderer::DrawText(const TrialReplay::Sample& sample,
 }
 
 void TrialRenderer::RenderPane(const TrialReplay& pane,
-                               const TrialReplay::Sample& sample,
-                               double time_s, const mjrRect& viewport,
+                               const TrialReplay::Sample& sample, double time_s,
+                               const mjrRect& viewport,
                                const std::array<double, 2>& range_rad,
                                const FrameContent& content) {
   mju_copy(data_->qpos, sample.qpos.data(),
@@ -349,10 +350,9 @@ void TrialRenderer::RenderPane(const TrialReplay& pane,
     const int plot_width =
         wide ? viewport.width * 45 / 100 : viewport.width * 96 / 100;
     const int plot_height = viewport.height * (wide ? 38 : 32) / 100;
-    const mjrRect plot{viewport.left + viewport.width - plot_width -
-                           viewport.width * 2 / 100,
-                       viewport.bottom + viewport.height * 2 / 100, plot_width,
-                       plot_height};
+    const mjrRect plot{
+        viewport.left + viewport.width - plot_width - viewport.width * 2 / 100,
+        viewport.bottom + viewport.height * 2 / 100, plot_width, plot_height};
     DrawPlot(pane, sample.sample_index, plot, range_rad);
   }
   if (content.overlay) DrawText(sample, pane, time_s, viewport);

@@ -37,9 +37,9 @@ VideoStats RenderVideo(const mjModel* model, const RenderSettings& settings,
   const std::vector<TrialReplay> replays = Replays(request.panes);
   const std::vector<const TrialReplay*> panes = Pointers(replays);
   TrialRenderer renderer(model, settings, labels);
-  VideoEncoder encoder(request.path,
-                       VideoFormat{settings.width_px, settings.height_px,
-                                   settings.fps});
+  VideoEncoder encoder(
+      request.path,
+      VideoFormat{settings.width_px, settings.height_px, settings.fps});
   const int frames = FrameCount(request.duration_s, settings.fps);
   std::vector<std::uint8_t> rgb;
   for (int i = 0; i < frames; ++i) {
@@ -79,9 +79,8 @@ std::vector<VideoStats> RenderVideos(const mjModel* model,
       }
     }
   };
-  const int count = std::clamp<int>(threads, 1, static_cast<int>(
-                                                    std::max<std::size_t>(
-                                                        requests.size(), 1)));
+  const int count = std::clamp<int>(
+      threads, 1, static_cast<int>(std::max<std::size_t>(requests.size(), 1)));
   {
     std::vector<std::jthread> pool;
     for (int t = 1; t < count; ++t) pool.emplace_back(work);

@@ -75,11 +75,9 @@ struct VideoEncoder::Codec {
       status = avcodec_receive_packet(encoder.get(), packet.get());
       if (status == AVERROR(EAGAIN) || status == AVERROR_EOF) return;
       if (status < 0) {
-        throw std::runtime_error("encoding a frame failed: " +
-                                 AvError(status));
+        throw std::runtime_error("encoding a frame failed: " + AvError(status));
       }
-      av_packet_rescale_ts(packet.get(), encoder->time_base,
-                           stream->time_base);
+      av_packet_rescale_ts(packet.get(), encoder->time_base, stream->time_base);
       packet->stream_index = stream->index;
       status = av_interleaved_write_frame(format.get(), packet.get());
       if (status < 0) {
@@ -97,9 +95,9 @@ VideoEncoder::VideoEncoder(std::string path, const VideoFormat& format)
       codec_(std::make_unique<Codec>()) {
   if (format.width_px <= 0 || format.height_px <= 0 ||
       format.width_px % 2 != 0 || format.height_px % 2 != 0) {
-    throw std::runtime_error(fmt::format(
-        "video {}x{}: expected even, positive sizes (4:2:0 chroma)",
-        format.width_px, format.height_px));
+    throw std::runtime_error(
+        fmt::format("video {}x{}: expected even, positive sizes (4:2:0 chroma)",
+                    format.width_px, format.height_px));
   }
   if (format.fps <= 0) {
     throw std::runtime_error(
@@ -141,7 +139,9 @@ VideoEncoder::VideoEncoder(std::string path, const VideoFormat& format)
     e.flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   }
   AVDictionary* options = nullptr;
-  av_dict_set(&options, "preset", "veryfast", 0);
+  // superfast: about half the CPU of veryfast, so encoding keeps up with
+  // rendering on a shared 2-core machine; files stay small at this crf.
+  av_dict_set(&options, "preset", "superfast", 0);
   av_dict_set(&options, "crf", fmt::format("{}", format.crf).c_str(), 0);
   status = avcodec_open2(&e, h264, &options);
   av_dict_free(&options);  // what the encoder did not take
@@ -213,18 +213,16 @@ void VideoEncoder::AddFrame(std::span<const std::uint8_t> rgb_bottom_up) {
   const std::size_t bytes =
       static_cast<std::size_t>(format_.width_px) * format_.height_px * 3;
   if (rgb_bottom_up.size() != bytes) {
-    throw std::invalid_argument(
-        fmt::format("video frame has {} bytes, expected {}",
-                    rgb_bottom_up.size(), bytes));
+    throw std::invalid_argument(fmt::format(
+        "video frame has {} bytes, expected {}", rgb_bottom_up.size(), bytes));
   }
   std::vector<std::uint8_t> buffer;
   {
     std::unique_lock lock(mutex_);
     // A few frames in flight keep both threads busy without unbounded memory.
     constexpr std::size_t kMaxQueued = 4;
-    changed_.wait(lock, [&] {
-      return queue_.size() < kMaxQueued || !error_.empty();
-    });
+    changed_.wait(
+        lock, [&] { return queue_.size() < kMaxQueued || !error_.empty(); });
     ThrowIfFailed();
     if (closing_) throw std::logic_error("VideoEncoder: frame after Finish");
     if (!spare_.empty()) {
@@ -263,12 +261,11 @@ void VideoEncoder::EncodeLoop() {
                                  AvError(status));
       }
       // The last row first with a negative stride flips GL's bottom-up rows.
-      const std::uint8_t* source[1] = {rgb.data() +
-                                       static_cast<std::size_t>(height - 1) *
-                                           width * 3};
+      const std::uint8_t* source[1] = {
+          rgb.data() + static_cast<std::size_t>(height - 1) * width * 3};
       const int source_stride[1] = {-3 * width};
-      sws_scale(c.to_yuv.get(), source, source_stride, 0, height,
-                c.frame->data, c.frame->linesize);
+      sws_scale(c.to_yuv.get(), source, source_stride, 0, height, c.frame->data,
+                c.frame->linesize);
       c.frame->pts = c.next_pts++;
       c.Encode(c.frame.get());
       {
@@ -279,8 +276,8 @@ void VideoEncoder::EncodeLoop() {
     c.Encode(nullptr);  // flush the frames the encoder holds back
     const int status = av_write_trailer(c.format.get());
     if (status < 0) {
-      throw std::runtime_error(fmt::format("cannot write '{}': {}", path_,
-                                           AvError(status)));
+      throw std::runtime_error(
+          fmt::format("cannot write '{}': {}", path_, AvError(status)));
     }
   } catch (const std::exception& error) {
     std::lock_guard lock(mutex_);

@@ -13,6 +13,12 @@ namespace hbird {
 
 class ShapingFilter {
  public:
+  // Filters of up to kMaxOrder states step without touching the heap.
+  static constexpr int kMaxOrder = 4;
+  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0,
+                               kMaxOrder, kMaxOrder>;
+  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxOrder, 1>;
+
   // x' = A x + B n, y = C x, n white with two-sided PSD `noise_psd`.
   ShapingFilter(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
                 const Eigen::RowVectorXd& c, double noise_psd, double dt_s);
@@ -23,17 +29,18 @@ class ShapingFilter {
   double Step(std::mt19937_64& rng);
 
   double stationary_variance() const;  // C P C^T
-  const Eigen::MatrixXd& discrete_a() const { return ad_; }
-  const Eigen::MatrixXd& discrete_noise_covariance() const { return qd_; }
+  const Matrix& discrete_a() const { return ad_; }
+  const Matrix& discrete_noise_covariance() const { return qd_; }
 
  private:
-  Eigen::MatrixXd ad_;
-  Eigen::MatrixXd qd_;
-  Eigen::MatrixXd qd_factor_;          // L with L L^T = Qd
-  Eigen::MatrixXd stationary_factor_;  // of P
-  Eigen::MatrixXd stationary_;
-  Eigen::RowVectorXd c_;
-  Eigen::VectorXd x_;
+  Matrix ad_;
+  Matrix qd_;
+  Matrix qd_factor_;          // L with L L^T = Qd
+  Matrix stationary_factor_;  // of P
+  Matrix stationary_;
+  Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxOrder> c_;
+  Vector x_;
+  Vector noise_;
   std::normal_distribution<double> normal_{0.0, 1.0};
 };
 
