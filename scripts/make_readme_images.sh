@@ -17,6 +17,6 @@ unset DISPLAY
 run=renders/paper_gilc
 "$build/hbird" run scenarios/paper_gilc.yaml --out "$run" --quiet --render
 "$build/hbird" render "$run" --still 3.0 --out docs/images/still.png \
-  --set render.width_px=720 --set render.height_px=360
+  --set render.width_px=800 --set render.height_px=480
 cp "$run/convergence.png" docs/images/convergence.png
 ls -l docs/images/still.png docs/images/convergence.png

@@ -81,8 +81,7 @@ std::string Label(const std::string& text) {
   std::string out;
   for (char c : text) {
     if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&') {
-      out += '\\';
-      out += '\\';
+      out += '\\';  // single-quoted: reaches the enhanced-text parser
     }
     out += c;
   }

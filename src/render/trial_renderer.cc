@@ -346,7 +346,7 @@ void TrialRenderer::RenderPane(const TrialReplay& pane,
 
   if (content.plot) {
     // Wide panes: the plot in the lower right; tall ones: along the bottom.
-    const bool wide = viewport.width >= viewport.height;
+    const bool wide = 5 * viewport.width >= 6 * viewport.height;
     const int plot_width =
         wide ? viewport.width * 45 / 100 : viewport.width * 96 / 100;
     const int plot_height = viewport.height * (wide ? 38 : 32) / 100;
