@@ -22,7 +22,7 @@ std::uint64_t SplitMix64(std::uint64_t x) {
 
 std::unique_ptr<Disturbance> MakeSource(const DisturbanceSettings& s,
                                         const AerodynamicModel& aerodynamics,
-                                        double timestep_s) {
+                                        double timestep_s, double sample_period_s) {
   if (s.type == "paper_gust") return std::make_unique<PaperGust>(s.scale_nm, s.frame);
   if (s.type == "rectangular_gust") {
     return std::make_unique<RectangularGust>(ToVector(s.force_n),
@@ -38,8 +38,10 @@ std::unique_ptr<Disturbance> MakeSource(const DisturbanceSettings& s,
   } else if (s.type == "dryden") {
     const DrydenIntensity intensity =
         LowAltitudeDryden(s.height_m, W20ForSeverity(s.severity));
+    const double update_period_s = DrydenTurbulence::UpdatePeriod(
+        intensity, s.airspeed_floor_mps, sample_period_s, timestep_s);
     field = std::make_unique<DrydenTurbulence>(intensity, s.airspeed_floor_mps,
-                                               timestep_s, ToVector(s.wind_mps));
+                                               update_period_s, ToVector(s.wind_mps));
   } else {
     throw std::invalid_argument("unknown disturbance type '" + s.type + "'");
   }
@@ -59,7 +61,8 @@ DisturbanceSet::DisturbanceSet(const Scenario& scenario,
     : scenario_seed_(scenario.seed) {
   const AerodynamicModel aerodynamics(scenario.aerodynamics, rotor_positions_m);
   for (const DisturbanceSettings& settings : scenario.disturbances) {
-    sources_.push_back(MakeSource(settings, aerodynamics, timestep_s));
+    sources_.push_back(MakeSource(settings, aerodynamics, timestep_s,
+                                  scenario.timing.sample_period_s));
     repeating_.push_back(settings.repeating);
   }
 }

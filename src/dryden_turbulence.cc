@@ -1,5 +1,6 @@
 #include "hbird/disturbances/dryden_turbulence.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -62,6 +63,16 @@ ShapingFilter DrydenTransverseFilter(double sigma, double length,
   return ShapingFilter(a, b, c, kPi, dt_s);
 }
 
+double DrydenTurbulence::UpdatePeriod(const DrydenIntensity& intensity,
+                                      double airspeed_mps, double sample_period_s,
+                                      double timestep_s) {
+  double shortest_s = intensity.scale_length_m[0] / airspeed_mps;
+  for (double length : intensity.scale_length_m) {
+    shortest_s = std::min(shortest_s, length / airspeed_mps);
+  }
+  return sample_period_s <= shortest_s / 50.0 ? sample_period_s : timestep_s;
+}
+
 DrydenTurbulence::DrydenTurbulence(const DrydenIntensity& intensity,
                                    double airspeed_mps, double dt_s,
                                    const Eigen::Vector3d& mean_wind_mps)
@@ -74,17 +85,22 @@ DrydenTurbulence::DrydenTurbulence(const DrydenIntensity& intensity,
                DrydenTransverseFilter(intensity.sigma_mps[2],
                                       intensity.scale_length_m[2],
                                       airspeed_mps, dt_s)},
-      mean_wind_mps_(mean_wind_mps) {}
+      mean_wind_mps_(mean_wind_mps),
+      update_period_s_(dt_s) {}
 
 void DrydenTurbulence::BeginTrial(std::uint64_t seed) {
   rng_.seed(seed);
   for (ShapingFilter& filter : filters_) filter.Start(rng_);
+  next_update_s_ = 0.0;
 }
 
-Eigen::Vector3d DrydenTurbulence::Velocity(double) {
-  Eigen::Vector3d gust;
-  for (int i = 0; i < 3; ++i) gust[i] = filters_[i].Step(rng_);
-  return mean_wind_mps_ + gust;
+Eigen::Vector3d DrydenTurbulence::Velocity(double time_s) {
+  // Half a step of slack: times are sums of physics steps.
+  while (time_s >= next_update_s_ - 0.5e-9) {
+    for (int i = 0; i < 3; ++i) current_[i] = filters_[i].Step(rng_);
+    next_update_s_ += update_period_s_;
+  }
+  return mean_wind_mps_ + current_;
 }
 
 }  // namespace hbird

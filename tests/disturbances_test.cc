@@ -118,6 +118,20 @@ TEST(DrydenTest, SameSeedRepeatsExactlyAndAnotherSeedDoesNot) {
   EXPECT_NE(first[499], other[499]);
 }
 
+TEST(DrydenTest, FiltersAdvanceAtTheIlcSampleOnlyWhenFarBelowTheirTimeConstants) {
+  const DrydenIntensity stand = LowAltitudeDryden(6.096, W20ForSeverity("light"));
+  // L_w / V = 6.1 s at the 1 m/s floor: the 10 ms ILC sample is fine.
+  EXPECT_EQ(DrydenTurbulence::UpdatePeriod(stand, 1.0, 0.01, 0.001), 0.01);
+  // At 100 m/s L_w / V = 61 ms < 50 x 10 ms: every physics step.
+  EXPECT_EQ(DrydenTurbulence::UpdatePeriod(stand, 100.0, 0.01, 0.001), 0.001);
+  // Held between updates, advanced at each one.
+  DrydenTurbulence turbulence(stand, 1.0, 0.01, Eigen::Vector3d::Zero());
+  turbulence.BeginTrial(3);
+  const Eigen::Vector3d first = turbulence.Velocity(0.0);
+  EXPECT_EQ(turbulence.Velocity(0.009), first);
+  EXPECT_NE(turbulence.Velocity(0.010), first);
+}
+
 TEST(OneMinusCosineGustTest, ProfileAtStartMidRampHoldAndEnd) {
   OneMinusCosineGust gust(Eigen::Vector3d(4.0, 0.0, 0.0), /*start_s=*/2.0,
                           /*ramp_s=*/1.0, /*hold_s=*/0.5);

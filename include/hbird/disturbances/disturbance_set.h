@@ -24,7 +24,8 @@ class DisturbanceSet {
  public:
   DisturbanceSet() = default;
   // `rotor_positions_m`: body axes from the pivot (for rotor drag);
-  // `timestep_s`: the physics step at which Evaluate is called.
+  // `timestep_s`: the physics step at which Evaluate is called (the ILC
+  // sample period comes from the scenario).
   DisturbanceSet(const Scenario& scenario,
                  const std::array<Eigen::Vector3d, 4>& rotor_positions_m,
                  double timestep_s);

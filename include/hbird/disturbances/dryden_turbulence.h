@@ -37,9 +37,19 @@ DrydenIntensity LowAltitudeDryden(double height_m, double w20_mps);
 
 class DrydenTurbulence final : public WindField {
  public:
-  // `mean_wind_mps` is added to the gusts.
+  // `mean_wind_mps` is added to the gusts. The filters advance every
+  // `update_period_s` (exact sampling, so only the hold between updates
+  // approximates), which should be far below the shortest time constant
+  // L / V; see UpdatePeriod.
   DrydenTurbulence(const DrydenIntensity& intensity, double airspeed_mps,
-                   double dt_s, const Eigen::Vector3d& mean_wind_mps);
+                   double update_period_s, const Eigen::Vector3d& mean_wind_mps);
+
+  // The coarsest of the candidate periods (ILC sample, physics step) that is
+  // at most 1/50 of the shortest filter time constant: the wind then changes
+  // by a few percent of its range between updates at most, and evaluating it
+  // costs next to nothing per physics step.
+  static double UpdatePeriod(const DrydenIntensity& intensity, double airspeed_mps,
+                             double sample_period_s, double timestep_s);
 
   void BeginTrial(std::uint64_t seed) override;
   Eigen::Vector3d Velocity(double time_s) override;
@@ -50,6 +60,9 @@ class DrydenTurbulence final : public WindField {
  private:
   std::array<ShapingFilter, 3> filters_;
   Eigen::Vector3d mean_wind_mps_;
+  double update_period_s_;
+  double next_update_s_ = 0.0;
+  Eigen::Vector3d current_ = Eigen::Vector3d::Zero();
   std::mt19937_64 rng_;
 };
 
