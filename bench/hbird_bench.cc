@@ -156,6 +156,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs) {
+      // With --benchmark_repetitions, ratios use the medians.
+      if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median") {
+        continue;
+      }
       const auto it = run.counters.find("steps_per_s");
       if (it != run.counters.end()) rates_[run.benchmark_name()] = it->second;
     }
