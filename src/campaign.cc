@@ -126,6 +126,16 @@ CampaignResult RunCampaign(const Scenario& scenario,
           fmt::format("trial {} diverged: {}", k, record.divergence_reason);
       break;
     }
+    // A law whose update blew up would otherwise show only as an unstable
+    // simulation in the next trial.
+    if (!input.allFinite()) {
+      result.diverged = true;
+      result.divergence_message = fmt::format(
+          "the {} update after trial {} produced a non-finite input (law.settings "
+          "out of range?)",
+          scenario.law.name, k);
+      break;
+    }
   }
   return result;
 }
