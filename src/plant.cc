@@ -80,6 +80,7 @@ Plant Plant::Load(const PlantSettings& settings) {
   m->opt.timestep = settings.timestep_s;
   m->opt.integrator =
       settings.integrator == Integrator::kRk4 ? mjINT_RK4 : mjINT_EULER;
+  InvalidateInertialShortcuts(m, plant.body_id_);
   for (int i = 0; i < 3; ++i) {
     m->body_ipos[3 * plant.body_id_ + i] = settings.com_offset_m[i];
     if (settings.joint_damping_nms_per_rad >= 0) {
@@ -148,6 +149,14 @@ void Plant::ResetToInitialState(mjData* data) const {
   mj_resetData(model_.get(), data);  // level (qpos0), at rest, t = 0
   const Eigen::Vector4d trim = TrimControl();
   for (int i = 0; i < 4; ++i) data->ctrl[actuator_ids_[i]] = trim[i];
+}
+
+void InvalidateInertialShortcuts(mjModel* m, int body) {
+  m->body_sameframe[body] = 0;
+  m->body_simple[body] = 0;
+  for (int j = 0; j < m->body_dofnum[body]; ++j) {
+    m->dof_simplenum[m->body_dofadr[body] + j] = 0;
+  }
 }
 
 Eigen::Vector3d EulerZyxFromQuaternion(const double* q) {

@@ -20,6 +20,7 @@ Plant Plant::Perturbed(const Plant& nominal,
 
   mjModel* m = plant.model_.get();
   const int body = plant.body_id_;
+  InvalidateInertialShortcuts(m, body);
   m->body_mass[body] *= p.mass_scale;
   for (int i = 0; i < 3; ++i) {
     // body_inertia is the principal inertia about the CoM (diaginertia).

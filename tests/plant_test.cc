@@ -238,3 +238,43 @@ TEST(TrialRunnerTest, DivergingTrialIsFlaggedNotCrashed) {
 
 }  // namespace
 }  // namespace hbird
+
+namespace hbird {
+namespace {
+
+// Roll acceleration of the body released at roll `tilt` from rest.
+double RollAccelerationAtTilt(const Plant& plant, double tilt) {
+  UniqueMjData data = MakeData(plant.model());
+  plant.ResetToInitialState(data.get());
+  double* q = data->qpos + plant.qpos_address();
+  q[0] = std::cos(tilt / 2), q[1] = std::sin(tilt / 2), q[2] = 0, q[3] = 0;
+  mj_forward(plant.model(), data.get());
+  return data->qacc[plant.dof_address()];
+}
+
+TEST(PlantTest, ComAboveThePivotMakesAnInvertedPendulum) {
+  // m g h sin(phi) / (Ixx + m h^2): away from level above the pivot, back
+  // toward it below. Both through the scenario's plant.com_offset_m and
+  // through a perturbed copy (MuJoCo's compiled "inertial frame = body
+  // frame" shortcut must not hide the edit).
+  constexpr double kTilt = 0.1, kHeight = 0.002;
+  const double expected =
+      kMass * 9.81 * kHeight * std::sin(kTilt) / (kIxx + kMass * kHeight * kHeight);
+  PlantSettings above = testing::IdealPlantSettings();
+  above.com_offset_m = {0, 0, kHeight};
+  EXPECT_NEAR(RollAccelerationAtTilt(Plant::Load(above), kTilt), expected, 0.01 * expected);
+  PlantSettings below = testing::IdealPlantSettings();
+  below.com_offset_m = {0, 0, -kHeight};
+  EXPECT_NEAR(RollAccelerationAtTilt(Plant::Load(below), kTilt), -expected, 0.01 * expected);
+
+  const Plant nominal = Plant::Load(testing::IdealPlantSettings());
+  EXPECT_NEAR(RollAccelerationAtTilt(nominal, kTilt), 0.0, 1e-12);
+  PerturbationSettings perturbation;
+  perturbation.com_offset_m = {0, 0, kHeight};
+  const Plant perturbed = Plant::Perturbed(nominal, perturbation);
+  EXPECT_NEAR(RollAccelerationAtTilt(perturbed, kTilt), expected, 0.01 * expected);
+  EXPECT_NEAR(RollAccelerationAtTilt(nominal, kTilt), 0.0, 1e-12);  // untouched
+}
+
+}  // namespace
+}  // namespace hbird

@@ -64,6 +64,12 @@ class Plant {
   double collective_thrust_n_ = 0.0;
 };
 
+// After editing a compiled body's inertial frame (body_ipos): MuJoCo 2.2.2
+// compiles "inertial frame = body frame" and "diagonal mass matrix"
+// shortcuts (body_sameframe, body_simple, dof_simplenum) that would
+// otherwise keep ignoring the new CoM.
+void InvalidateInertialShortcuts(mjModel* model, int body);
+
 // ZYX (aerospace) Euler angles roll, pitch, yaw of a unit quaternion
 // (w, x, y, z) that maps body to world axes.
 Eigen::Vector3d EulerZyxFromQuaternion(const double* quaternion);
