@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "hbird/commands.h"
-#include "hbird/paper_report.h"
 #include "hbird/law_registry.h"
-#include "hbird/sweep_commands.h"
+#include "hbird/paper_report.h"
 #include "hbird/render_command.h"
+#include "hbird/sweep_commands.h"
 #include "hbird/version.h"
 
 int main(int argc, char** argv) {
@@ -64,15 +64,17 @@ int main(int argc, char** argv) {
       "render", "Render videos of a run directory from its recorded states");
   hbird::RenderOptions render_options;
   std::string render_layout;
-  render->add_option("RUN_DIR", render_options.run_directory,
-                     "Run directory written by hbird run")
+  render
+      ->add_option("RUN_DIR", render_options.run_directory,
+                   "Run directory written by hbird run")
       ->required();
   render->add_option("--trials", render_options.trials,
                      "Trials to render, e.g. 1,16 or 1,last (default: "
                      "render.trials)");
-  render->add_option("--layout", render_layout,
-                     "single (a video per trial) or side-by-side (two trials "
-                     "in one video); default: render.layout")
+  render
+      ->add_option("--layout", render_layout,
+                   "single (a video per trial) or side-by-side (two trials "
+                   "in one video); default: render.layout")
       ->check(CLI::IsMember({"single", "side-by-side"}));
   render->add_option("--out", render_options.output_file,
                      "Output file (one video or still only)");
@@ -80,9 +82,10 @@ int main(int argc, char** argv) {
                      "Write one PNG frame at this time (s) instead of a video");
   render->add_option("--jobs,-j", render_options.jobs,
                      "Videos rendered at once (default: one per 2 cores)");
-  render->add_option("--set", render_options.overrides,
-                     "Override a setting of the run's scenario, e.g. --set "
-                     "render.width_px=1280 (repeatable)")
+  render
+      ->add_option("--set", render_options.overrides,
+                   "Override a setting of the run's scenario, e.g. --set "
+                   "render.width_px=1280 (repeatable)")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
 
@@ -95,8 +98,9 @@ int main(int argc, char** argv) {
                     "Output directory (default: <output.directory>_sweep)");
   sweep->add_option("--workers,-j", sweep_options.workers,
                     "Campaigns at once (default: every hardware thread)");
-  sweep->add_option("--shard", sweep_shard,
-                    "Run only shard i of N (cases with index % N == i - 1)")
+  sweep
+      ->add_option("--shard", sweep_shard,
+                   "Run only shard i of N (cases with index % N == i - 1)")
       ->type_name("i/N");
   sweep->add_flag("--resume", sweep_options.resume,
                   "Skip cases whose case file is already written");
@@ -117,11 +121,14 @@ int main(int argc, char** argv) {
       "paper",
       "Run the paper scenarios and print Tables 3 and 4 beside the paper's");
   hbird::PaperOptions paper_options;
-  paper->add_option("--scenarios", paper_options.scenario_directory,
-                    "Directory of the paper scenarios")
+  paper
+      ->add_option("--scenarios", paper_options.scenario_directory,
+                   "Directory of the paper scenarios")
       ->capture_default_str();
-  paper->add_option("--out", paper_options.output_directory,
-                    "Output directory (a run per scenario, table3.csv, table4.csv)")
+  paper
+      ->add_option(
+          "--out", paper_options.output_directory,
+          "Output directory (a run per scenario, table3.csv, table4.csv)")
       ->capture_default_str();
   paper->add_flag("--quiet,-q", paper_options.quiet, "No per-trial progress");
 

@@ -34,8 +34,8 @@ void BM_RawMjStep(benchmark::State& state, double initial_rate_rad_s) {
   const Scenario scenario = LoadScenarioFile(ScenarioPath("paper_noilc"));
   const Plant plant = Plant::Load(scenario.plant);
   UniqueMjData data = MakeData(plant.model());
-  const int steps_per_trial =
-      static_cast<int>(scenario.timing.trial_length_s / scenario.plant.timestep_s);
+  const int steps_per_trial = static_cast<int>(scenario.timing.trial_length_s /
+                                               scenario.plant.timestep_s);
   int step = 0;
   for (auto _ : state) {
     if (step++ % steps_per_trial == 0) {
@@ -55,49 +55,61 @@ BENCHMARK_CAPTURE(BM_RawMjStep, turning, 0.05)->MinTime(1.0);
 // One full campaign per iteration; counts physics steps.
 void BM_Campaign(benchmark::State& state, const std::string& scenario_name,
                  const std::vector<std::string>& overrides) {
-  const Scenario scenario = LoadScenarioFile(ScenarioPath(scenario_name), overrides);
+  const Scenario scenario =
+      LoadScenarioFile(ScenarioPath(scenario_name), overrides);
   const double steps_per_trial =
       scenario.timing.trial_length_s / scenario.plant.timestep_s;
   for (auto _ : state) {
     CampaignResult result = RunCampaign(scenario);
     benchmark::DoNotOptimize(result);
   }
-  state.counters["steps_per_s"] = benchmark::Counter(
-      state.iterations() * scenario.trials * steps_per_trial,
-      benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(state.iterations() * scenario.trials * steps_per_trial,
+                         benchmark::Counter::kIsRate);
 }
 BENCHMARK_CAPTURE(BM_Campaign, gradient_optimal, "paper_gilc",
                   std::vector<std::string>{})
-    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_Campaign, gradient_fixed, "paper_gilc",
-                  std::vector<std::string>{"law.name=gradient", "law.settings={}"})
-    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+                  std::vector<std::string>{"law.name=gradient",
+                                           "law.settings={}"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_Campaign, norm_optimal_dense, "paper_noilc",
                   std::vector<std::string>{"law.settings.solver=0"})
-    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_Campaign, norm_optimal_riccati, "paper_noilc",
                   std::vector<std::string>{})
-    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 // The same campaigns with disturbances evaluated every physics step. The
 // "_no_effect" variants evaluate everything but apply a zero wrench, so the
 // motion is the undisturbed one and only the evaluation cost differs.
-BENCHMARK_CAPTURE(BM_Campaign, gradient_optimal_paper_gust_no_effect, "paper_gilc_gust",
-                  std::vector<std::string>{"trials=16",
-                                           "disturbances=[{type: paper_gust, scale_nm: 0}]"})
-    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_Campaign, gradient_optimal_paper_gust_no_effect,
+                  "paper_gilc_gust",
+                  std::vector<std::string>{
+                      "trials=16",
+                      "disturbances=[{type: paper_gust, scale_nm: 0}]"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_Campaign, gradient_optimal_dryden_no_effect, "paper_gilc",
                   std::vector<std::string>{
                       "disturbances=[{type: dryden, severity: light}]",
                       "aerodynamics.drag_area_m2=0",
                       "aerodynamics.rotor_drag_coefficient=0"})
-    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_Campaign, gradient_optimal_paper_gust, "paper_gilc_gust",
                   std::vector<std::string>{"trials=16"})
-    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_Campaign, gradient_optimal_dryden, "paper_gilc",
                   std::vector<std::string>{
                       "disturbances=[{type: dryden, severity: light}]"})
-    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 // The controller's lifted model of the paper scenario (N = 1000, 3 x 3).
 const StateSpaceLiftedModel& PaperLiftedModel() {
@@ -105,8 +117,8 @@ const StateSpaceLiftedModel& PaperLiftedModel() {
     const Scenario scenario = LoadScenarioFile(ScenarioPath("paper_noilc"));
     const Plant plant = Plant::Load(scenario.plant);
     const DiscreteLinearModel sampled = BuildControllerModel(scenario, plant);
-    const int n = static_cast<int>(scenario.timing.trial_length_s /
-                                   scenario.timing.sample_period_s + 0.5);
+    const int n = static_cast<int>(
+        scenario.timing.trial_length_s / scenario.timing.sample_period_s + 0.5);
     return new StateSpaceLiftedModel(sampled, n, RelativeDegrees(sampled));
   }();
   return *model;
@@ -120,16 +132,21 @@ void BM_LawUpdate(benchmark::State& state, const std::string& law_name,
   law->Reset(g);
   std::mt19937 rng(1);
   std::normal_distribution<double> noise(0.0, 1e-2);
-  Eigen::VectorXd error(g.output_size()), input = Eigen::VectorXd::Zero(g.input_size());
+  Eigen::VectorXd error(g.output_size()),
+      input = Eigen::VectorXd::Zero(g.input_size());
   for (int i = 0; i < error.size(); ++i) error[i] = noise(rng);
   for (auto _ : state) {
     benchmark::DoNotOptimize(input = law->Update(input, error));
   }
 }
-BENCHMARK_CAPTURE(BM_LawUpdate, p_type, "p-type", {})->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_LawUpdate, d_type, "d-type", {})->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_LawUpdate, pd_type, "pd-type", {})->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_LawUpdate, gradient, "gradient", {})->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_LawUpdate, p_type, "p-type", {})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_LawUpdate, d_type, "d-type", {})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_LawUpdate, pd_type, "pd-type", {})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_LawUpdate, gradient, "gradient", {})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_LawUpdate, gradient_optimal, "gradient-optimal", {})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_LawUpdate, norm_optimal_dense, "norm-optimal", {})
@@ -141,15 +158,16 @@ BENCHMARK_CAPTURE(BM_LawUpdate, norm_optimal_riccati, "norm-optimal",
 void BM_NormOptimalReset(benchmark::State& state, double solver) {
   const LiftedModel& g = PaperLiftedModel();
   for (auto _ : state) {
-    std::unique_ptr<LearningLaw> law =
-        LawRegistry::Builtin().Create("norm-optimal", {{"solver", {solver}}}, 3);
+    std::unique_ptr<LearningLaw> law = LawRegistry::Builtin().Create(
+        "norm-optimal", {{"solver", {solver}}}, 3);
     law->Reset(g);
     benchmark::DoNotOptimize(law);
   }
 }
 BENCHMARK_CAPTURE(BM_NormOptimalReset, dense_factorisation, 0.0)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_NormOptimalReset, riccati, 1.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_NormOptimalReset, riccati, 1.0)
+    ->Unit(benchmark::kMillisecond);
 
 // Console output plus the ratios, from the same run.
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -180,7 +198,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
     }
     for (const auto& [name, rate] : rates_) {
       if (name.rfind("BM_Campaign", 0) != 0) continue;
-      fmt::print("{}: {:.0f} steps/s", name.substr(0, name.find("/min_time")), rate);
+      fmt::print("{}: {:.0f} steps/s", name.substr(0, name.find("/min_time")),
+                 rate);
       for (const auto& [kind, raw_rate] : raw) {
         fmt::print(", {:.2f}x raw ({})", raw_rate / rate, kind);
       }

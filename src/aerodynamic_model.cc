@@ -28,12 +28,13 @@ Wrench AerodynamicModel::FromWind(const Eigen::Vector3d& wind_mps,
   for (int i = 0; i < 4; ++i) {
     const Eigen::Vector3d arm = state.body_to_world * rotor_positions_m_[i];
     const Eigen::Vector3d rotor_air = relative_air(arm);
-    const Eigen::Vector3d perpendicular = rotor_air - rotor_air.dot(axis) * axis;
+    const Eigen::Vector3d perpendicular =
+        rotor_air - rotor_air.dot(axis) * axis;
     // The rotor moves through the air at -rotor_air: its drag pushes along
     // +rotor_air.
-    wrench.AddForceAt(
-        std::abs(state.rotor_speed_radps[i]) * rotor_drag_coefficient_ * perpendicular,
-        state.pivot_m + arm, state.com_m);
+    wrench.AddForceAt(std::abs(state.rotor_speed_radps[i]) *
+                          rotor_drag_coefficient_ * perpendicular,
+                      state.pivot_m + arm, state.com_m);
   }
   return wrench;
 }

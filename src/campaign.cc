@@ -19,8 +19,8 @@ namespace hbird {
 namespace {
 
 // Lifted sample n of channel c is the recorded row n + r_c (lifted_model.h).
-Eigen::VectorXd Lift(const Eigen::MatrixXd& rows, const std::vector<int>& degrees,
-                     int num_samples) {
+Eigen::VectorXd Lift(const Eigen::MatrixXd& rows,
+                     const std::vector<int>& degrees, int num_samples) {
   Eigen::VectorXd lifted(num_samples * 3);
   for (int n = 0; n < num_samples; ++n) {
     for (int c = 0; c < 3; ++c) lifted[3 * n + c] = rows(n + degrees[c], c);
@@ -28,13 +28,15 @@ Eigen::VectorXd Lift(const Eigen::MatrixXd& rows, const std::vector<int>& degree
   return lifted;
 }
 
-TrialMetrics TrialMetricsOf(const TrialRecord& record, const Eigen::VectorXd& error,
-                     const Eigen::VectorXd& input, int num_samples) {
+TrialMetrics TrialMetricsOf(const TrialRecord& record,
+                            const Eigen::VectorXd& error,
+                            const Eigen::VectorXd& input, int num_samples) {
   TrialMetrics metrics;
   metrics.trial = record.trial;
   for (int c = 0; c < 3; ++c) {
     double sum_sq = 0.0;
-    for (int n = 0; n < num_samples; ++n) sum_sq += error[3 * n + c] * error[3 * n + c];
+    for (int n = 0; n < num_samples; ++n)
+      sum_sq += error[3 * n + c] * error[3 * n + c];
     metrics.error_2norm[c] = std::sqrt(sum_sq);
     metrics.error_rms_rad[c] = std::sqrt(sum_sq / num_samples);
   }
@@ -55,7 +57,8 @@ CampaignResult RunCampaign(const Scenario& scenario,
   const std::optional<Plant> perturbed =
       scenario.perturbation == PerturbationSettings{}
           ? std::nullopt
-          : std::optional<Plant>(Plant::Perturbed(nominal, scenario.perturbation));
+          : std::optional<Plant>(
+                Plant::Perturbed(nominal, scenario.perturbation));
   const Plant& plant = perturbed ? *perturbed : nominal;
   const int delay = scenario.perturbation.input_delay_samples;
   const double ts = scenario.timing.sample_period_s;
@@ -64,11 +67,12 @@ CampaignResult RunCampaign(const Scenario& scenario,
 
   const DiscreteLinearModel model = BuildControllerModel(scenario, nominal);
   CampaignResult result;
-  result.relative_degrees =
-      RelativeDegrees(model, scenario.controller_model.relative_degree_tolerance);
+  result.relative_degrees = RelativeDegrees(
+      model, scenario.controller_model.relative_degree_tolerance);
   int max_degree = 0;
   for (int r : result.relative_degrees) max_degree = std::max(max_degree, r);
-  const StateSpaceLiftedModel lifted(model, num_samples, result.relative_degrees);
+  const StateSpaceLiftedModel lifted(model, num_samples,
+                                     result.relative_degrees);
 
   std::unique_ptr<LearningLaw> law = LawRegistry::Builtin().Create(
       scenario.law.name, scenario.law.settings, 3);
@@ -79,7 +83,8 @@ CampaignResult RunCampaign(const Scenario& scenario,
   DisturbanceSet disturbances(scenario, plant.rotor_positions_m(),
                               plant.model()->opt.timestep);
   runner.set_disturbances(&disturbances);
-  const Eigen::MatrixXd reference = SampleReference(scenario.reference, ts, rows);
+  const Eigen::MatrixXd reference =
+      SampleReference(scenario.reference, ts, rows);
   const Eigen::VectorXd lifted_reference =
       Lift(reference, result.relative_degrees, num_samples);
 
@@ -103,13 +108,15 @@ CampaignResult RunCampaign(const Scenario& scenario,
                                         record.measurement_seed);
     // The metrics are of the true tracking error; the law learns from what
     // it measured.
-    Eigen::VectorXd error = Eigen::VectorXd::Constant(num_samples * 3, std::nan(""));
+    Eigen::VectorXd error =
+        Eigen::VectorXd::Constant(num_samples * 3, std::nan(""));
     Eigen::VectorXd measured_error = error;
     if (!record.diverged) {
-      error = lifted_reference - Lift(record.output_rad, result.relative_degrees,
-                                      num_samples);
-      measured_error = lifted_reference - Lift(record.measured_rad,
-                                               result.relative_degrees, num_samples);
+      error = lifted_reference -
+              Lift(record.output_rad, result.relative_degrees, num_samples);
+      measured_error =
+          lifted_reference -
+          Lift(record.measured_rad, result.relative_degrees, num_samples);
     }
     TrialMetrics metrics = TrialMetricsOf(record, error, input, num_samples);
     metrics.law_gain = std::nan("");  // the last trial has no successor
@@ -117,7 +124,8 @@ CampaignResult RunCampaign(const Scenario& scenario,
       input = law->Update(input, measured_error);
       metrics.law_gain = law->last_gain();
     }
-    metrics.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+    metrics.elapsed_s =
+        std::chrono::duration<double>(Clock::now() - start).count();
     result.trials.push_back(metrics);
     if (observer) observer(record, metrics);
     if (record.diverged) {
@@ -131,7 +139,8 @@ CampaignResult RunCampaign(const Scenario& scenario,
     if (!input.allFinite()) {
       result.diverged = true;
       result.divergence_message = fmt::format(
-          "the {} update after trial {} produced a non-finite input (law.settings "
+          "the {} update after trial {} produced a non-finite input "
+          "(law.settings "
           "out of range?)",
           scenario.law.name, k);
       break;

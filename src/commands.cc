@@ -95,7 +95,8 @@ int RunCommand(const RunOptions& options, std::ostream& out, std::ostream& err,
       any_diverged = any_diverged || metrics.diverged;
       if (options.quiet) return;
       err << fmt::format(
-                 "trial {}/{}  error 2-norm roll {:.3e} pitch {:.3e} yaw {:.3e} rad"
+                 "trial {}/{}  error 2-norm roll {:.3e} pitch {:.3e} yaw "
+                 "{:.3e} rad"
                  "  ({:.2f} s, elapsed {:.1f} s){}",
                  metrics.trial, scenario.trials, metrics.error_2norm[0],
                  metrics.error_2norm[1], metrics.error_2norm[2],
@@ -124,7 +125,9 @@ int RunCommand(const RunOptions& options, std::ostream& out, std::ostream& err,
                         : kExitOk;
   // Absolute, so the path is right whichever directory the user is in.
   out << "results: "
-      << std::filesystem::absolute(writer->summary_path()).lexically_normal().string()
+      << std::filesystem::absolute(writer->summary_path())
+             .lexically_normal()
+             .string()
       << "\n";
   if (result.diverged || any_diverged) {
     err << kErrorPrefix

@@ -22,8 +22,10 @@ std::uint64_t SplitMix64(std::uint64_t x) {
 
 std::unique_ptr<Disturbance> MakeSource(const DisturbanceSettings& s,
                                         const AerodynamicModel& aerodynamics,
-                                        double timestep_s, double sample_period_s) {
-  if (s.type == "paper_gust") return std::make_unique<PaperGust>(s.scale_nm, s.frame);
+                                        double timestep_s,
+                                        double sample_period_s) {
+  if (s.type == "paper_gust")
+    return std::make_unique<PaperGust>(s.scale_nm, s.frame);
   if (s.type == "rectangular_gust") {
     return std::make_unique<RectangularGust>(ToVector(s.force_n),
                                              ToVector(s.application_point_m),
@@ -33,15 +35,15 @@ std::unique_ptr<Disturbance> MakeSource(const DisturbanceSettings& s,
   if (s.type == "constant_wind") {
     field = std::make_unique<ConstantWind>(ToVector(s.wind_mps));
   } else if (s.type == "one_minus_cosine") {
-    field = std::make_unique<OneMinusCosineGust>(ToVector(s.peak_wind_mps), s.start_s,
-                                                 s.ramp_s, s.hold_s);
+    field = std::make_unique<OneMinusCosineGust>(ToVector(s.peak_wind_mps),
+                                                 s.start_s, s.ramp_s, s.hold_s);
   } else if (s.type == "dryden") {
     const DrydenIntensity intensity =
         LowAltitudeDryden(s.height_m, W20ForSeverity(s.severity));
     const double update_period_s = DrydenTurbulence::UpdatePeriod(
         intensity, s.airspeed_floor_mps, sample_period_s, timestep_s);
-    field = std::make_unique<DrydenTurbulence>(intensity, s.airspeed_floor_mps,
-                                               update_period_s, ToVector(s.wind_mps));
+    field = std::make_unique<DrydenTurbulence>(
+        intensity, s.airspeed_floor_mps, update_period_s, ToVector(s.wind_mps));
   } else {
     throw std::invalid_argument("unknown disturbance type '" + s.type + "'");
   }
@@ -55,9 +57,9 @@ std::uint64_t DeriveSeed(std::uint64_t scenario_seed, std::uint64_t stream,
   return SplitMix64(SplitMix64(SplitMix64(scenario_seed) ^ stream) ^ trial);
 }
 
-DisturbanceSet::DisturbanceSet(const Scenario& scenario,
-                               const std::array<Eigen::Vector3d, 4>& rotor_positions_m,
-                               double timestep_s)
+DisturbanceSet::DisturbanceSet(
+    const Scenario& scenario,
+    const std::array<Eigen::Vector3d, 4>& rotor_positions_m, double timestep_s)
     : scenario_seed_(scenario.seed) {
   const AerodynamicModel aerodynamics(scenario.aerodynamics, rotor_positions_m);
   for (const DisturbanceSettings& settings : scenario.disturbances) {

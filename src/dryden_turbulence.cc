@@ -16,8 +16,9 @@ double W20ForSeverity(const std::string& severity) {
   if (severity == "light") return 15.0 * kMetresPerSecondPerKnot;
   if (severity == "moderate") return 30.0 * kMetresPerSecondPerKnot;
   if (severity == "severe") return 45.0 * kMetresPerSecondPerKnot;
-  throw std::invalid_argument("Dryden severity must be light, moderate or severe, got '" +
-                              severity + "'");
+  throw std::invalid_argument(
+      "Dryden severity must be light, moderate or severe, got '" + severity +
+      "'");
 }
 
 DrydenIntensity LowAltitudeDryden(double height_m, double w20_mps) {
@@ -64,7 +65,8 @@ ShapingFilter DrydenTransverseFilter(double sigma, double length,
 }
 
 double DrydenTurbulence::UpdatePeriod(const DrydenIntensity& intensity,
-                                      double airspeed_mps, double sample_period_s,
+                                      double airspeed_mps,
+                                      double sample_period_s,
                                       double timestep_s) {
   double shortest_s = intensity.scale_length_m[0] / airspeed_mps;
   for (double length : intensity.scale_length_m) {
@@ -80,11 +82,11 @@ DrydenTurbulence::DrydenTurbulence(const DrydenIntensity& intensity,
                                         intensity.scale_length_m[0],
                                         airspeed_mps, dt_s),
                DrydenTransverseFilter(intensity.sigma_mps[1],
-                                      intensity.scale_length_m[1],
-                                      airspeed_mps, dt_s),
+                                      intensity.scale_length_m[1], airspeed_mps,
+                                      dt_s),
                DrydenTransverseFilter(intensity.sigma_mps[2],
-                                      intensity.scale_length_m[2],
-                                      airspeed_mps, dt_s)},
+                                      intensity.scale_length_m[2], airspeed_mps,
+                                      dt_s)},
       mean_wind_mps_(mean_wind_mps),
       update_period_s_(dt_s) {}
 

@@ -6,7 +6,8 @@
 namespace hbird {
 
 Eigen::MatrixXd Measure(const Eigen::MatrixXd& output,
-                        const MeasurementSettings& settings, std::uint64_t seed) {
+                        const MeasurementSettings& settings,
+                        std::uint64_t seed) {
   const int rows = static_cast<int>(output.rows());
   Eigen::MatrixXd measured(rows, output.cols());
   for (int n = 0; n < rows; ++n) {

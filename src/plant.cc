@@ -33,7 +33,8 @@ Eigen::Matrix<double, 4, 1> RotorColumn(const mjModel* m, int actuator) {
   double site_rot[9];
   mju_quat2Mat(site_rot, m->site_quat + 4 * site);
   Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(site_rot);
-  const Eigen::Vector3d force = rot * Eigen::Vector3d(gear[0], gear[1], gear[2]);
+  const Eigen::Vector3d force =
+      rot * Eigen::Vector3d(gear[0], gear[1], gear[2]);
   const Eigen::Vector3d couple =
       rot * Eigen::Vector3d(gear[3], gear[4], gear[5]);
   const Eigen::Vector3d pos(m->site_pos[3 * site], m->site_pos[3 * site + 1],
@@ -63,10 +64,11 @@ Plant Plant::Load(const PlantSettings& settings) {
   plant.settings_ = settings;
   plant.body_id_ = RequireId(m, mjOBJ_BODY, kBodyName, file, "body");
   const int joint = RequireId(m, mjOBJ_JOINT, kJointName, file, "joint");
-  if (m->jnt_type[joint] != mjJNT_BALL || m->jnt_bodyid[joint] != plant.body_id_) {
-    throw std::runtime_error(fmt::format(
-        "{}: joint '{}' must be a ball joint of body '{}'", file, kJointName,
-        kBodyName));
+  if (m->jnt_type[joint] != mjJNT_BALL ||
+      m->jnt_bodyid[joint] != plant.body_id_) {
+    throw std::runtime_error(
+        fmt::format("{}: joint '{}' must be a ball joint of body '{}'", file,
+                    kJointName, kBodyName));
   }
   if (m->nv != 3 || m->nq != 4) {
     throw std::runtime_error(fmt::format(
@@ -84,10 +86,12 @@ Plant Plant::Load(const PlantSettings& settings) {
   for (int i = 0; i < 3; ++i) {
     m->body_ipos[3 * plant.body_id_ + i] = settings.com_offset_m[i];
     if (settings.joint_damping_nms_per_rad >= 0) {
-      m->dof_damping[plant.dof_address_ + i] = settings.joint_damping_nms_per_rad;
+      m->dof_damping[plant.dof_address_ + i] =
+          settings.joint_damping_nms_per_rad;
     }
     if (settings.joint_frictionloss_nm >= 0) {
-      m->dof_frictionloss[plant.dof_address_ + i] = settings.joint_frictionloss_nm;
+      m->dof_frictionloss[plant.dof_address_ + i] =
+          settings.joint_frictionloss_nm;
     }
   }
 
@@ -96,15 +100,17 @@ Plant Plant::Load(const PlantSettings& settings) {
   std::array<double, 4> spin{};
   double max_control = -1.0;
   for (int i = 0; i < 4; ++i) {
-    const int a = RequireId(m, mjOBJ_ACTUATOR, kRotorNames[i], file, "actuator");
+    const int a =
+        RequireId(m, mjOBJ_ACTUATOR, kRotorNames[i], file, "actuator");
     if (m->actuator_trntype[a] != mjTRN_SITE) {
-      throw std::runtime_error(fmt::format(
-          "{}: actuator '{}' must use a site transmission", file, kRotorNames[i]));
+      throw std::runtime_error(
+          fmt::format("{}: actuator '{}' must use a site transmission", file,
+                      kRotorNames[i]));
     }
     if (!m->actuator_ctrllimited[a] || m->actuator_ctrlrange[2 * a] != 0.0) {
-      throw std::runtime_error(fmt::format(
-          "{}: actuator '{}' needs ctrlrange=\"0 Omega_max^2\"", file,
-          kRotorNames[i]));
+      throw std::runtime_error(
+          fmt::format("{}: actuator '{}' needs ctrlrange=\"0 Omega_max^2\"",
+                      file, kRotorNames[i]));
     }
     const double upper = m->actuator_ctrlrange[2 * a + 1];
     if (max_control >= 0 && upper != max_control) {
@@ -120,17 +126,19 @@ Plant Plant::Load(const PlantSettings& settings) {
   const int numeric = mj_name2id(m, mjOBJ_NUMERIC, kRotorInertiaNumeric);
   const double rotor_inertia =
       numeric >= 0 ? m->numeric_data[m->numeric_adr[numeric]] : 0.0;
-  plant.rotors_ = RotorSet(allocation, spin, rotor_inertia, std::sqrt(max_control));
+  plant.rotors_ =
+      RotorSet(allocation, spin, rotor_inertia, std::sqrt(max_control));
 
   const double max_thrust = allocation.row(0).sum() * max_control;
   plant.collective_thrust_n_ = settings.collective_thrust_n >= 0
                                    ? settings.collective_thrust_n
                                    : 0.5 * max_thrust;
   if (plant.collective_thrust_n_ > max_thrust) {
-    throw std::runtime_error(fmt::format(
-        "plant.collective_thrust_n: expected at most {:.4g} N (4 b Omega_max^2), "
-        "got {:.4g}",
-        max_thrust, plant.collective_thrust_n_));
+    throw std::runtime_error(
+        fmt::format("plant.collective_thrust_n: expected at most {:.4g} N (4 b "
+                    "Omega_max^2), "
+                    "got {:.4g}",
+                    max_thrust, plant.collective_thrust_n_));
   }
   plant.model_ = std::move(model);
   return plant;
@@ -140,7 +148,8 @@ std::array<Eigen::Vector3d, 4> Plant::rotor_positions_m() const {
   std::array<Eigen::Vector3d, 4> positions;
   for (int i = 0; i < 4; ++i) {
     const int site = model_->actuator_trnid[2 * actuator_ids_[i]];
-    positions[i] = Eigen::Map<const Eigen::Vector3d>(model_->site_pos + 3 * site);
+    positions[i] =
+        Eigen::Map<const Eigen::Vector3d>(model_->site_pos + 3 * site);
   }
   return positions;
 }
@@ -161,9 +170,11 @@ void InvalidateInertialShortcuts(mjModel* m, int body) {
 
 Eigen::Vector3d EulerZyxFromQuaternion(const double* q) {
   const double w = q[0], x = q[1], y = q[2], z = q[3];
-  const double roll = std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
+  const double roll =
+      std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
   const double sin_pitch = std::clamp(2.0 * (w * y - z * x), -1.0, 1.0);
-  const double yaw = std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+  const double yaw =
+      std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
   return {roll, std::asin(sin_pitch), yaw};
 }
 

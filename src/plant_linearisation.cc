@@ -61,15 +61,17 @@ DiscreteLinearModel LinearisePlant(const Plant& plant,
   const mjModel* m = plant.model();
   const double dt = m->opt.timestep;
   const long steps = std::lround(sample_period_s / dt);
-  if (steps < 1 || std::abs(steps * dt - sample_period_s) > 1e-9 * sample_period_s) {
-    throw std::invalid_argument(fmt::format(
-        "timing.sample_period_s ({} s) must be a whole multiple of "
-        "plant.timestep_s ({} s)",
-        sample_period_s, dt));
+  if (steps < 1 ||
+      std::abs(steps * dt - sample_period_s) > 1e-9 * sample_period_s) {
+    throw std::invalid_argument(
+        fmt::format("timing.sample_period_s ({} s) must be a whole multiple of "
+                    "plant.timestep_s ({} s)",
+                    sample_period_s, dt));
   }
   const PhysicsStepModel step = LinearisePhysicsStep(plant);
   const RotorSet& rotors = plant.rotors();
-  const Eigen::Matrix<double, 4, 3> torque_to_rotor = rotors.mixer().rightCols<3>();
+  const Eigen::Matrix<double, 4, 3> torque_to_rotor =
+      rotors.mixer().rightCols<3>();
   const Eigen::MatrixXd b_torque = step.b_rotor * torque_to_rotor;  // 6 x 3
 
   // Per-step state feedback on x = [angles, rates]: the stabiliser and,
@@ -86,7 +88,8 @@ DiscreteLinearModel LinearisePlant(const Plant& plant,
     // GyroscopicTorque is linear in the rate: recover h x (.) from it.
     const Eigen::Vector4d trim = plant.TrimControl();
     for (int i = 0; i < 3; ++i) {
-      k_gyro.col(3 + i) = rotors.GyroscopicTorque(Eigen::Vector3d::Unit(i), trim);
+      k_gyro.col(3 + i) =
+          rotors.GyroscopicTorque(Eigen::Vector3d::Unit(i), trim);
     }
   }
 
@@ -104,11 +107,13 @@ DiscreteLinearModel LinearisePlant(const Plant& plant,
     const double blend = 1.0 - std::exp(-dt / tau);
     Eigen::MatrixXd a_lag = Eigen::MatrixXd::Zero(10, 10);
     Eigen::MatrixXd b_lag = Eigen::MatrixXd::Zero(10, 3);
-    const Eigen::MatrixXd w_from_x = blend * torque_to_rotor * k_feedback;  // 4x6
+    const Eigen::MatrixXd w_from_x =
+        blend * torque_to_rotor * k_feedback;  // 4x6
     a_lag.block(6, 0, 4, 6) = w_from_x;
     a_lag.block(6, 6, 4, 4) = (1.0 - blend) * Eigen::Matrix4d::Identity();
     b_lag.block(6, 0, 4, 3) = blend * torque_to_rotor;
-    a_lag.topLeftCorner(6, 6) = step.a + b_torque * k_gyro + step.b_rotor * w_from_x;
+    a_lag.topLeftCorner(6, 6) =
+        step.a + b_torque * k_gyro + step.b_rotor * w_from_x;
     a_lag.block(0, 6, 6, 4) = step.b_rotor * (1.0 - blend);
     b_lag.topRows(6) = step.b_rotor * blend * torque_to_rotor;
     per_step.a = a_lag;
@@ -116,7 +121,8 @@ DiscreteLinearModel LinearisePlant(const Plant& plant,
     per_step.c = Eigen::MatrixXd::Zero(3, 10);
     per_step.c.leftCols(3).setIdentity();
   }
-  DiscreteLinearModel sampled = ComposeHeldInput(per_step, static_cast<int>(steps));
+  DiscreteLinearModel sampled =
+      ComposeHeldInput(per_step, static_cast<int>(steps));
   sampled.sample_period_s = sample_period_s;
   return sampled;
 }

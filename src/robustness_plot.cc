@@ -65,31 +65,38 @@ std::optional<std::string> WriteRobustnessPlot(const Json& table,
   }
   std::vector<std::size_t> coordinates, splits;
   for (std::size_t a = 0; a < num_keys; ++a) {
-    if (numeric[a] && labels[a].size() > 1) coordinates.push_back(a);
-    else if (labels[a].size() > 1) splits.push_back(a);
+    if (numeric[a] && labels[a].size() > 1)
+      coordinates.push_back(a);
+    else if (labels[a].size() > 1)
+      splits.push_back(a);
   }
-  if (coordinates.empty()) return "robustness plot: no numeric swept setting to plot against";
+  if (coordinates.empty())
+    return "robustness plot: no numeric swept setting to plot against";
   const bool heat_map = coordinates.size() >= 2 && table["mode"] == "grid";
 
   double max_finite = 1.0, min_finite = 1.0;
   for (const Json& c : cases) {
-    const Json& r = c.contains("measured") ? c["measured"]["final_ratio"] : Json();
+    const Json& r =
+        c.contains("measured") ? c["measured"]["final_ratio"] : Json();
     if (r.is_number()) {
       max_finite = std::max(max_finite, r.get<double>());
       min_finite = std::min(min_finite, r.get<double>());
     }
   }
-  const double cap = std::max(10.0, max_finite * 3.0);  // where diverged cases sit
+  const double cap =
+      std::max(10.0, max_finite * 3.0);  // where diverged cases sit
   std::map<std::string, std::vector<Point>> groups;
   for (const Json& c : cases) {
     std::string group;
     for (std::size_t a : splits) {
-      group += (group.empty() ? "" : ", ") + c["parameters"][a]["label"].get<std::string>();
+      group += (group.empty() ? "" : ", ") +
+               c["parameters"][a]["label"].get<std::string>();
     }
     Point p;
     p.x = c["parameters"][coordinates[0]]["value"];
     if (coordinates.size() > 1) p.y = c["parameters"][coordinates[1]]["value"];
-    const Json& r = c.contains("measured") ? c["measured"]["final_ratio"] : Json();
+    const Json& r =
+        c.contains("measured") ? c["measured"]["final_ratio"] : Json();
     p.ratio = r.is_number() ? std::max(r.get<double>(), 1e-300) : cap;
     p.converged = r.is_number() && r.get<double>() < 1.0;
     groups[group.empty() ? "all" : group].push_back(p);
@@ -107,22 +114,26 @@ std::optional<std::string> WriteRobustnessPlot(const Json& table,
   }
   const std::string data_path = base + ".dat";
   const std::string tmp_png = png.string() + ".tmp.png";
-  const auto key = [&](std::size_t a) { return table["keys"][a].get<std::string>(); };
+  const auto key = [&](std::size_t a) {
+    return table["keys"][a].get<std::string>();
+  };
   std::string script = fmt::format(
       "set terminal pngcairo size {},{} noenhanced\nset output {}\n"
       "set title {}\nset grid\n",
       heat_map ? 520 * std::max<std::size_t>(1, groups.size()) : 900, 600,
       Quoted(tmp_png),
-      Quoted(fmt::format("{}: final error ratio ||e_K||/||e_1|| (diverged at top; "
-                         "ratio 1 = convergence boundary)",
-                         table["name"].get<std::string>())));
+      Quoted(
+          fmt::format("{}: final error ratio ||e_K||/||e_1|| (diverged at top; "
+                      "ratio 1 = convergence boundary)",
+                      table["name"].get<std::string>())));
   bool log_x = true;
   for (const auto& [name, points] : groups) {
     for (const Point& p : points) log_x = log_x && p.x > 0;
   }
   if (!heat_map) {
-    script += fmt::format("set xlabel {}\nset ylabel 'final error ratio'\nset logscale y\n",
-                          Quoted(key(coordinates[0])));
+    script += fmt::format(
+        "set xlabel {}\nset ylabel 'final error ratio'\nset logscale y\n",
+        Quoted(key(coordinates[0])));
     if (log_x) script += "set logscale x\n";
     script += fmt::format("set yrange [{}:{}]\nset key outside right\nplot ",
                           std::max(min_finite / 3, 1e-12), cap * 2);
@@ -133,10 +144,14 @@ std::optional<std::string> WriteRobustnessPlot(const Json& table,
                             table["mode"] == "grid" ? "linespoints" : "points",
                             Quoted(name));
     }
-    script += "1 with lines dashtype 2 lc rgb 'black' title 'boundary (ratio 1)'\n";
+    script +=
+        "1 with lines dashtype 2 lc rgb 'black' title 'boundary (ratio 1)'\n";
   } else {
-    script += fmt::format("set multiplot layout 1,{}\nset view map\n", groups.size());
-    script += "set palette defined (-3 'blue', 0 'white', 3 'red')\nset cbrange [-3:3]\n";
+    script +=
+        fmt::format("set multiplot layout 1,{}\nset view map\n", groups.size());
+    script +=
+        "set palette defined (-3 'blue', 0 'white', 3 'red')\nset cbrange "
+        "[-3:3]\n";
     script += "set cblabel 'log10 final ratio'\n";
     int index = 0;
     for (const auto& [name, points] : groups) {
@@ -145,8 +160,9 @@ std::optional<std::string> WriteRobustnessPlot(const Json& table,
           "plot {} index {} using 1:2:4 with points pt 5 ps 3 palette notitle, "
           "'' index {} using 1:($5 < 1 ? $2 : 1/0) with points pt 2 ps 1.5 "
           "lc rgb 'black' title 'not converging'\n",
-          Quoted(name), Quoted(key(coordinates[0])), Quoted(key(coordinates[1])),
-          log_x ? "set logscale x\n" : "", Quoted(data_path), index, index);
+          Quoted(name), Quoted(key(coordinates[0])),
+          Quoted(key(coordinates[1])), log_x ? "set logscale x\n" : "",
+          Quoted(data_path), index, index);
       ++index;
     }
     script += "unset multiplot\n";
@@ -164,11 +180,13 @@ std::optional<std::string> WriteRobustnessPlot(const Json& table,
   fs::remove(script_path, error);
   if (!ok || !fs::exists(tmp_png, error)) {
     fs::remove(tmp_png, error);
-    return "robustness plot skipped: gnuplot (package gnuplot-nox) is missing or "
+    return "robustness plot skipped: gnuplot (package gnuplot-nox) is missing "
+           "or "
            "failed";
   }
   fs::rename(tmp_png, png, error);
-  if (error) return fmt::format("robustness plot: cannot write '{}'", png.string());
+  if (error)
+    return fmt::format("robustness plot: cannot write '{}'", png.string());
   return std::nullopt;
 }
 

@@ -28,7 +28,8 @@ Eigen::Vector3d RotorSet::GyroscopicTorque(
   for (int i = 0; i < 4; ++i) {
     net_spin_rad_s += spin_[i] * std::sqrt(std::max(control[i], 0.0));
   }
-  const Eigen::Vector3d momentum(0.0, 0.0, rotor_inertia_kgm2_ * net_spin_rad_s);
+  const Eigen::Vector3d momentum(0.0, 0.0,
+                                 rotor_inertia_kgm2_ * net_spin_rad_s);
   return -body_rate.cross(momentum);
 }
 

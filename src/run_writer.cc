@@ -86,8 +86,9 @@ std::string TimeSeriesCsv(const TrialRecord& record) {
   fmt::format_to(inserter, "\n");
 
   const bool has_wrench = record.disturbance_wrench.size() != 0;
-  const Eigen::MatrixXd& measured =
-      record.measured_rad.rows() == samples ? record.measured_rad : record.output_rad;
+  const Eigen::MatrixXd& measured = record.measured_rad.rows() == samples
+                                        ? record.measured_rad
+                                        : record.output_rad;
   for (Eigen::Index n = 0; n < samples; ++n) {
     fmt::format_to(inserter, "{}", record.time_s(n));
     for (const Eigen::MatrixXd* m :

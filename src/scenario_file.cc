@@ -615,16 +615,17 @@ constexpr NumberRule kScale{"a scale factor > 0",
 
 PerturbationSettings ReadPerturbation(const Context& context,
                                       const Field& field) {
-  const MapView map(context, field,
-                    {"inertia_scale", "mass_scale", "com_offset_m",
-                     "thrust_coefficient_scale", "drag_coefficient_scale",
-                     "arm_length_scale", "joint_damping_nms_per_rad",
-                     "joint_frictionloss_nm", "motor_time_constant_s",
-                     "input_delay_samples"});
+  const MapView map(
+      context, field,
+      {"inertia_scale", "mass_scale", "com_offset_m",
+       "thrust_coefficient_scale", "drag_coefficient_scale", "arm_length_scale",
+       "joint_damping_nms_per_rad", "joint_frictionloss_nm",
+       "motor_time_constant_s", "input_delay_samples"});
   PerturbationSettings p;
   p.inertia_scale =
       ReadVec3(context, map.Get("inertia_scale"), kScale, p.inertia_scale);
-  p.mass_scale = ReadNumber(context, map.Get("mass_scale"), kScale, p.mass_scale);
+  p.mass_scale =
+      ReadNumber(context, map.Get("mass_scale"), kScale, p.mass_scale);
   p.com_offset_m =
       ReadVec3(context, map.Get("com_offset_m"), kAnyNumber, p.com_offset_m);
   p.thrust_coefficient_scale =
@@ -633,17 +634,19 @@ PerturbationSettings ReadPerturbation(const Context& context,
   p.drag_coefficient_scale =
       ReadNumber(context, map.Get("drag_coefficient_scale"), kScale,
                  p.drag_coefficient_scale);
-  p.arm_length_scale =
-      ReadNumber(context, map.Get("arm_length_scale"), kScale, p.arm_length_scale);
+  p.arm_length_scale = ReadNumber(context, map.Get("arm_length_scale"), kScale,
+                                  p.arm_length_scale);
   constexpr NumberRule kNominalOr{"a number >= 0 (or -1: the nominal plant's)",
                                   kNonNegativeOrKeep.ok};
   p.joint_damping_nms_per_rad =
       ReadNumber(context, map.Get("joint_damping_nms_per_rad"), kNominalOr,
                  p.joint_damping_nms_per_rad);
-  p.joint_frictionloss_nm = ReadNumber(
-      context, map.Get("joint_frictionloss_nm"), kNominalOr, p.joint_frictionloss_nm);
-  p.motor_time_constant_s = ReadNumber(
-      context, map.Get("motor_time_constant_s"), kNominalOr, p.motor_time_constant_s);
+  p.joint_frictionloss_nm =
+      ReadNumber(context, map.Get("joint_frictionloss_nm"), kNominalOr,
+                 p.joint_frictionloss_nm);
+  p.motor_time_constant_s =
+      ReadNumber(context, map.Get("motor_time_constant_s"), kNominalOr,
+                 p.motor_time_constant_s);
   const Field delay = map.Get("input_delay_samples");
   if (delay.present) {
     constexpr int kMaxDelaySamples = 100000;
@@ -684,8 +687,8 @@ RenderSettings ReadRender(const Context& context, const Field& field,
                                    kMaxSidePx, true, render.width_px);
   render.height_px = ReadBoundedInt(context, map.Get("height_px"), kMinSidePx,
                                     kMaxSidePx, true, render.height_px);
-  render.fps = ReadBoundedInt(context, map.Get("fps"), 1, 240, false,
-                              render.fps);
+  render.fps =
+      ReadBoundedInt(context, map.Get("fps"), 1, 240, false, render.fps);
   const Field camera = map.Get("camera");
   render.camera = ReadString(context, camera, render.camera);
   if (render.camera.empty()) {
@@ -779,9 +782,11 @@ constexpr NumberRule kDrydenHeight{
     "a height in [3.048, 304.8] m (10 to 1000 ft, the low-altitude model)",
     [](double v) { return v >= 3.048 - 1e-12 && v <= 304.8 + 1e-12; }};
 
-DisturbanceSettings ReadDisturbance(const Context& context, const Field& field) {
+DisturbanceSettings ReadDisturbance(const Context& context,
+                                    const Field& field) {
   if (!field.node.IsMap()) {
-    context.Fail(field, "expected a map with a 'type', got " + Describe(field.node));
+    context.Fail(field,
+                 "expected a map with a 'type', got " + Describe(field.node));
   }
   const Field type_field{field.node["type"].IsDefined(), field.node["type"],
                          field.node, JoinPath(field.path, "type")};
@@ -790,7 +795,8 @@ DisturbanceSettings ReadDisturbance(const Context& context, const Field& field) 
                                     JoinNames(kDisturbanceTypes)));
   }
   DisturbanceSettings d;
-  d.type = kDisturbanceTypes[ReadEnum(context, type_field, kDisturbanceTypes, 0)];
+  d.type =
+      kDisturbanceTypes[ReadEnum(context, type_field, kDisturbanceTypes, 0)];
   const MapView map(context, field, DisturbanceKeys(d.type));
   d.repeating = ReadBool(context, map.Get("repeating"), d.repeating);
   d.scale_nm = ReadNumber(context, map.Get("scale_nm"), kAnyNumber, d.scale_nm);
@@ -801,13 +807,16 @@ DisturbanceSettings ReadDisturbance(const Context& context, const Field& field) 
   d.application_point_m = ReadVec3(context, map.Get("application_point_m"),
                                    kAnyNumber, d.application_point_m);
   d.start_s = ReadNumber(context, map.Get("start_s"), kNonNegative, d.start_s);
-  d.duration_s = ReadNumber(context, map.Get("duration_s"), kPositive, d.duration_s);
+  d.duration_s =
+      ReadNumber(context, map.Get("duration_s"), kPositive, d.duration_s);
   d.peak_wind_mps =
       ReadVec3(context, map.Get("peak_wind_mps"), kAnyNumber, d.peak_wind_mps);
   d.ramp_s = ReadNumber(context, map.Get("ramp_s"), kPositive, d.ramp_s);
   d.hold_s = ReadNumber(context, map.Get("hold_s"), kNonNegative, d.hold_s);
-  d.severity = kSeverities[ReadEnum(context, map.Get("severity"), kSeverities, 1)];
-  d.height_m = ReadNumber(context, map.Get("height_m"), kDrydenHeight, d.height_m);
+  d.severity =
+      kSeverities[ReadEnum(context, map.Get("severity"), kSeverities, 1)];
+  d.height_m =
+      ReadNumber(context, map.Get("height_m"), kDrydenHeight, d.height_m);
   d.airspeed_floor_mps = ReadNumber(context, map.Get("airspeed_floor_mps"),
                                     kPositive, d.airspeed_floor_mps);
   d.wind_mps = ReadVec3(context, map.Get("wind_mps"), kAnyNumber, d.wind_mps);
@@ -819,38 +828,42 @@ std::vector<DisturbanceSettings> ReadDisturbances(const Context& context,
   std::vector<DisturbanceSettings> list;
   if (!field.present || field.node.IsNull()) return list;
   if (!field.node.IsSequence()) {
-    context.Fail(field, "expected a list of disturbances, got " +
-                            Describe(field.node));
+    context.Fail(
+        field, "expected a list of disturbances, got " + Describe(field.node));
   }
   for (std::size_t i = 0; i < field.node.size(); ++i) {
-    list.push_back(ReadDisturbance(
-        context, Field{true, field.node[i], field.node,
-                       fmt::format("{}[{}]", field.path, i)}));
+    list.push_back(
+        ReadDisturbance(context, Field{true, field.node[i], field.node,
+                                       fmt::format("{}[{}]", field.path, i)}));
   }
   return list;
 }
 
-AerodynamicsSettings ReadAerodynamics(const Context& context, const Field& field) {
+AerodynamicsSettings ReadAerodynamics(const Context& context,
+                                      const Field& field) {
   const MapView map(context, field,
-                    {"air_density_kgpm3", "drag_area_m2", "centre_of_pressure_m",
-                     "rotor_drag_coefficient"});
+                    {"air_density_kgpm3", "drag_area_m2",
+                     "centre_of_pressure_m", "rotor_drag_coefficient"});
   AerodynamicsSettings a;
   a.air_density_kgpm3 = ReadNumber(context, map.Get("air_density_kgpm3"),
                                    kPositive, a.air_density_kgpm3);
-  a.drag_area_m2 =
-      ReadNumber(context, map.Get("drag_area_m2"), kNonNegative, a.drag_area_m2);
+  a.drag_area_m2 = ReadNumber(context, map.Get("drag_area_m2"), kNonNegative,
+                              a.drag_area_m2);
   a.centre_of_pressure_m = ReadVec3(context, map.Get("centre_of_pressure_m"),
                                     kAnyNumber, a.centre_of_pressure_m);
-  a.rotor_drag_coefficient = ReadNumber(context, map.Get("rotor_drag_coefficient"),
-                                        kNonNegative, a.rotor_drag_coefficient);
+  a.rotor_drag_coefficient =
+      ReadNumber(context, map.Get("rotor_drag_coefficient"), kNonNegative,
+                 a.rotor_drag_coefficient);
   return a;
 }
 
-MeasurementSettings ReadMeasurement(const Context& context, const Field& field) {
-  const MapView map(context, field, {"noise_std_rad", "delay_samples", "repeating"});
+MeasurementSettings ReadMeasurement(const Context& context,
+                                    const Field& field) {
+  const MapView map(context, field,
+                    {"noise_std_rad", "delay_samples", "repeating"});
   MeasurementSettings m;
-  m.noise_std_rad =
-      ReadVec3(context, map.Get("noise_std_rad"), kNonNegative, m.noise_std_rad);
+  m.noise_std_rad = ReadVec3(context, map.Get("noise_std_rad"), kNonNegative,
+                             m.noise_std_rad);
   const Field delay = map.Get("delay_samples");
   if (delay.present) {
     const auto value = ParseInteger<long long>(delay.node);
@@ -870,8 +883,8 @@ Scenario ReadScenario(const Context& context, const YAML::Node& root,
   const MapView map(
       context, root_field,
       {"name", "description", "seed", "trials", "plant", "timing", "reference",
-       "feedback", "controller_model", "law", "output", "render", "perturbation",
-       "sweep", "disturbances", "aerodynamics", "measurement"});
+       "feedback", "controller_model", "law", "output", "render",
+       "perturbation", "sweep", "disturbances", "aerodynamics", "measurement"});
   Scenario scenario;
   scenario.source_file = source_name;
   const fs::path source_path(source_name);
@@ -1246,7 +1259,8 @@ std::string EmitResolved(const Scenario& s, bool include_output_directory) {
              (d.frame == TorqueFrame::kBody ? "body" : "world"));
       } else if (d.type == "rectangular_gust") {
         line("    force_n: " + List(d.force_n.data(), 3));
-        line("    application_point_m: " + List(d.application_point_m.data(), 3));
+        line("    application_point_m: " +
+             List(d.application_point_m.data(), 3));
         line("    start_s: " + Number(d.start_s));
         line("    duration_s: " + Number(d.duration_s));
       } else if (d.type == "one_minus_cosine") {

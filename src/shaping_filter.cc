@@ -31,11 +31,12 @@ ShapingFilter::ShapingFilter(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
   Eigen::MatrixXd kron(n * n, n * n);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
-      kron.block(i * n, j * n, n, n) = a(i, j) * identity + (i == j ? a : Eigen::MatrixXd::Zero(n, n));
+      kron.block(i * n, j * n, n, n) =
+          a(i, j) * identity + (i == j ? a : Eigen::MatrixXd::Zero(n, n));
     }
   }
-  const Eigen::VectorXd p =
-      kron.fullPivLu().solve(-Eigen::Map<const Eigen::VectorXd>(bwb.data(), n * n));
+  const Eigen::VectorXd p = kron.fullPivLu().solve(
+      -Eigen::Map<const Eigen::VectorXd>(bwb.data(), n * n));
   stationary_ = Eigen::Map<const Eigen::MatrixXd>(p.data(), n, n);
   stationary_ = (0.5 * (stationary_ + stationary_.transpose())).eval();
   stationary_factor_ = Eigen::LLT<Matrix>(stationary_).matrixL();

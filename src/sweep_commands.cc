@@ -54,7 +54,8 @@ int SweepCommand(SweepOptions options, const std::string& shard_text,
 }
 
 int MergeCommand(const std::vector<std::string>& directories,
-                 const std::string& output, std::ostream& out, std::ostream& err) {
+                 const std::string& output, std::ostream& out,
+                 std::ostream& err) {
   try {
     return Report(MergeSweepDirectories(directories, output), out, err);
   } catch (const ScenarioError& error) {

@@ -35,11 +35,13 @@ using Json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
 // JSON has no NaN or infinity: non-finite numbers are null.
-Json Number(double value) { return std::isfinite(value) ? Json(value) : Json(); }
+Json Number(double value) {
+  return std::isfinite(value) ? Json(value) : Json();
+}
 
 // Lifted sample n of channel c is recorded row n + r_c (lifted_model.h).
-Eigen::VectorXd LiftRows(const Eigen::MatrixXd& rows, const std::vector<int>& degrees,
-                         int num_samples) {
+Eigen::VectorXd LiftRows(const Eigen::MatrixXd& rows,
+                         const std::vector<int>& degrees, int num_samples) {
   Eigen::VectorXd lifted(num_samples * 3);
   for (int n = 0; n < num_samples; ++n) {
     for (int c = 0; c < 3; ++c) lifted[3 * n + c] = rows(n + degrees[c], c);
@@ -70,7 +72,8 @@ std::unique_ptr<LearningLaw> PredictionLaw(const Scenario& scenario,
 }
 
 Json Predict(const Scenario& scenario, const std::vector<int>& degrees,
-             const TrialRecord* first_trial, int num_samples, int max_dense_size) {
+             const TrialRecord* first_trial, int num_samples,
+             int max_dense_size) {
   const double ts = scenario.timing.sample_period_s;
   const Plant nominal = Plant::Load(scenario.plant);
   const StateSpaceLiftedModel g(BuildControllerModel(scenario, nominal),
@@ -83,7 +86,8 @@ Json Predict(const Scenario& scenario, const std::vector<int>& degrees,
   const DelayedLiftedModel g_true(g_true_undelayed,
                                   scenario.perturbation.input_delay_samples);
 
-  const int rows = first_trial ? static_cast<int>(first_trial->output_rad.rows()) : 0;
+  const int rows =
+      first_trial ? static_cast<int>(first_trial->output_rad.rows()) : 0;
   Eigen::VectorXd e1;
   bool from_measurement = false;
   if (first_trial != nullptr && !first_trial->diverged && rows >= num_samples) {
@@ -112,7 +116,9 @@ Json Predict(const Scenario& scenario, const std::vector<int>& degrees,
   return out;
 }
 
-std::string CaseFileName(int index) { return fmt::format("case_{:05d}.json", index); }
+std::string CaseFileName(int index) {
+  return fmt::format("case_{:05d}.json", index);
+}
 
 std::string ScenarioKey(const Scenario& scenario) {
   return Sha256Hex(EmitResolved(scenario, /*include_output_directory=*/false));
@@ -128,14 +134,18 @@ std::string FormatDuration(double seconds) {
 class ProgressBar {
  public:
   ProgressBar(std::ostream& err, int total, bool quiet)
-      : err_(err), total_(total), quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0),
+      : err_(err),
+        total_(total),
+        quiet_(quiet),
+        tty_(isatty(STDERR_FILENO) != 0),
         start_(Clock::now()) {}
 
   void Finished(int index, bool failed) {
     const std::lock_guard<std::mutex> lock(mutex_);
     ++done_;
     if (quiet_) return;
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    const double elapsed =
+        std::chrono::duration<double>(Clock::now() - start_).count();
     const double eta = elapsed / done_ * (total_ - done_);
     constexpr int kWidth = 30;
     const int filled = total_ > 0 ? kWidth * done_ / total_ : kWidth;
@@ -172,12 +182,15 @@ std::optional<Json> ReadJsonFile(const fs::path& path) {
 std::string Csv(const Json& value) {
   if (value.is_null()) return "nan";
   if (value.is_boolean()) return value.get<bool>() ? "1" : "0";
-  if (value.is_number_integer()) return fmt::format("{}", value.get<long long>());
+  if (value.is_number_integer())
+    return fmt::format("{}", value.get<long long>());
   if (value.is_number()) return fmt::format("{}", value.get<double>());
-  std::string text = value.is_string() ? value.get<std::string>() : value.dump();
+  std::string text =
+      value.is_string() ? value.get<std::string>() : value.dump();
   if (text.find_first_of(",\"\n") != std::string::npos) {
     std::string quoted = "\"";
-    for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    for (char c : text)
+      quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
     return quoted + "\"";
   }
   return text;
@@ -193,18 +206,19 @@ Json RunSweepCase(const SweepSpec& spec, const SweepCase& sweep_case,
                           {"label", p.label},
                           {"value", p.value ? Number(*p.value) : Json()}});
   }
-  Json out = {{"sweep_id", spec.id},
-              {"sweep_name", spec.name},
-              {"mode", spec.mode == SweepSpec::Mode::kGrid ? "grid" : "monte_carlo"},
-              {"keys", spec.keys},
-              {"total_cases", spec.cases.size()},
-              {"case", sweep_case.index},
-              {"parameters", parameters},
-              {"overrides", sweep_case.overrides},
-              {"scenario_sha256", ScenarioKey(scenario)},
-              {"law", scenario.law.name},
-              {"trials", scenario.trials},
-              {"error", ""}};
+  Json out = {
+      {"sweep_id", spec.id},
+      {"sweep_name", spec.name},
+      {"mode", spec.mode == SweepSpec::Mode::kGrid ? "grid" : "monte_carlo"},
+      {"keys", spec.keys},
+      {"total_cases", spec.cases.size()},
+      {"case", sweep_case.index},
+      {"parameters", parameters},
+      {"overrides", sweep_case.overrides},
+      {"scenario_sha256", ScenarioKey(scenario)},
+      {"law", scenario.law.name},
+      {"trials", scenario.trials},
+      {"error", ""}};
   try {
     std::optional<TrialRecord> first;
     const TrialObserver keep_first = [&first](const TrialRecord& record,
@@ -223,22 +237,24 @@ Json RunSweepCase(const SweepSpec& spec, const SweepCase& sweep_case,
     }
     // A diverged campaign stops early: its final ratio is no number.
     const MeasuredContraction m = MeasureContraction(norms);
-    const bool complete = static_cast<int>(result.trials.size()) == scenario.trials;
+    const bool complete =
+        static_cast<int>(result.trials.size()) == scenario.trials;
     const double final_ratio = complete ? m.final_ratio : std::nan("");
     out["error_2norm"] = norms_json;
-    out["measured"] = {{"diverged", result.diverged},
-                       {"divergence", result.divergence_message},
-                       {"final_ratio", Number(final_ratio)},
-                       {"rate", Number(complete ? m.rate : std::nan(""))},
-                       {"last_ratio", Number(complete ? m.last_ratio : std::nan(""))},
-                       {"monotone", m.monotone && !result.diverged},
-                       {"trials_to_10_percent", m.trials_to_10_percent},
-                       {"trials_to_1_percent", m.trials_to_1_percent}};
-    const int num_samples = static_cast<int>(
-        std::lround(scenario.timing.trial_length_s / scenario.timing.sample_period_s));
-    out["predicted"] = Predict(scenario, result.relative_degrees,
-                               first ? &*first : nullptr, num_samples,
-                               spec.max_dense_size);
+    out["measured"] = {
+        {"diverged", result.diverged},
+        {"divergence", result.divergence_message},
+        {"final_ratio", Number(final_ratio)},
+        {"rate", Number(complete ? m.rate : std::nan(""))},
+        {"last_ratio", Number(complete ? m.last_ratio : std::nan(""))},
+        {"monotone", m.monotone && !result.diverged},
+        {"trials_to_10_percent", m.trials_to_10_percent},
+        {"trials_to_1_percent", m.trials_to_1_percent}};
+    const int num_samples = static_cast<int>(std::lround(
+        scenario.timing.trial_length_s / scenario.timing.sample_period_s));
+    out["predicted"] =
+        Predict(scenario, result.relative_degrees, first ? &*first : nullptr,
+                num_samples, spec.max_dense_size);
     // Converging = finished all trials with ||e_K|| < ||e_1||.
     const bool measured_converges = !result.diverged && final_ratio < 1.0;
     const Json& predicted_ratio = out["predicted"]["final_ratio"];
@@ -252,13 +268,16 @@ Json RunSweepCase(const SweepSpec& spec, const SweepCase& sweep_case,
 }
 
 std::string SweepTableCsv(const Json& table) {
-  const std::vector<std::string> keys = table["keys"].get<std::vector<std::string>>();
+  const std::vector<std::string> keys =
+      table["keys"].get<std::vector<std::string>>();
   std::string csv = "case";
   for (const std::string& key : keys) csv += "," + Csv(Json(key));
   csv +=
-      ",law_name,diverged,monotone,final_ratio,rate,last_ratio,trials_to_10_percent,"
+      ",law_name,diverged,monotone,final_ratio,rate,last_ratio,trials_to_10_"
+      "percent,"
       "trials_to_1_percent,predicted_final_ratio,predicted_rate,"
-      "predicted_spectral_radius,predicted_norm_2,predicted_monotone,agree,error\n";
+      "predicted_spectral_radius,predicted_norm_2,predicted_monotone,agree,"
+      "error\n";
   for (const Json& c : table["cases"]) {
     csv += Csv(c["case"]);
     for (const Json& p : c["parameters"]) csv += "," + Csv(p["label"]);
@@ -271,11 +290,11 @@ std::string SweepTableCsv(const Json& table) {
     csv += "," + Csv(c["law"]) + "," + field(m, "diverged") + "," +
            field(m, "monotone") + "," + field(m, "final_ratio") + "," +
            field(m, "rate") + "," + field(m, "last_ratio") + "," +
-           field(m, "trials_to_10_percent") + "," + field(m, "trials_to_1_percent") +
-           "," + field(p, "final_ratio") + "," + field(p, "rate") + "," +
-           field(p, "spectral_radius") + "," + field(p, "norm_2") + "," +
-           field(p, "monotone") + "," + field(c, "agree") + "," + Csv(c["error"]) +
-           "\n";
+           field(m, "trials_to_10_percent") + "," +
+           field(m, "trials_to_1_percent") + "," + field(p, "final_ratio") +
+           "," + field(p, "rate") + "," + field(p, "spectral_radius") + "," +
+           field(p, "norm_2") + "," + field(p, "monotone") + "," +
+           field(c, "agree") + "," + Csv(c["error"]) + "\n";
   }
   return csv;
 }
@@ -285,17 +304,19 @@ std::vector<std::string> WriteSweepTable(std::vector<Json> cases,
   std::sort(cases.begin(), cases.end(), [](const Json& a, const Json& b) {
     return a["case"].get<int>() < b["case"].get<int>();
   });
-  Json table = {{"sweep_id", cases.empty() ? "" : cases[0]["sweep_id"]},
-                {"name", cases.empty() ? "" : cases[0]["sweep_name"]},
-                {"mode", cases.empty() ? "" : cases[0]["mode"]},
-                {"keys", cases.empty() ? Json::array() : cases[0]["keys"]},
-                {"total_cases", cases.empty() ? 0 : cases[0]["total_cases"].get<int>()},
-                {"cases", cases}};
+  Json table = {
+      {"sweep_id", cases.empty() ? "" : cases[0]["sweep_id"]},
+      {"name", cases.empty() ? "" : cases[0]["sweep_name"]},
+      {"mode", cases.empty() ? "" : cases[0]["mode"]},
+      {"keys", cases.empty() ? Json::array() : cases[0]["keys"]},
+      {"total_cases", cases.empty() ? 0 : cases[0]["total_cases"].get<int>()},
+      {"cases", cases}};
   const fs::path dir(directory);
   WriteFileAtomically((dir / "sweep.json").string(), table.dump(1) + "\n");
   WriteFileAtomically((dir / "sweep.csv").string(), SweepTableCsv(table));
   std::vector<std::string> warnings;
-  if (auto warning = WriteRobustnessPlot(table, (dir / "robustness.png").string())) {
+  if (auto warning =
+          WriteRobustnessPlot(table, (dir / "robustness.png").string())) {
     warnings.push_back(*warning);
   }
   return warnings;
@@ -307,9 +328,9 @@ SweepOutcome RunSweep(const SweepOptions& options, std::ostream& err) {
   outcome.cases_total = static_cast<int>(spec.cases.size());
   outcome.directory = options.output_directory;
   if (outcome.directory.empty()) {
-    outcome.directory =
-        ParseScenario(spec.text, spec.file, options.overrides).output.directory +
-        "_sweep";
+    outcome.directory = ParseScenario(spec.text, spec.file, options.overrides)
+                            .output.directory +
+                        "_sweep";
   }
   const fs::path cases_dir = fs::path(outcome.directory) / "cases";
   std::error_code error;
@@ -340,13 +361,15 @@ SweepOutcome RunSweep(const SweepOptions& options, std::ostream& err) {
     pending.push_back({&c, std::move(scenario)});
   }
 
-  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int workers = std::max(
-      1, std::min(options.workers > 0 ? options.workers : hardware,
-                  static_cast<int>(pending.size())));
+  const int hardware =
+      static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers =
+      std::max(1, std::min(options.workers > 0 ? options.workers : hardware,
+                           static_cast<int>(pending.size())));
   if (!options.quiet) {
     err << fmt::format(
-        "sweep {}: {} cases, shard {}/{}: {} to run, {} already done, {} workers\n",
+        "sweep {}: {} cases, shard {}/{}: {} to run, {} already done, {} "
+        "workers\n",
         spec.name, spec.cases.size(), options.shard.index, options.shard.count,
         pending.size(), outcome.cases_skipped, workers);
   }
@@ -382,7 +405,8 @@ SweepOutcome RunSweep(const SweepOptions& options, std::ostream& err) {
   if (!first_output_error.empty()) throw OutputError(first_output_error);
   outcome.cases_run = static_cast<int>(pending.size());
   outcome.cases_failed = failed;
-  const double elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+  const double elapsed_s =
+      std::chrono::duration<double>(Clock::now() - start).count();
 
   // The table: every case file of this sweep in the directory.
   std::vector<Json> cases;
@@ -414,19 +438,21 @@ SweepOutcome MergeSweepDirectories(const std::vector<std::string>& directories,
     const fs::path cases_dir = fs::path(directory) / "cases";
     std::error_code error;
     if (!fs::is_directory(cases_dir, error)) {
-      throw ScenarioError(fmt::format("{}: not a sweep output directory (no cases/)",
-                                      directory));
+      throw ScenarioError(fmt::format(
+          "{}: not a sweep output directory (no cases/)", directory));
     }
     std::vector<fs::path> files;
     for (const auto& entry : fs::directory_iterator(cases_dir)) {
       const std::string name = entry.path().filename().string();
-      if (name.starts_with("case_") && name.ends_with(".json")) files.push_back(entry.path());
+      if (name.starts_with("case_") && name.ends_with(".json"))
+        files.push_back(entry.path());
     }
     std::sort(files.begin(), files.end());
     for (const fs::path& file : files) {
       auto c = ReadJsonFile(file);
       if (!c || !c->contains("sweep_id") || !c->contains("case")) {
-        throw ScenarioError(fmt::format("{}: not a sweep case file", file.string()));
+        throw ScenarioError(
+            fmt::format("{}: not a sweep case file", file.string()));
       }
       const std::string id = (*c)["sweep_id"];
       if (sweep_id.empty()) {
@@ -434,14 +460,17 @@ SweepOutcome MergeSweepDirectories(const std::vector<std::string>& directories,
         total = (*c)["total_cases"];
       } else if (id != sweep_id) {
         throw ScenarioError(fmt::format(
-            "{}: belongs to another sweep (sweep_id {}, expected {}): merge only "
+            "{}: belongs to another sweep (sweep_id {}, expected {}): merge "
+            "only "
             "shards of one sweep file with the same --set",
             file.string(), id.substr(0, 12), sweep_id.substr(0, 12)));
       }
       const int index = (*c)["case"];
-      if (auto seen = cases.find(index); seen != cases.end() && seen->second != *c) {
-        throw ScenarioError(fmt::format(
-            "{}: case {} differs from the copy already read", file.string(), index));
+      if (auto seen = cases.find(index);
+          seen != cases.end() && seen->second != *c) {
+        throw ScenarioError(
+            fmt::format("{}: case {} differs from the copy already read",
+                        file.string(), index));
       }
       cases[index] = std::move(*c);
     }
@@ -472,7 +501,8 @@ SweepOutcome MergeSweepDirectories(const std::vector<std::string>& directories,
   outcome.cases_total = total;
   std::vector<Json> all;
   for (auto& [index, c] : cases) {
-    WriteFileAtomically((out_cases / CaseFileName(index)).string(), c.dump(1) + "\n");
+    WriteFileAtomically((out_cases / CaseFileName(index)).string(),
+                        c.dump(1) + "\n");
     if (!c["error"].get<std::string>().empty()) ++outcome.cases_failed;
     all.push_back(std::move(c));
   }

@@ -24,7 +24,8 @@ class SpecReader {
                          const std::string& message) const {
     std::string where = file_;
     if (node.IsDefined() && !node.Mark().is_null()) {
-      where += fmt::format(":{}:{}", node.Mark().line + 1, node.Mark().column + 1);
+      where +=
+          fmt::format(":{}:{}", node.Mark().line + 1, node.Mark().column + 1);
     }
     throw ScenarioError(fmt::format("{}: {}: {}", where, path, message));
   }
@@ -81,7 +82,8 @@ struct AxisValue {
 AxisValue FromNumber(double value, const std::string& format) {
   const std::string number = fmt::format("{}", value);
   std::string text = format.empty() ? number : format;
-  for (std::size_t at = text.find("{}"); !format.empty() && at != std::string::npos;
+  for (std::size_t at = text.find("{}");
+       !format.empty() && at != std::string::npos;
        at = text.find("{}", at + number.size())) {
     text.replace(at, 2, number);
   }
@@ -121,14 +123,17 @@ void CheckKeys(const SpecReader& reader, const YAML::Node& map,
     const std::string key = it->first.Scalar();
     if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
       std::string known;
-      for (const std::string& k : keys) known += (known.empty() ? "" : ", ") + k;
-      reader.Fail(it->first, path + "." + key,
-                  fmt::format("unknown key '{}' (expected one of {})", key, known));
+      for (const std::string& k : keys)
+        known += (known.empty() ? "" : ", ") + k;
+      reader.Fail(
+          it->first, path + "." + key,
+          fmt::format("unknown key '{}' (expected one of {})", key, known));
     }
   }
 }
 
-std::vector<AxisValue> GridAxis(const SpecReader& reader, const YAML::Node& node,
+std::vector<AxisValue> GridAxis(const SpecReader& reader,
+                                const YAML::Node& node,
                                 const std::string& path) {
   std::vector<AxisValue> values;
   if (node.IsSequence()) {
@@ -138,13 +143,15 @@ std::vector<AxisValue> GridAxis(const SpecReader& reader, const YAML::Node& node
     const bool log = static_cast<bool>(node["logspace"]);
     const YAML::Node range = log ? node["logspace"] : node["linspace"];
     if (!range || (node["logspace"] && node["linspace"])) {
-      reader.Fail(node, path, "expected one of linspace or logspace: [lo, hi, n]");
+      reader.Fail(node, path,
+                  "expected one of linspace or logspace: [lo, hi, n]");
     }
     const std::string sub = path + (log ? ".logspace" : ".linspace");
     const std::vector<double> lhn = reader.Numbers(range, sub, 3);
     const double count = lhn[2];
     if (count < 1 || count != std::floor(count) || count > kMaxCases) {
-      reader.Fail(range[2], sub + "[2]", "expected a whole number of points >= 1");
+      reader.Fail(range[2], sub + "[2]",
+                  "expected a whole number of points >= 1");
     }
     if (log && (lhn[0] <= 0 || lhn[1] <= 0)) {
       reader.Fail(range, sub, "expected lo and hi > 0 for a log-spaced axis");
@@ -158,8 +165,9 @@ std::vector<AxisValue> GridAxis(const SpecReader& reader, const YAML::Node& node
       values.push_back(FromNumber(Tidy(v), format));
     }
   } else {
-    reader.Fail(node, path,
-                "expected a list of values or {linspace|logspace: [lo, hi, n]}");
+    reader.Fail(
+        node, path,
+        "expected a list of values or {linspace|logspace: [lo, hi, n]}");
   }
   if (values.empty()) reader.Fail(node, path, "expected at least one value");
   return values;
@@ -192,8 +200,9 @@ Draw ParseDraw(const SpecReader& reader, const YAML::Node& node,
                 "expected {uniform|log_uniform|normal|uniform_int: [a, b]} or "
                 "{choice: [...]}");
   }
-  CheckKeys(reader, node, path,
-            {"uniform", "log_uniform", "normal", "uniform_int", "choice", "format"});
+  CheckKeys(
+      reader, node, path,
+      {"uniform", "log_uniform", "normal", "uniform_int", "choice", "format"});
   const std::string format = FormatOf(reader, node, path);
   int kinds = 0;
   Draw draw;
@@ -206,18 +215,22 @@ Draw ParseDraw(const SpecReader& reader, const YAML::Node& node,
   }
   if (node["log_uniform"]) {
     ++kinds;
-    const auto ab = reader.Numbers(node["log_uniform"], path + ".log_uniform", 2);
+    const auto ab =
+        reader.Numbers(node["log_uniform"], path + ".log_uniform", 2);
     if (ab[0] <= 0 || ab[1] <= 0) {
-      reader.Fail(node["log_uniform"], path + ".log_uniform", "expected bounds > 0");
+      reader.Fail(node["log_uniform"], path + ".log_uniform",
+                  "expected bounds > 0");
     }
     draw = [ab, format](SplitMix64& g) {
-      return FromNumber(Tidy(ab[0] * std::pow(ab[1] / ab[0], g.Uniform())), format);
+      return FromNumber(Tidy(ab[0] * std::pow(ab[1] / ab[0], g.Uniform())),
+                        format);
     };
   }
   if (node["normal"]) {
     ++kinds;
     const auto ms = reader.Numbers(node["normal"], path + ".normal", 2);
-    if (ms[1] < 0) reader.Fail(node["normal"], path + ".normal", "expected sd >= 0");
+    if (ms[1] < 0)
+      reader.Fail(node["normal"], path + ".normal", "expected sd >= 0");
     draw = [ms, format](SplitMix64& g) {
       // Box-Muller; 1 - U is in (0, 1], so the log is finite.
       const double u1 = 1.0 - g.Uniform(), u2 = g.Uniform();
@@ -227,8 +240,10 @@ Draw ParseDraw(const SpecReader& reader, const YAML::Node& node,
   }
   if (node["uniform_int"]) {
     ++kinds;
-    const auto ab = reader.Numbers(node["uniform_int"], path + ".uniform_int", 2);
-    if (ab[0] != std::floor(ab[0]) || ab[1] != std::floor(ab[1]) || ab[1] < ab[0]) {
+    const auto ab =
+        reader.Numbers(node["uniform_int"], path + ".uniform_int", 2);
+    if (ab[0] != std::floor(ab[0]) || ab[1] != std::floor(ab[1]) ||
+        ab[1] < ab[0]) {
       reader.Fail(node["uniform_int"], path + ".uniform_int",
                   "expected whole numbers lo <= hi");
     }
@@ -279,12 +294,13 @@ int PositiveInt(const SpecReader& reader, const YAML::Node& node,
 Scenario CaseScenario(const SweepSpec& spec, const SweepCase& sweep_case,
                       const std::vector<std::string>& overrides) {
   std::vector<std::string> all = overrides;
-  all.insert(all.end(), sweep_case.overrides.begin(), sweep_case.overrides.end());
+  all.insert(all.end(), sweep_case.overrides.begin(),
+             sweep_case.overrides.end());
   try {
     return ParseScenario(spec.text, spec.file, all);
   } catch (const ScenarioError& error) {
-    throw ScenarioError(fmt::format("sweep case {}: {}", sweep_case.index,
-                                    error.what()));
+    throw ScenarioError(
+        fmt::format("sweep case {}: {}", sweep_case.index, error.what()));
   }
 }
 
@@ -304,14 +320,16 @@ SweepSpec LoadSweepSpec(const std::string& path,
   for (const std::string& o : overrides) ApplyOverride(root, o);  // sweep.* too
   const YAML::Node sweep = root["sweep"];
   if (!sweep || !sweep.IsMap()) {
-    reader.Fail(root, "sweep", "expected a sweep section (a map with grid or monte_carlo)");
+    reader.Fail(root, "sweep",
+                "expected a sweep section (a map with grid or monte_carlo)");
   }
   CheckKeys(reader, sweep, "sweep", {"grid", "monte_carlo", "prediction"});
   if (const YAML::Node prediction = sweep["prediction"]) {
     CheckKeys(reader, prediction, "sweep.prediction", {"max_dense_size"});
     if (prediction["max_dense_size"]) {
-      spec.max_dense_size = PositiveInt(reader, prediction["max_dense_size"],
-                                        "sweep.prediction.max_dense_size", 100000);
+      spec.max_dense_size =
+          PositiveInt(reader, prediction["max_dense_size"],
+                      "sweep.prediction.max_dense_size", 100000);
     }
   }
   // A null section (e.g. --set sweep.grid=) counts as absent.
@@ -336,7 +354,8 @@ SweepSpec LoadSweepSpec(const std::string& path,
       axes.push_back(GridAxis(reader, it->second, "sweep.grid." + key));
       total *= axes.back().size();
       if (total > kMaxCases) {
-        reader.Fail(it->first, "sweep.grid", fmt::format("more than {} cases", kMaxCases));
+        reader.Fail(it->first, "sweep.grid",
+                    fmt::format("more than {} cases", kMaxCases));
       }
     }
     for (std::size_t index = 0; index < total; ++index) {
@@ -350,7 +369,8 @@ SweepSpec LoadSweepSpec(const std::string& path,
       }
       for (std::size_t a = 0; a < axes.size(); ++a) {
         c.overrides.push_back(spec.keys[a] + "=" + picked[a]->text);
-        c.parameters.push_back({spec.keys[a], picked[a]->label, picked[a]->number});
+        c.parameters.push_back(
+            {spec.keys[a], picked[a]->label, picked[a]->number});
       }
       spec.cases.push_back(std::move(c));
     }
@@ -359,24 +379,28 @@ SweepSpec LoadSweepSpec(const std::string& path,
     const YAML::Node mc = sweep["monte_carlo"];
     CheckKeys(reader, mc, "sweep.monte_carlo", {"cases", "seed", "parameters"});
     if (!mc["cases"]) reader.Fail(mc, "sweep.monte_carlo.cases", "missing");
-    const int count = PositiveInt(reader, mc["cases"], "sweep.monte_carlo.cases", kMaxCases);
+    const int count =
+        PositiveInt(reader, mc["cases"], "sweep.monte_carlo.cases", kMaxCases);
     std::uint64_t seed = 0;
     if (mc["seed"]) {
       try {
         seed = mc["seed"].as<std::uint64_t>();
       } catch (const YAML::Exception&) {
-        reader.Fail(mc["seed"], "sweep.monte_carlo.seed", "expected an integer >= 0");
+        reader.Fail(mc["seed"], "sweep.monte_carlo.seed",
+                    "expected an integer >= 0");
       }
     }
     const YAML::Node parameters = mc["parameters"];
     if (!parameters || !parameters.IsMap() || parameters.size() == 0) {
-      reader.Fail(mc, "sweep.monte_carlo.parameters", "expected a map of key.path: draw");
+      reader.Fail(mc, "sweep.monte_carlo.parameters",
+                  "expected a map of key.path: draw");
     }
     std::vector<Draw> draws;
     for (auto it = parameters.begin(); it != parameters.end(); ++it) {
       spec.keys.push_back(it->first.Scalar());
-      draws.push_back(ParseDraw(reader, it->second,
-                                "sweep.monte_carlo.parameters." + spec.keys.back()));
+      draws.push_back(
+          ParseDraw(reader, it->second,
+                    "sweep.monte_carlo.parameters." + spec.keys.back()));
     }
     for (int index = 0; index < count; ++index) {
       SweepCase c;

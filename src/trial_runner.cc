@@ -12,10 +12,10 @@ int StepsPerSample(double sample_period_s, double timestep_s) {
   const double ratio = sample_period_s / timestep_s;
   const long steps = std::lround(ratio);
   if (steps < 1 || std::abs(ratio - steps) > 1e-9 * ratio) {
-    throw std::invalid_argument(fmt::format(
-        "timing.sample_period_s ({} s) must be a whole multiple of "
-        "plant.timestep_s ({} s)",
-        sample_period_s, timestep_s));
+    throw std::invalid_argument(
+        fmt::format("timing.sample_period_s ({} s) must be a whole multiple of "
+                    "plant.timestep_s ({} s)",
+                    sample_period_s, timestep_s));
   }
   return static_cast<int>(steps);
 }
@@ -37,7 +37,8 @@ TrialRunner::TrialRunner(const Plant& plant, const TrialSettings& settings)
                                        plant.model()->opt.timestep)) {
   const double tau = plant.settings().motor_time_constant_s;
   // Exact discretisation of W' = (W_cmd - W) / tau over one physics step.
-  lag_blend_ = tau > 0 ? 1.0 - std::exp(-plant.model()->opt.timestep / tau) : 1.0;
+  lag_blend_ =
+      tau > 0 ? 1.0 - std::exp(-plant.model()->opt.timestep / tau) : 1.0;
 }
 
 Wrench TrialRunner::ApplyDisturbances() {
@@ -50,7 +51,8 @@ Wrench TrialRunner::ApplyDisturbances() {
   BodyState state;
   state.time_s = d->time;
   state.body_to_world =
-      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * body);
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat +
+                                                                     9 * body);
   state.pivot_m = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body);
   state.com_m = Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * body);
   state.angular_velocity_radps =
@@ -59,7 +61,8 @@ Wrench TrialRunner::ApplyDisturbances() {
   state.rotor_speed_radps = rotor_control_.cwiseMax(0.0).cwiseSqrt();
   const Wrench wrench = disturbances_->Evaluate(state);
   Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * body) = wrench.force_n;
-  Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * body + 3) = wrench.torque_nm;
+  Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * body + 3) =
+      wrench.torque_nm;
   return wrench;
 }
 
@@ -72,13 +75,15 @@ bool TrialRunner::Step(const Eigen::Vector3d& torque_nm,
   if (euler) mj_step1(m, d);
 
   const double* quat = d->qpos + plant_.qpos_address();
-  const Eigen::Map<const Eigen::Vector3d> body_rate(d->qvel + plant_.dof_address());
+  const Eigen::Map<const Eigen::Vector3d> body_rate(d->qvel +
+                                                    plant_.dof_address());
   Eigen::Vector3d command = torque_nm;
   const FeedbackSettings& fb = settings_.feedback;
   if (fb.enabled) {
     const Eigen::Vector3d angles = EulerZyxFromQuaternion(quat);
     for (int i = 0; i < 3; ++i) {
-      command[i] -= fb.kp_nm_per_rad[i] * angles[i] + fb.kd_nms_per_rad[i] * body_rate[i];
+      command[i] -=
+          fb.kp_nm_per_rad[i] * angles[i] + fb.kd_nms_per_rad[i] * body_rate[i];
     }
   }
 
@@ -96,7 +101,8 @@ bool TrialRunner::Step(const Eigen::Vector3d& torque_nm,
   for (int i = 0; i < 4; ++i) d->ctrl[ids[i]] = rotor_control_[i];
   *applied_sum += rotors.Torque(rotor_control_);
 
-  Eigen::Map<Eigen::Vector3d> joint_force(d->qfrc_applied + plant_.dof_address());
+  Eigen::Map<Eigen::Vector3d> joint_force(d->qfrc_applied +
+                                          plant_.dof_address());
   if (plant_.settings().gyroscopic) {
     // Ball-joint dofs are body axes, so a body torque is their force.
     joint_force = rotors.GyroscopicTorque(body_rate, rotor_control_);
@@ -132,12 +138,13 @@ TrialRecord TrialRunner::Run(int trial, const Eigen::MatrixXd& ilc_torque_nm,
   const mjModel* m = plant_.model();
   mjData* d = data_.get();
   plant_.ResetToInitialState(d);
-  for (int i = 0; i < 4; ++i) rotor_control_[i] = d->ctrl[plant_.actuator_ids()[i]];
+  for (int i = 0; i < 4; ++i)
+    rotor_control_[i] = d->ctrl[plant_.actuator_ids()[i]];
 
   TrialRecord record;
   record.trial = trial;
-  record.time_s = Eigen::VectorXd::LinSpaced(samples, 0.0,
-                                             (samples - 1) * settings_.sample_period_s);
+  record.time_s = Eigen::VectorXd::LinSpaced(
+      samples, 0.0, (samples - 1) * settings_.sample_period_s);
   record.reference_rad = reference_rad;
   record.output_rad = Eigen::MatrixXd::Zero(samples, 3);
   record.requested_torque_nm = ilc_torque_nm;
@@ -159,7 +166,8 @@ TrialRecord TrialRunner::Run(int trial, const Eigen::MatrixXd& ilc_torque_nm,
       record.diverged = true;
       record.divergence_reason = fmt::format(
           "tilt {:.3f} rad exceeded plant.tilt_limit_rad = {} at t = {:.3f} s",
-          tilt, plant_.settings().tilt_limit_rad, n * settings_.sample_period_s);
+          tilt, plant_.settings().tilt_limit_rad,
+          n * settings_.sample_period_s);
     }
     if (record.diverged) {
       // Keep the rows that were simulated; mark the rest as missing.
@@ -175,13 +183,16 @@ TrialRecord TrialRunner::Run(int trial, const Eigen::MatrixXd& ilc_torque_nm,
 
     const Eigen::Vector3d torque = ilc_torque_nm.row(n).transpose();
     Eigen::Vector3d applied_sum = Eigen::Vector3d::Zero();
-    Eigen::Matrix<double, 6, 1> wrench_sum = Eigen::Matrix<double, 6, 1>::Zero();
+    Eigen::Matrix<double, 6, 1> wrench_sum =
+        Eigen::Matrix<double, 6, 1>::Zero();
     bool clipped = false;
     for (int s = 0; s < steps_per_sample_; ++s) {
       clipped |= Step(torque, &applied_sum, &wrench_sum);
     }
-    record.applied_torque_nm.row(n) = (applied_sum / steps_per_sample_).transpose();
-    record.disturbance_wrench.row(n) = (wrench_sum / steps_per_sample_).transpose();
+    record.applied_torque_nm.row(n) =
+        (applied_sum / steps_per_sample_).transpose();
+    record.disturbance_wrench.row(n) =
+        (wrench_sum / steps_per_sample_).transpose();
     if (clipped) ++record.saturated_samples;
   }
   return record;

@@ -78,9 +78,10 @@ TEST_F(RunCommandTest, SuccessfulRunPrintsProgressAndResultsPath) {
   EXPECT_EQ(RunCommand(options_, out_, err_, Fake(4, false)), kExitOk);
   EXPECT_EQ(out_.str(),
             "results: " + (root_ / "out/summary.json").string() + "\n");
-  EXPECT_NE(err_.str().find("trial 1/4  error 2-norm roll 1.000e-01 pitch 0.000e+00 "
-                            "yaw 0.000e+00 rad  ("),
-            std::string::npos)
+  EXPECT_NE(
+      err_.str().find("trial 1/4  error 2-norm roll 1.000e-01 pitch 0.000e+00 "
+                      "yaw 0.000e+00 rad  ("),
+      std::string::npos)
       << err_.str();
   EXPECT_NE(err_.str().find("trial 4/4  error 2-norm roll 2.500e-02"),
             std::string::npos);

@@ -1,8 +1,7 @@
 // Learning under disturbances, end to end: ILC learns a disturbance that
 // repeats and cannot learn one that does not; seeds make runs reproducible.
-#include <gtest/gtest.h>
-
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include "hbird/campaign.h"
 #include "hbird/scenario_file.h"
@@ -17,12 +16,14 @@ Scenario ShortDrydenScenario(bool repeating, int seed = 0) {
   return LoadScenarioFile(
       std::string(HBIRD_SOURCE_DIR) + "/scenarios/dryden_moderate.yaml",
       {"trials=6", fmt::format("seed={}", seed), "law.settings.solver=1",
-       std::string("disturbances=[{type: dryden, severity: light, repeating: ") +
+       std::string(
+           "disturbances=[{type: dryden, severity: light, repeating: ") +
            (repeating ? "true" : "false") + "}]"});
 }
 
 double FinalPitchRatio(const CampaignResult& result) {
-  return result.trials.back().error_2norm[1] / result.trials.front().error_2norm[1];
+  return result.trials.back().error_2norm[1] /
+         result.trials.front().error_2norm[1];
 }
 
 TEST(DisturbanceCampaignTest, RepeatingGustIsLearntAndNonRepeatingIsNot) {
@@ -34,13 +35,15 @@ TEST(DisturbanceCampaignTest, RepeatingGustIsLearntAndNonRepeatingIsNot) {
   // trial near 20%: learning chases last trial's gusts.
   EXPECT_LT(FinalPitchRatio(repeating), 0.01);
   for (size_t k = 1; k < repeating.trials.size(); ++k) {
-    EXPECT_LT(repeating.trials[k].error_2norm[1], 0.05 * repeating.trials[0].error_2norm[1]);
+    EXPECT_LT(repeating.trials[k].error_2norm[1],
+              0.05 * repeating.trials[0].error_2norm[1]);
   }
   EXPECT_GT(fresh.trials.back().error_2norm[1],
             10.0 * repeating.trials.back().error_2norm[1]);
 }
 
-TEST(DisturbanceCampaignTest, SameSeedGivesBitIdenticalTrialsAndOtherSeedsDiffer) {
+TEST(DisturbanceCampaignTest,
+     SameSeedGivesBitIdenticalTrialsAndOtherSeedsDiffer) {
   std::vector<Eigen::MatrixXd> outputs[3];
   std::vector<std::vector<std::uint64_t>> seeds[3];
   for (int run = 0; run < 3; ++run) {

@@ -45,9 +45,10 @@ TEST(DrydenTest, FirstOrderFilterIsTheExactGaussMarkovStep) {
   EXPECT_NEAR(u.discrete_a()(0, 0), a, 1e-14);
   // The state is scaled by C = sigma sqrt(2 L / (pi V)); in output units the
   // noise variance is sigma^2 (1 - a^2).
-  const double c2 = sigma * sigma * 2.0 * length / (std::numbers::pi * airspeed);
-  EXPECT_NEAR(c2 * u.discrete_noise_covariance()(0, 0), sigma * sigma * (1 - a * a),
-              1e-12);
+  const double c2 =
+      sigma * sigma * 2.0 * length / (std::numbers::pi * airspeed);
+  EXPECT_NEAR(c2 * u.discrete_noise_covariance()(0, 0),
+              sigma * sigma * (1 - a * a), 1e-12);
   EXPECT_NEAR(u.stationary_variance(), sigma * sigma, 1e-10);
 }
 
@@ -79,7 +80,8 @@ SampleStatistics RunFilter(ShapingFilter filter, int samples,
   SampleStatistics stats{variance, {}};
   for (int lag : lags) {
     double sum = 0;
-    for (int i = 0; i + lag < samples; ++i) sum += (y[i] - mean) * (y[i + lag] - mean);
+    for (int i = 0; i + lag < samples; ++i)
+      sum += (y[i] - mean) * (y[i + lag] - mean);
     stats.autocorrelation.push_back(sum / (samples - lag) / variance);
   }
   return stats;
@@ -105,12 +107,14 @@ TEST(DrydenTest, LongRunHasSigmaSquaredVarianceAndGeometricCorrelation) {
 }
 
 TEST(DrydenTest, SameSeedRepeatsExactlyAndAnotherSeedDoesNot) {
-  const DrydenIntensity intensity = LowAltitudeDryden(6.096, W20ForSeverity("light"));
+  const DrydenIntensity intensity =
+      LowAltitudeDryden(6.096, W20ForSeverity("light"));
   DrydenTurbulence turbulence(intensity, 1.0, 0.001, Eigen::Vector3d::Zero());
   std::vector<Eigen::Vector3d> first, again, other;
   for (auto* run : {&first, &again, &other}) {
     turbulence.BeginTrial(run == &other ? 8 : 7);
-    for (int i = 0; i < 500; ++i) run->push_back(turbulence.Velocity(i * 0.001));
+    for (int i = 0; i < 500; ++i)
+      run->push_back(turbulence.Velocity(i * 0.001));
   }
   for (int i = 0; i < 500; ++i) {
     EXPECT_EQ(first[i], again[i]);
@@ -118,8 +122,10 @@ TEST(DrydenTest, SameSeedRepeatsExactlyAndAnotherSeedDoesNot) {
   EXPECT_NE(first[499], other[499]);
 }
 
-TEST(DrydenTest, FiltersAdvanceAtTheIlcSampleOnlyWhenFarBelowTheirTimeConstants) {
-  const DrydenIntensity stand = LowAltitudeDryden(6.096, W20ForSeverity("light"));
+TEST(DrydenTest,
+     FiltersAdvanceAtTheIlcSampleOnlyWhenFarBelowTheirTimeConstants) {
+  const DrydenIntensity stand =
+      LowAltitudeDryden(6.096, W20ForSeverity("light"));
   // L_w / V = 6.1 s at the 1 m/s floor: the 10 ms ILC sample is fine.
   EXPECT_EQ(DrydenTurbulence::UpdatePeriod(stand, 1.0, 0.01, 0.001), 0.01);
   // At 100 m/s L_w / V = 61 ms < 50 x 10 ms: every physics step.
@@ -136,12 +142,13 @@ TEST(OneMinusCosineGustTest, ProfileAtStartMidRampHoldAndEnd) {
   OneMinusCosineGust gust(Eigen::Vector3d(4.0, 0.0, 0.0), /*start_s=*/2.0,
                           /*ramp_s=*/1.0, /*hold_s=*/0.5);
   EXPECT_DOUBLE_EQ(gust.Profile(1.9), 0.0);
-  EXPECT_DOUBLE_EQ(gust.Profile(2.0), 0.0);            // start
-  EXPECT_NEAR(gust.Profile(2.5), 0.5, 1e-12);          // mid ramp
-  EXPECT_NEAR(gust.Profile(2.25), 0.5 * (1 - std::cos(std::numbers::pi / 4)), 1e-12);
-  EXPECT_DOUBLE_EQ(gust.Profile(3.2), 1.0);            // hold
-  EXPECT_NEAR(gust.Profile(4.0), 0.5, 1e-12);          // mid ramp down
-  EXPECT_NEAR(gust.Profile(4.5), 0.0, 1e-12);          // end
+  EXPECT_DOUBLE_EQ(gust.Profile(2.0), 0.0);    // start
+  EXPECT_NEAR(gust.Profile(2.5), 0.5, 1e-12);  // mid ramp
+  EXPECT_NEAR(gust.Profile(2.25), 0.5 * (1 - std::cos(std::numbers::pi / 4)),
+              1e-12);
+  EXPECT_DOUBLE_EQ(gust.Profile(3.2), 1.0);    // hold
+  EXPECT_NEAR(gust.Profile(4.0), 0.5, 1e-12);  // mid ramp down
+  EXPECT_NEAR(gust.Profile(4.5), 0.0, 1e-12);  // end
   EXPECT_DOUBLE_EQ(gust.Profile(5.0), 0.0);
   EXPECT_EQ(gust.Velocity(3.2), Eigen::Vector3d(4.0, 0.0, 0.0));
 }
@@ -151,8 +158,10 @@ TEST(PaperGustTest, MatchesThePapersFormulaOnlyBetweenTwoAndSixSeconds) {
   EXPECT_EQ(gust.Torque(1.99), Eigen::Vector3d::Zero());
   EXPECT_EQ(gust.Torque(6.01), Eigen::Vector3d::Zero());
   const double t = 3.0;
-  EXPECT_NEAR(gust.Torque(t).x(), 0.005 * std::exp(-0.1 * t) * std::sin(t), 1e-15);
-  EXPECT_NEAR(gust.Torque(t).y(), 0.005 * std::exp(-0.1 * t) * std::cos(t), 1e-15);
+  EXPECT_NEAR(gust.Torque(t).x(), 0.005 * std::exp(-0.1 * t) * std::sin(t),
+              1e-15);
+  EXPECT_NEAR(gust.Torque(t).y(), 0.005 * std::exp(-0.1 * t) * std::cos(t),
+              1e-15);
   EXPECT_EQ(gust.Torque(t).z(), 0.0);
 }
 
@@ -190,8 +199,8 @@ TEST(DisturbanceFrameTest, BodyFrameTorqueTurnsTheBodyAboutItsOwnAxis) {
   const Eigen::Vector3d torque_body = gust.Torque(3.0);
   const double inertia[3] = {10.7e-3, 10.7e-3, 18.4e-3};
   for (int axis = 0; axis < 3; ++axis) {
-    EXPECT_NEAR(data->qacc[plant.dof_address() + axis], torque_body[axis] / inertia[axis],
-                1e-9)
+    EXPECT_NEAR(data->qacc[plant.dof_address() + axis],
+                torque_body[axis] / inertia[axis], 1e-9)
         << "axis " << axis;
   }
   // The same torque given in world axes would not.
@@ -202,7 +211,8 @@ TEST(DisturbanceFrameTest, BodyFrameTorqueTurnsTheBodyAboutItsOwnAxis) {
 TEST(DisturbanceFrameTest, ForceAtAPointBecomesForcePlusMomentAtTheCom) {
   // 0.1 N along world y at 0.2 m along body x of a level body: about the
   // CoM (at the pivot) that is a yaw moment of 0.02 N m.
-  RectangularGust gust(Eigen::Vector3d(0, 0.1, 0), Eigen::Vector3d(0.2, 0, 0), 1.0, 1.0);
+  RectangularGust gust(Eigen::Vector3d(0, 0.1, 0), Eigen::Vector3d(0.2, 0, 0),
+                       1.0, 1.0);
   BodyState state;
   state.time_s = 1.5;
   const Wrench wrench = gust.Evaluate(state);

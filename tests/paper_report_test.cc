@@ -3,12 +3,12 @@
 #include "hbird/paper_report.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
 
 #include "hbird/commands.h"
 
@@ -99,13 +99,15 @@ TEST_F(PaperReportTest, CsvHoldsEveryPaperValueBesideTheMeasuredOne) {
           EXPECT_EQ(cells[3], entry.channels[c]);
           EXPECT_DOUBLE_EQ(std::stod(cells[4]), entry.paper_values[c][i]);
           EXPECT_NEAR(std::stod(cells[7]),
-                      Ratio(entry.scenario, entry.channels[c], entry.trials[i]), 1e-12);
+                      Ratio(entry.scenario, entry.channels[c], entry.trials[i]),
+                      1e-12);
         }
       }
     }
   }
   // The paper's own trial-16 NO-ILC ratio is printed beside ours.
-  EXPECT_NE(markdown_->str().find("| 16 | 0.121 |"), std::string::npos) << markdown_->str();
+  EXPECT_NE(markdown_->str().find("| 16 | 0.121 |"), std::string::npos)
+      << markdown_->str();
 }
 
 }  // namespace

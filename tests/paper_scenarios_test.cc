@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "hbird/campaign.h"
@@ -25,29 +24,34 @@ void ExpectMonotoneConvergence(const CampaignResult& result, double max_ratio) {
   ASSERT_EQ(result.trials.size(), 16u);
   for (int c = 0; c < 2; ++c) {
     for (size_t k = 1; k < result.trials.size(); ++k) {
-      EXPECT_LT(result.trials[k].error_2norm[c], result.trials[k - 1].error_2norm[c])
+      EXPECT_LT(result.trials[k].error_2norm[c],
+                result.trials[k - 1].error_2norm[c])
           << "channel " << c << " trial " << k + 1;
     }
-    const double ratio =
-        result.trials.back().error_2norm[c] / result.trials.front().error_2norm[c];
+    const double ratio = result.trials.back().error_2norm[c] /
+                         result.trials.front().error_2norm[c];
     EXPECT_LT(ratio, max_ratio) << "channel " << c;
   }
 }
 
 TEST(PaperScenariosTest, NormOptimalBeatsOnePercentAndDecreasesEveryTrial) {
-  const CampaignResult result = RunCampaign(LoadScenarioFile(Shipped("paper_noilc")));
+  const CampaignResult result =
+      RunCampaign(LoadScenarioFile(Shipped("paper_noilc")));
   // The reference amplitude is chosen so that trial 1 equals Table 3's 1.92.
   EXPECT_NEAR(result.trials.front().error_2norm[0], 1.92, 1e-3);
   ExpectMonotoneConvergence(result, 0.01);  // paper: 0.121 / 1.92 = 6.3%
 }
 
-TEST(PaperScenariosTest, GradientOptimalBeatsFivePercentAndDecreasesEveryTrial) {
-  const CampaignResult result = RunCampaign(LoadScenarioFile(Shipped("paper_gilc")));
+TEST(PaperScenariosTest,
+     GradientOptimalBeatsFivePercentAndDecreasesEveryTrial) {
+  const CampaignResult result =
+      RunCampaign(LoadScenarioFile(Shipped("paper_gilc")));
   ExpectMonotoneConvergence(result, 0.05);  // paper: 0.309 / 1.92 = 16%
 }
 
 TEST(PaperScenariosTest, SameScenarioAndSeedGiveBitIdenticalResults) {
-  const Scenario scenario = LoadScenarioFile(Shipped("paper_gilc"), {"trials=3"});
+  const Scenario scenario =
+      LoadScenarioFile(Shipped("paper_gilc"), {"trials=3"});
   const CampaignResult a = RunCampaign(scenario);
   const CampaignResult b = RunCampaign(scenario);
   ASSERT_EQ(a.trials.size(), b.trials.size());
@@ -69,7 +73,8 @@ TEST(PaperScenariosTest, GradientStepAboveTheBoundDivergesWithExitCode3) {
       std::string(HBIRD_TEST_BINARY) + " run " + Shipped("paper_gilc") +
       " --out " + out.string() +
       " --set law.name=gradient --set 'law.settings={beta: 1.0e+3}'"
-      " --set trials=6 --quiet 2>" + (out.string() + ".err");
+      " --set trials=6 --quiet 2>" +
+      (out.string() + ".err");
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 3);
@@ -89,8 +94,8 @@ TEST(PaperScenariosTest, RunWritesTheSummaryShapeOtherToolsRead) {
   const fs::path out = fs::temp_directory_path() / "hbird_summary_test";
   fs::remove_all(out);
   const std::string command = std::string(HBIRD_TEST_BINARY) + " run " +
-                              Shipped("paper_noilc") + " --out " + out.string() +
-                              " --set trials=2 --quiet";
+                              Shipped("paper_noilc") + " --out " +
+                              out.string() + " --set trials=2 --quiet";
   ASSERT_EQ(std::system(command.c_str()), 0);
   std::ifstream in(out / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);

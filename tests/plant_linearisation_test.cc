@@ -15,9 +15,9 @@
 namespace hbird {
 namespace {
 
-constexpr double kSample = 0.01;   // s
-constexpr double kPhysics = 0.001; // s
-constexpr int kSteps = 10;         // physics steps per ILC sample
+constexpr double kSample = 0.01;    // s
+constexpr double kPhysics = 0.001;  // s
+constexpr int kSteps = 10;          // physics steps per ILC sample
 
 double RelativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).norm() / b.norm();
@@ -44,7 +44,8 @@ FeedbackSettings Stabiliser() {
 TEST(PlantLinearisationTest, RungeKuttaPhysicsMatchesExactZeroOrderHold) {
   // RK4 integrates a held torque on a double integrator exactly, so the
   // linearised MJCF and the analytic ZOH model must agree to FD accuracy.
-  const Plant plant = Plant::Load(testing::IdealPlantSettings(Integrator::kRk4));
+  const Plant plant =
+      Plant::Load(testing::IdealPlantSettings(Integrator::kRk4));
   for (const FeedbackSettings& feedback : {FeedbackSettings{}, Stabiliser()}) {
     const DiscreteLinearModel mjcf = LinearisePlant(plant, feedback, kSample);
     const DiscreteLinearModel paper = Analytic(feedback);
@@ -62,11 +63,13 @@ TEST(PlantLinearisationTest, EulerPhysicsOvershootsTheFirstMarkovParameter) {
   // h^2 a k (k + 1) / 2 instead of Ts^2 a / 2: a first Markov parameter
   // (k + 1) / k = 1.1 times the exact one at k = 10. This is the integrator's
   // own error, not the linearisation's, so the bound is 1% around 1.1.
-  const Plant plant = Plant::Load(testing::IdealPlantSettings(Integrator::kEuler));
+  const Plant plant =
+      Plant::Load(testing::IdealPlantSettings(Integrator::kEuler));
   const DiscreteLinearModel mjcf = LinearisePlant(plant, {}, kSample);
   const DiscreteLinearModel paper = Analytic({});
-  const Eigen::MatrixXd ratio = MarkovParameter(mjcf, 0).diagonal().cwiseQuotient(
-      MarkovParameter(paper, 0).diagonal());
+  const Eigen::MatrixXd ratio =
+      MarkovParameter(mjcf, 0).diagonal().cwiseQuotient(
+          MarkovParameter(paper, 0).diagonal());
   for (int axis = 0; axis < 3; ++axis) {
     EXPECT_NEAR(ratio(axis), (kSteps + 1.0) / kSteps, 0.01) << "axis " << axis;
   }
@@ -92,18 +95,21 @@ double PredictionError(const Plant& plant, const FeedbackSettings& feedback,
   TrialRunner runner(plant, {kSample, n + 1, feedback});
   Eigen::MatrixXd torque = Eigen::MatrixXd::Zero(n + 1, 3);
   for (int k = 0; k < n; ++k) torque.row(k) = u.segment<3>(3 * k).transpose();
-  const TrialRecord record = runner.Run(1, torque, Eigen::MatrixXd::Zero(n + 1, 3));
+  const TrialRecord record =
+      runner.Run(1, torque, Eigen::MatrixXd::Zero(n + 1, 3));
   EXPECT_FALSE(record.diverged);
   Eigen::VectorXd simulated(3 * n);
   for (int k = 0; k < n; ++k) {
-    for (int c = 0; c < 3; ++c) simulated[3 * k + c] = record.output_rad(k + degrees[c], c);
+    for (int c = 0; c < 3; ++c)
+      simulated[3 * k + c] = record.output_rad(k + degrees[c], c);
   }
   return (simulated - predicted).norm() / predicted.norm();
 }
 
 TEST(PlantLinearisationTest, LiftedModelPredictsTheOpenLoopSimulation) {
   const Plant plant = Plant::Load(testing::IdealPlantSettings());
-  EXPECT_LT(PredictionError(plant, {}, LinearisePlant(plant, {}, kSample)), 1e-3);
+  EXPECT_LT(PredictionError(plant, {}, LinearisePlant(plant, {}, kSample)),
+            1e-3);
 }
 
 TEST(PlantLinearisationTest, LiftedModelPredictsTheStabilisedSimulation) {
@@ -120,13 +126,15 @@ TEST(PlantLinearisationTest, MotorLagIsPartOfTheLinearisedModel) {
   PlantSettings settings = testing::IdealPlantSettings();
   settings.motor_time_constant_s = 0.0125;  // RotorS, spin-up
   const Plant plant = Plant::Load(settings);
-  const DiscreteLinearModel lagged = LinearisePlant(plant, Stabiliser(), kSample);
+  const DiscreteLinearModel lagged =
+      LinearisePlant(plant, Stabiliser(), kSample);
   EXPECT_EQ(lagged.num_states(), 10);
   EXPECT_LT(PredictionError(plant, Stabiliser(), lagged), 1e-3);
   // The lag delays the torque: the first Markov parameter shrinks.
   const Plant instant = Plant::Load(testing::IdealPlantSettings());
   EXPECT_LT(MarkovParameter(lagged, 0)(0, 0),
-            0.8 * MarkovParameter(LinearisePlant(instant, Stabiliser(), kSample), 0)(0, 0));
+            0.8 * MarkovParameter(
+                      LinearisePlant(instant, Stabiliser(), kSample), 0)(0, 0));
 }
 
 }  // namespace

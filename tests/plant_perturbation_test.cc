@@ -60,9 +60,10 @@ TEST(PlantPerturbation, EditsItsOwnCopyAndLeavesTheNominalModelAlone) {
 }
 
 TEST(PlantPerturbation, ScenarioSectionParsesValidatesAndRoundTrips) {
-  const std::string text = "plant: {model_file: " + testing::ShippedModelPath() +
-                           "}\nperturbation:\n  inertia_scale: [2, 2, 1]\n"
-                           "  input_delay_samples: 2\n  mass_scale: 1.2\n";
+  const std::string text =
+      "plant: {model_file: " + testing::ShippedModelPath() +
+      "}\nperturbation:\n  inertia_scale: [2, 2, 1]\n"
+      "  input_delay_samples: 2\n  mass_scale: 1.2\n";
   const Scenario s = ParseScenario(text, "/tmp/p.yaml");
   EXPECT_EQ(s.perturbation.inertia_scale, (Vec3{2, 2, 1}));
   EXPECT_EQ(s.perturbation.input_delay_samples, 2);
@@ -70,14 +71,16 @@ TEST(PlantPerturbation, ScenarioSectionParsesValidatesAndRoundTrips) {
   EXPECT_EQ(again.perturbation, s.perturbation);
   EXPECT_EQ(EmitResolved(again), EmitResolved(s));
   try {
-    ParseScenario(text, "/tmp/p.yaml", {"perturbation.inertia_scale=[1, 0, 1]"});
+    ParseScenario(text, "/tmp/p.yaml",
+                  {"perturbation.inertia_scale=[1, 0, 1]"});
     FAIL() << "a zero inertia scale must be rejected";
   } catch (const ScenarioError& error) {
     EXPECT_NE(std::string(error.what()).find("perturbation.inertia_scale[1]"),
               std::string::npos)
         << error.what();
   }
-  EXPECT_THROW(ParseScenario(text, "/tmp/p.yaml", {"perturbation.input_delay_samples=-1"}),
+  EXPECT_THROW(ParseScenario(text, "/tmp/p.yaml",
+                             {"perturbation.input_delay_samples=-1"}),
                ScenarioError);
 }
 

@@ -15,7 +15,7 @@ namespace {
 constexpr double kIxx = 10.7e-3, kIyy = 10.7e-3, kIzz = 18.4e-3;  // Table 2
 constexpr double kMass = 0.547;                                   // Table 2
 constexpr double kArm = 0.168;                                    // Table 2
-constexpr double kThrust = 8.54858e-6;  // RotorS k_f, N/(rad/s)^2
+constexpr double kThrust = 8.54858e-6;     // RotorS k_f, N/(rad/s)^2
 constexpr double kDrag = 0.016 * kThrust;  // RotorS k_m * k_f, N m/(rad/s)^2
 
 TEST(PlantTest, CompiledMassAndInertiaAreTable2) {
@@ -42,7 +42,7 @@ TEST(PlantTest, AllocationIsEquation53WithAlternatingYawRow) {
       kDrag, -kDrag, kDrag, -kDrag;
   EXPECT_LT((plant.rotors().allocation() - expected).cwiseAbs().maxCoeff(),
             1e-6 * kDrag);
-  EXPECT_DOUBLE_EQ(plant.rotors().omega_max_rad_s(), 200.0);  // Table 2
+  EXPECT_DOUBLE_EQ(plant.rotors().omega_max_rad_s(), 200.0);     // Table 2
   EXPECT_DOUBLE_EQ(plant.rotors().rotor_inertia_kgm2(), 47e-6);  // Table 2
 }
 
@@ -82,16 +82,19 @@ TEST(PlantTest, EachTorqueThroughTheMixerTurnsOnlyItsOwnAxisWithItsSign) {
   for (int axis = 0; axis < 3; ++axis) {
     for (double sign : {1.0, -1.0}) {
       const double tau = sign * 1e-3;  // N m, u2 / u3 / u4
-      const Eigen::Vector4d w =
-          plant.rotors().Mix(plant.collective_thrust_n(), tau * Eigen::Vector3d::Unit(axis));
+      const Eigen::Vector4d w = plant.rotors().Mix(
+          plant.collective_thrust_n(), tau * Eigen::Vector3d::Unit(axis));
       for (int i = 0; i < 4; ++i) {
         ASSERT_GE(w[i], 0.0);
         ASSERT_LE(w[i], plant.rotors().max_control());
       }
-      const Eigen::Vector3d acc = BodyAcceleration(plant, w, Eigen::Vector3d::Zero());
-      EXPECT_NEAR(acc[axis], tau / inertia[axis], 0.01 * std::abs(tau) / inertia[axis]);
+      const Eigen::Vector3d acc =
+          BodyAcceleration(plant, w, Eigen::Vector3d::Zero());
+      EXPECT_NEAR(acc[axis], tau / inertia[axis],
+                  0.01 * std::abs(tau) / inertia[axis]);
       for (int other = 0; other < 3; ++other) {
-        if (other != axis) EXPECT_NEAR(acc[other], 0.0, 1e-6 * std::abs(acc[axis]));
+        if (other != axis)
+          EXPECT_NEAR(acc[other], 0.0, 1e-6 * std::abs(acc[axis]));
       }
     }
   }
@@ -125,7 +128,8 @@ TEST(PlantTest, GyroscopicCouplingHasTheSignOfTheStateEquations) {
   // which no cross product -omega x h can give).
   const Plant plant = Plant::Load(testing::IdealPlantSettings());
   const RotorSet& rotors = plant.rotors();
-  const Eigen::Vector4d w(150.0 * 150.0, 120.0 * 120.0, 150.0 * 150.0, 120.0 * 120.0);
+  const Eigen::Vector4d w(150.0 * 150.0, 120.0 * 120.0, 150.0 * 150.0,
+                          120.0 * 120.0);
   const double omega_bar = 150.0 - 120.0 + 150.0 - 120.0;  // rad/s
   const double jp = 47e-6;
   const double p = 0.3, q = -0.2, r = 0.1;  // rad/s
@@ -133,7 +137,6 @@ TEST(PlantTest, GyroscopicCouplingHasTheSignOfTheStateEquations) {
   EXPECT_NEAR(tau.x(), q * jp * omega_bar, 1e-15);
   EXPECT_NEAR(tau.y(), -p * jp * omega_bar, 1e-15);
   EXPECT_NEAR(tau.z(), 0.0, 1e-15);
-
 }
 
 TEST(TrialRunnerTest, GyroscopicTorqueCouplesPitchRateIntoRoll) {
@@ -153,14 +156,16 @@ TEST(TrialRunnerTest, GyroscopicTorqueCouplesPitchRateIntoRoll) {
     PlantSettings settings = testing::IdealPlantSettings(Integrator::kRk4);
     settings.gyroscopic = gyroscopic;
     const Plant plant = Plant::Load(settings);
-    w = plant.rotors().Mix(plant.collective_thrust_n(), {0, pitch_torque, yaw_torque});
+    w = plant.rotors().Mix(plant.collective_thrust_n(),
+                           {0, pitch_torque, yaw_torque});
     TrialRunner runner(plant, {0.01, rows, {}});
-    const TrialRecord record = runner.Run(1, torque, Eigen::MatrixXd::Zero(rows, 3));
+    const TrialRecord record =
+        runner.Run(1, torque, Eigen::MatrixXd::Zero(rows, 3));
     ASSERT_FALSE(record.diverged);
     roll_at_end[gyroscopic] = record.output_rad(rows - 1, 0);
   }
-  const double omega_bar = std::sqrt(w[0]) - std::sqrt(w[1]) + std::sqrt(w[2]) -
-                           std::sqrt(w[3]);
+  const double omega_bar =
+      std::sqrt(w[0]) - std::sqrt(w[1]) + std::sqrt(w[2]) - std::sqrt(w[3]);
   ASSERT_GT(omega_bar, 0.0);
   const double alpha = pitch_torque / kIyy;
   const double expected = 47e-6 * omega_bar * alpha / (6.0 * kIxx);
@@ -172,15 +177,17 @@ TEST(PlantTest, EulerAnglesOfKnownRotations) {
   // 0.3 rad about x, then compose yaw 0.2 and pitch -0.1 (ZYX).
   double quat[4];
   const double roll = 0.3, pitch = -0.1, yaw = 0.2;
-  const Eigen::Quaterniond q = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                               Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
+  const Eigen::Quaterniond q =
+      Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+      Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+      Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
   quat[0] = q.w(), quat[1] = q.x(), quat[2] = q.y(), quat[3] = q.z();
   const Eigen::Vector3d angles = EulerZyxFromQuaternion(quat);
   EXPECT_NEAR(angles[0], roll, 1e-12);
   EXPECT_NEAR(angles[1], pitch, 1e-12);
   EXPECT_NEAR(angles[2], yaw, 1e-12);
-  EXPECT_NEAR(TiltAngle(quat), std::acos(std::cos(roll) * std::cos(pitch)), 1e-12);
+  EXPECT_NEAR(TiltAngle(quat), std::acos(std::cos(roll) * std::cos(pitch)),
+              1e-12);
 }
 
 TEST(PlantTest, MissingModelFileIsAOneLineError) {
@@ -198,12 +205,14 @@ TEST(PlantTest, MissingModelFileIsAOneLineError) {
 }
 
 TEST(TrialRunnerTest, RollTorqueHeldForOneSecondGivesHalfAlphaTSquared) {
-  const Plant plant = Plant::Load(testing::IdealPlantSettings(Integrator::kRk4));
+  const Plant plant =
+      Plant::Load(testing::IdealPlantSettings(Integrator::kRk4));
   const int rows = 101;  // 1 s at 10 ms
   TrialRunner runner(plant, {0.01, rows, {}});
   Eigen::MatrixXd torque = Eigen::MatrixXd::Zero(rows, 3);
   torque.col(0).setConstant(1e-3);  // N m
-  const TrialRecord record = runner.Run(1, torque, Eigen::MatrixXd::Zero(rows, 3));
+  const TrialRecord record =
+      runner.Run(1, torque, Eigen::MatrixXd::Zero(rows, 3));
   ASSERT_FALSE(record.diverged);
   const double expected = 0.5 * (1e-3 / kIxx) * 1.0 * 1.0;  // rad at t = 1 s
   EXPECT_NEAR(record.output_rad(rows - 1, 0), expected, 0.01 * expected);
@@ -219,7 +228,8 @@ TEST(TrialRunnerTest, TorqueBeyondRotorAuthorityIsClippedAndCounted) {
   // Authority about x at trim: l b Omega_max^2 / 2 * 2 rotors = 0.0574 N m.
   Eigen::MatrixXd torque = Eigen::MatrixXd::Zero(rows, 3);
   torque.block(0, 0, 10, 1).setConstant(0.2);
-  const TrialRecord record = runner.Run(1, torque, Eigen::MatrixXd::Zero(rows, 3));
+  const TrialRecord record =
+      runner.Run(1, torque, Eigen::MatrixXd::Zero(rows, 3));
   EXPECT_EQ(record.saturated_samples, 10);
   const double authority = kArm * kThrust * 40000.0;  // rotor 2 full, 4 off
   EXPECT_NEAR(record.applied_torque_nm(0, 0), authority, 1e-9);
@@ -230,8 +240,10 @@ TEST(TrialRunnerTest, DivergingTrialIsFlaggedNotCrashed) {
   const int rows = 201;
   TrialRunner runner(plant, {0.01, rows, {}});
   Eigen::MatrixXd torque = Eigen::MatrixXd::Zero(rows, 3);
-  torque.col(1).setConstant(0.05);  // ~4.7 rad/s^2: past the tilt limit in 0.6 s
-  const TrialRecord record = runner.Run(1, torque, Eigen::MatrixXd::Zero(rows, 3));
+  torque.col(1).setConstant(
+      0.05);  // ~4.7 rad/s^2: past the tilt limit in 0.6 s
+  const TrialRecord record =
+      runner.Run(1, torque, Eigen::MatrixXd::Zero(rows, 3));
   EXPECT_TRUE(record.diverged);
   EXPECT_NE(record.divergence_reason.find("tilt"), std::string::npos);
 }
@@ -258,21 +270,24 @@ TEST(PlantTest, ComAboveThePivotMakesAnInvertedPendulum) {
   // through a perturbed copy (MuJoCo's compiled "inertial frame = body
   // frame" shortcut must not hide the edit).
   constexpr double kTilt = 0.1, kHeight = 0.002;
-  const double expected =
-      kMass * 9.81 * kHeight * std::sin(kTilt) / (kIxx + kMass * kHeight * kHeight);
+  const double expected = kMass * 9.81 * kHeight * std::sin(kTilt) /
+                          (kIxx + kMass * kHeight * kHeight);
   PlantSettings above = testing::IdealPlantSettings();
   above.com_offset_m = {0, 0, kHeight};
-  EXPECT_NEAR(RollAccelerationAtTilt(Plant::Load(above), kTilt), expected, 0.01 * expected);
+  EXPECT_NEAR(RollAccelerationAtTilt(Plant::Load(above), kTilt), expected,
+              0.01 * expected);
   PlantSettings below = testing::IdealPlantSettings();
   below.com_offset_m = {0, 0, -kHeight};
-  EXPECT_NEAR(RollAccelerationAtTilt(Plant::Load(below), kTilt), -expected, 0.01 * expected);
+  EXPECT_NEAR(RollAccelerationAtTilt(Plant::Load(below), kTilt), -expected,
+              0.01 * expected);
 
   const Plant nominal = Plant::Load(testing::IdealPlantSettings());
   EXPECT_NEAR(RollAccelerationAtTilt(nominal, kTilt), 0.0, 1e-12);
   PerturbationSettings perturbation;
   perturbation.com_offset_m = {0, 0, kHeight};
   const Plant perturbed = Plant::Perturbed(nominal, perturbation);
-  EXPECT_NEAR(RollAccelerationAtTilt(perturbed, kTilt), expected, 0.01 * expected);
+  EXPECT_NEAR(RollAccelerationAtTilt(perturbed, kTilt), expected,
+              0.01 * expected);
   EXPECT_NEAR(RollAccelerationAtTilt(nominal, kTilt), 0.0, 1e-12);  // untouched
 }
 

@@ -115,7 +115,8 @@ TEST(PredictedConvergence, NormOptimalConvergesForEveryGainUpToTwo) {
                                nominal.relative_degrees());
   auto law = Make("norm-optimal", {{"r", {1e-6}}});
   law->Reset(nominal);
-  EXPECT_GT(MeasureContraction(FlyOnPlant(*law, plant, r, 40)).final_ratio, 1.0);
+  EXPECT_GT(MeasureContraction(FlyOnPlant(*law, plant, r, 40)).final_ratio,
+            1.0);
 }
 
 TEST(PredictedConvergence, PredictionEqualsMeasurementOnLinearPlants) {
@@ -124,8 +125,8 @@ TEST(PredictedConvergence, PredictionEqualsMeasurementOnLinearPlants) {
   const DenseLiftedModel heavier = Lifted(Stand(1.6));
   const DelayedLiftedModel plant(heavier, 1);
   const Eigen::VectorXd r = RandomReference(nominal.output_size());
-  const std::vector<std::pair<std::string,
-                              std::map<std::string, std::vector<double>>>>
+  const std::vector<
+      std::pair<std::string, std::map<std::string, std::vector<double>>>>
       laws = {{"gradient", {}},
               {"norm-optimal", {{"r", {1e-4}}}},
               {"p-type", {{"kp", {2.0}}}},
@@ -146,9 +147,9 @@ TEST(PredictedConvergence, PredictionEqualsMeasurementOnLinearPlants) {
                 1e-6 * measured.final_ratio);
     EXPECT_EQ(predicted.monotone, measured.monotone);
     // The dense map agrees with the operator form it was built from.
-    const Eigen::MatrixXd map = ErrorMap(
-        plant.ToDense(),
-        LearningMatrix(*law, plant.input_size(), plant.output_size()));
+    const Eigen::MatrixXd map =
+        ErrorMap(plant.ToDense(),
+                 LearningMatrix(*law, plant.input_size(), plant.output_size()));
     Eigen::VectorXd e = r;
     for (int k = 1; k < kTrials; ++k) e = map * e;
     EXPECT_NEAR(e.norm() / r.norm(), measured.final_ratio,

@@ -27,17 +27,19 @@ std::string ReadFile(const fs::path& path) {
 class SweepTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("hbird_sweep_" + std::string(::testing::UnitTest::GetInstance()
-                                             ->current_test_info()
-                                             ->name()));
+    dir_ =
+        fs::temp_directory_path() /
+        ("hbird_sweep_" +
+         std::string(
+             ::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     // Tiny: 6 cases of 4 trials of 2 s at 20 ms (N = 100 per channel).
     file_ = (dir_ / "tiny.yaml").string();
-    std::ofstream(file_) << "name: tiny\ntrials: 4\nplant: {model_file: "
-                         << testing::ShippedModelPath() << "}\n"
-                         << R"(timing: {sample_period_s: 0.02, trial_length_s: 2.0}
+    std::ofstream(file_)
+        << "name: tiny\ntrials: 4\nplant: {model_file: "
+        << testing::ShippedModelPath() << "}\n"
+        << R"(timing: {sample_period_s: 0.02, trial_length_s: 2.0}
 reference:
   roll: {type: sine, amplitude_rad: 0.05, start_s: 0.2, period_s: 1.6}
   pitch: {type: sine, amplitude_rad: 0.05, start_s: 0.2, period_s: 1.6}
@@ -64,7 +66,8 @@ sweep:
     return RunSweep(options, err);
   }
   std::string Table(const std::string& out) {
-    return ReadFile(dir_ / out / "sweep.csv") + ReadFile(dir_ / out / "sweep.json");
+    return ReadFile(dir_ / out / "sweep.csv") +
+           ReadFile(dir_ / out / "sweep.json");
   }
 
   fs::path dir_;
@@ -74,7 +77,8 @@ sweep:
 TEST_F(SweepTest, GridEnumeratesTheCartesianProductLastKeyFastest) {
   const SweepSpec spec = LoadSweepSpec(file_);
   ASSERT_EQ(spec.cases.size(), 6u);
-  EXPECT_EQ(spec.cases[1].overrides[0], "perturbation.inertia_scale=[0.5, 0.5, 1]");
+  EXPECT_EQ(spec.cases[1].overrides[0],
+            "perturbation.inertia_scale=[0.5, 0.5, 1]");
   EXPECT_EQ(spec.cases[1].parameters[1].label, "norm-optimal");
   EXPECT_EQ(spec.cases[2].parameters[0].value, 1.0);
   EXPECT_EQ(CaseScenario(spec, spec.cases[5], {}).perturbation.inertia_scale,
@@ -85,13 +89,15 @@ TEST_F(SweepTest, GridEnumeratesTheCartesianProductLastKeyFastest) {
 
 TEST_F(SweepTest, MonteCarloDrawsDependOnlyOnSeedAndIndex) {
   const std::vector<std::string> mc = {
-      "sweep.grid=", "sweep.monte_carlo={cases: 5, seed: 3, parameters: "
-                     "{perturbation.mass_scale: {uniform: [0.5, 1.5]}, "
-                     "perturbation.input_delay_samples: {choice: [0, 1, 2]}}}"};
+      "sweep.grid=",
+      "sweep.monte_carlo={cases: 5, seed: 3, parameters: "
+      "{perturbation.mass_scale: {uniform: [0.5, 1.5]}, "
+      "perturbation.input_delay_samples: {choice: [0, 1, 2]}}}"};
   const SweepSpec a = LoadSweepSpec(file_, {"sweep.grid=", mc[1]});
   const SweepSpec b = LoadSweepSpec(file_, {"sweep.grid=", mc[1]});
   ASSERT_EQ(a.cases.size(), 5u);
-  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(a.cases[i].overrides, b.cases[i].overrides);
+  for (std::size_t i = 0; i < 5; ++i)
+    EXPECT_EQ(a.cases[i].overrides, b.cases[i].overrides);
   EXPECT_NE(a.cases[0].overrides, a.cases[1].overrides);
   for (const SweepCase& c : a.cases) {
     const double m = *c.parameters[0].value;
@@ -113,8 +119,9 @@ TEST_F(SweepTest, OneAndTwoWorkersAndMergedShardsGiveIdenticalTables) {
                         (dir_ / "merged").string());
   EXPECT_EQ(Table("merged"), Table("one"));
   // Incomplete or mixed inputs are refused.
-  EXPECT_THROW(MergeSweepDirectories({(dir_ / "s1").string()}, (dir_ / "m2").string()),
-               ScenarioError);
+  EXPECT_THROW(
+      MergeSweepDirectories({(dir_ / "s1").string()}, (dir_ / "m2").string()),
+      ScenarioError);
 }
 
 TEST_F(SweepTest, ResumeKeepsFinishedCasesAndRunsOnlyTheRest) {
@@ -139,11 +146,11 @@ TEST_F(SweepTest, TwoShardsThroughGnuParallelMergeToTheSingleRun) {
   const std::string d = dir_.string();
   Run("single", 2);
   const std::string shards =
-      "parallel --halt now,fail=1 '" + hbird + " sweep " + file_ + " -q -j 1 --shard {}/2 --out " +
-      d + "/shard{}' ::: 1 2 >/dev/null";
+      "parallel --halt now,fail=1 '" + hbird + " sweep " + file_ +
+      " -q -j 1 --shard {}/2 --out " + d + "/shard{}' ::: 1 2 >/dev/null";
   ASSERT_EQ(std::system(shards.c_str()), 0) << shards;
-  const std::string merge = hbird + " merge " + d + "/shard1 " + d + "/shard2 --out " + d +
-                            "/merged >/dev/null";
+  const std::string merge = hbird + " merge " + d + "/shard1 " + d +
+                            "/shard2 --out " + d + "/merged >/dev/null";
   ASSERT_EQ(std::system(merge.c_str()), 0) << merge;
   EXPECT_EQ(Table("merged"), Table("single"));
 }

@@ -14,7 +14,8 @@ inline std::string ShippedModelPath() {
 
 // The shipped model with every effect the paper's analytic model lacks
 // switched off (joint damping and friction, rotor gyroscopic torque).
-inline PlantSettings IdealPlantSettings(Integrator integrator = Integrator::kEuler) {
+inline PlantSettings IdealPlantSettings(
+    Integrator integrator = Integrator::kEuler) {
   PlantSettings settings;
   settings.model_file = ShippedModelPath();
   settings.integrator = integrator;

@@ -13,7 +13,8 @@ namespace hbird {
 // `output`: S x 3 true angles, row n at time n Ts. Row n of the result is
 // row n - delay of `output` (row 0 before the first sample) plus noise.
 Eigen::MatrixXd Measure(const Eigen::MatrixXd& output,
-                        const MeasurementSettings& settings, std::uint64_t seed);
+                        const MeasurementSettings& settings,
+                        std::uint64_t seed);
 
 inline bool IsIdeal(const MeasurementSettings& s) {
   return s.delay_samples == 0 && s.noise_std_rad[0] == 0 &&

@@ -13,9 +13,9 @@ namespace hbird {
 
 // One row group of a paper table: a law's error norms at the trials given.
 struct PaperTableEntry {
-  std::string law_label;      // as the paper prints it
-  std::string scenario;       // the hbird scenario that reproduces it
-  std::vector<int> trials;    // the trials the paper reports
+  std::string law_label;                // as the paper prints it
+  std::string scenario;                 // the hbird scenario that reproduces it
+  std::vector<int> trials;              // the trials the paper reports
   std::array<std::string, 2> channels;  // hbird channel names, e.g. pitch
   std::array<std::string, 2> channel_labels;  // the paper's column headings
   std::array<std::vector<double>, 2> paper_values;
@@ -39,7 +39,8 @@ struct PaperOptions {
 // Runs each scenario into output_directory/<scenario>, writes
 // output_directory/<table>.csv and prints the tables as Markdown on `out`.
 // Returns an ExitCode (commands.h).
-int PaperCommand(const PaperOptions& options, std::ostream& out, std::ostream& err);
+int PaperCommand(const PaperOptions& options, std::ostream& out,
+                 std::ostream& err);
 
 }  // namespace hbird
 

@@ -88,7 +88,8 @@ struct MeasuredContraction {
   double rate = ContractionPrediction::kNaN;         // (.)^(1/(K-1))
   double last_ratio = ContractionPrediction::kNaN;   // ||e_K|| / ||e_{K-1}||
   bool monotone = true;
-  int trials_to_10_percent = -1;  // first k with ||e_k|| <= 0.1 ||e_1||; -1: never
+  int trials_to_10_percent =
+      -1;  // first k with ||e_k|| <= 0.1 ||e_1||; -1: never
   int trials_to_1_percent = -1;
 };
 MeasuredContraction MeasureContraction(const Eigen::VectorXd& error_norms);

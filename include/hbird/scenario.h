@@ -26,12 +26,13 @@ struct PlantSettings {
   // Negative = keep the value in the MJCF file.
   double joint_damping_nms_per_rad = -1.0;
   double joint_frictionloss_nm = -1.0;
-  bool gyroscopic = true;            // rotor J_p * Omega coupling
+  bool gyroscopic = true;              // rotor J_p * Omega coupling
   double motor_time_constant_s = 0.0;  // 0 = no lag
   // Total rotor thrust around which torques are mixed; negative = half of the
   // maximum (4 b Omega_max^2 / 2), which leaves equal up/down authority.
   double collective_thrust_n = -1.0;
-  double tilt_limit_rad = 0.7;  // beyond this tilt the trial is declared diverged
+  double tilt_limit_rad =
+      0.7;  // beyond this tilt the trial is declared diverged
 };
 
 struct TimingSettings {
@@ -73,7 +74,7 @@ struct ControllerModelSettings {
 struct PerturbationSettings {
   Vec3 inertia_scale = {1.0, 1.0, 1.0};  // body_inertia per body axis
   double mass_scale = 1.0;
-  Vec3 com_offset_m = {0.0, 0.0, 0.0};  // added to plant.com_offset_m
+  Vec3 com_offset_m = {0.0, 0.0, 0.0};    // added to plant.com_offset_m
   double thrust_coefficient_scale = 1.0;  // b in the rotors' gear
   double drag_coefficient_scale = 1.0;    // d in the rotors' gear
   double arm_length_scale = 1.0;          // rotor sites' distance from the hub
@@ -157,7 +158,7 @@ struct RenderSettings {
   std::string camera = "stand";  // an MJCF camera, or "free"
   bool shadows = true;
   bool reflections = true;
-  std::vector<int> trials = {1, kLastTrial};  // 1-based, or kLastTrial
+  std::vector<int> trials = {1, kLastTrial};        // 1-based, or kLastTrial
   RenderLayout layout = RenderLayout::kSideBySide;  // side-by-side: 2 trials
 };
 

@@ -10,7 +10,9 @@ namespace hbird {
 struct Shard {
   int index = 1;  // 1-based
   int count = 1;
-  bool Contains(int case_index) const { return case_index % count == index - 1; }
+  bool Contains(int case_index) const {
+    return case_index % count == index - 1;
+  }
 };
 
 // "i/N" with 1 <= i <= N. Throws ScenarioError "--shard TEXT: expected ...".

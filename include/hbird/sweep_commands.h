@@ -16,7 +16,8 @@ int SweepCommand(SweepOptions options, const std::string& shard_text,
                  std::ostream& out, std::ostream& err);
 
 int MergeCommand(const std::vector<std::string>& directories,
-                 const std::string& output, std::ostream& out, std::ostream& err);
+                 const std::string& output, std::ostream& out,
+                 std::ostream& err);
 
 }  // namespace hbird
 

@@ -16,8 +16,8 @@
 #ifndef HBIRD_SWEEP_RUNNER_H_
 #define HBIRD_SWEEP_RUNNER_H_
 
-#include <nlohmann/json.hpp>
 #include <iosfwd>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 

@@ -47,7 +47,8 @@ std::vector<Eigen::MatrixXd> DecoupledChannelBlocks(const Eigen::MatrixXd& map,
   std::vector<Eigen::MatrixXd> blocks;
   const Eigen::Index n = map.rows() / channels;
   for (int c = 0; c < channels; ++c) {
-    blocks.push_back(map(Eigen::seqN(c, n, channels), Eigen::seqN(c, n, channels)));
+    blocks.push_back(
+        map(Eigen::seqN(c, n, channels), Eigen::seqN(c, n, channels)));
   }
   return blocks;
 }
@@ -105,8 +106,9 @@ Eigen::MatrixXd ErrorMap(const Eigen::MatrixXd& g_true,
 }
 
 double SpectralRadius(const Eigen::MatrixXd& matrix) {
-  const Eigen::EigenSolver<Eigen::MatrixXd> solver(matrix,
-                                                   /*computeEigenvectors=*/false);
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(
+      matrix,
+      /*computeEigenvectors=*/false);
   if (solver.info() != Eigen::Success) return ContractionPrediction::kNaN;
   return solver.eigenvalues().cwiseAbs().maxCoeff();
 }
@@ -135,9 +137,9 @@ ContractionPrediction PredictContraction(LearningLaw& law,
     prediction.rate = std::pow(prediction.final_ratio, 1.0 / (trials - 1));
   }
   if (with_spectrum) {
-    const Eigen::MatrixXd map =
-        ErrorMap(g_true.ToDense(), LearningMatrix(law, g_true.input_size(),
-                                                  g_true.output_size()));
+    const Eigen::MatrixXd map = ErrorMap(
+        g_true.ToDense(),
+        LearningMatrix(law, g_true.input_size(), g_true.output_size()));
     const std::vector<Eigen::MatrixXd> blocks =
         DecoupledChannelBlocks(map, g_true.num_outputs());
     if (blocks.empty()) {

@@ -17,7 +17,8 @@ class AerodynamicModel {
   AerodynamicModel(const AerodynamicsSettings& settings,
                    const std::array<Eigen::Vector3d, 4>& rotor_positions_m);
 
-  Wrench FromWind(const Eigen::Vector3d& wind_mps, const BodyState& state) const;
+  Wrench FromWind(const Eigen::Vector3d& wind_mps,
+                  const BodyState& state) const;
 
  private:
   double half_rho_cda_;  // 0.5 rho CdA, kg/m

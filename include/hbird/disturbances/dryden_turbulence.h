@@ -23,7 +23,7 @@ inline constexpr double kMetresPerFoot = 0.3048;
 inline constexpr double kMetresPerSecondPerKnot = 1852.0 / 3600.0;
 
 struct DrydenIntensity {
-  std::array<double, 3> sigma_mps;      // u, v, w
+  std::array<double, 3> sigma_mps;       // u, v, w
   std::array<double, 3> scale_length_m;  // L_u, L_v, L_w
 };
 
@@ -42,14 +42,16 @@ class DrydenTurbulence final : public WindField {
   // approximates), which should be far below the shortest time constant
   // L / V; see UpdatePeriod.
   DrydenTurbulence(const DrydenIntensity& intensity, double airspeed_mps,
-                   double update_period_s, const Eigen::Vector3d& mean_wind_mps);
+                   double update_period_s,
+                   const Eigen::Vector3d& mean_wind_mps);
 
   // The coarsest of the candidate periods (ILC sample, physics step) that is
   // at most 1/50 of the shortest filter time constant: the wind then changes
   // by a few percent of its range between updates at most, and evaluating it
   // costs next to nothing per physics step.
-  static double UpdatePeriod(const DrydenIntensity& intensity, double airspeed_mps,
-                             double sample_period_s, double timestep_s);
+  static double UpdatePeriod(const DrydenIntensity& intensity,
+                             double airspeed_mps, double sample_period_s,
+                             double timestep_s);
 
   void BeginTrial(std::uint64_t seed) override;
   Eigen::Vector3d Velocity(double time_s) override;

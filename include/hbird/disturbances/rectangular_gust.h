@@ -22,7 +22,8 @@ class RectangularGust final : public Disturbance {
   Wrench Evaluate(const BodyState& state) override {
     Wrench wrench;
     if (state.time_s >= start_s_ && state.time_s < end_s_) {
-      wrench.AddForceAt(force_n_, state.pivot_m + state.body_to_world * point_body_m_,
+      wrench.AddForceAt(force_n_,
+                        state.pivot_m + state.body_to_world * point_body_m_,
                         state.com_m);
     }
     return wrench;

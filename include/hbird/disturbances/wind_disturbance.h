@@ -21,7 +21,8 @@ class WindField {
 
 class WindDisturbance final : public Disturbance {
  public:
-  WindDisturbance(std::unique_ptr<WindField> field, AerodynamicModel aerodynamics)
+  WindDisturbance(std::unique_ptr<WindField> field,
+                  AerodynamicModel aerodynamics)
       : field_(std::move(field)), aerodynamics_(std::move(aerodynamics)) {}
 
   void BeginTrial(std::uint64_t seed) override { field_->BeginTrial(seed); }
@@ -37,7 +38,8 @@ class WindDisturbance final : public Disturbance {
 
 class ConstantWind final : public WindField {
  public:
-  explicit ConstantWind(const Eigen::Vector3d& wind_mps) : wind_mps_(wind_mps) {}
+  explicit ConstantWind(const Eigen::Vector3d& wind_mps)
+      : wind_mps_(wind_mps) {}
   void BeginTrial(std::uint64_t) override {}
   Eigen::Vector3d Velocity(double) override { return wind_mps_; }
 
@@ -53,7 +55,10 @@ class OneMinusCosineGust final : public WindField {
  public:
   OneMinusCosineGust(const Eigen::Vector3d& peak_wind_mps, double start_s,
                      double ramp_s, double hold_s)
-      : peak_(peak_wind_mps), start_s_(start_s), ramp_s_(ramp_s), hold_s_(hold_s) {}
+      : peak_(peak_wind_mps),
+        start_s_(start_s),
+        ramp_s_(ramp_s),
+        hold_s_(hold_s) {}
   void BeginTrial(std::uint64_t) override {}
   Eigen::Vector3d Velocity(double time_s) override {
     return Profile(time_s) * peak_;
