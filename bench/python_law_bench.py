@@ -1,7 +1,7 @@
 """What a learning law written in Python costs over a whole campaign: the
 paper_noilc campaign (N = 1000 x 3, 16 trials) with the built-in
 norm-optimal law (dense solver, the same mathematics) against the same law
-in Python (numpy Cholesky factor cached in reset; examples/python). Runs
+in Python (Cholesky factor cached in reset, scipy.linalg; examples/python). Runs
 them interleaved, `--repetitions` times each, and prints medians, the ratio
 and the cost per trial of the Python updates.
 

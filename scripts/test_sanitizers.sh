@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Builds a second tree, build-asan (HBIRD_SANITIZE=ON: ASan + UBSan, any
-# undefined behaviour fatal), and runs the test suite in it.
+# Builds the instrumented tree build-asan (clang, ASan + UBSan, any undefined
+# behaviour fatal; scripts/lib/configure_sanitized.sh) and runs the test
+# suite in it.
 #
 # Left out (ctest -LE): the label `slurm`. That test is about the job
 # scripts and the Slurm daemons; the sweep code it runs is covered by the
@@ -25,10 +26,6 @@ export ASAN_OPTIONS="$common:detect_leaks=1:strict_string_checks=1:check_initial
 export UBSAN_OPTIONS="$common:print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="$common:suppressions=$PWD/scripts/sanitizers/lsan.supp:print_suppressions=0"
 
-# -O1 and line tables only (-g1): builds much faster than -O2 -g, and is
-# enough for the sanitizers' stack traces.
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DHBIRD_SANITIZE=ON \
-  -DHBIRD_BUILD_BENCHMARKS=OFF -DHBIRD_BUILD_PYTHON=OFF >/dev/null
+source scripts/lib/configure_sanitized.sh
 cmake --build build-asan -j"$jobs"
 ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE 'slurm|install'

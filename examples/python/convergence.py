@@ -1,5 +1,6 @@
 """Runs a campaign with a learning law written in Python (norm-optimal ILC,
-paper eq. 11, with a numpy Cholesky factorisation cached in reset) and plots
+paper eq. 11, with a Cholesky factorisation (scipy's LAPACK binding)
+cached in reset) and plots
 its convergence into convergence_python.png.
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/convergence.py \
@@ -13,6 +14,7 @@ import matplotlib
 matplotlib.use("Agg")  # no display needed
 import matplotlib.pyplot as plt
 import numpy as np
+from scipy.linalg import cho_factor, cho_solve
 
 import hbird
 
@@ -51,13 +53,14 @@ class NormOptimalLaw:
         self.q_lifted = np.tile(self.q, n)
         h = toeplitz_gramian(self.g, self.q, n, m, p)
         h[np.diag_indices_from(h)] += np.tile(self.r, n)
-        # L L^T = h once; each update is then two triangular products.
-        self.lower_inverse = np.linalg.inv(np.linalg.cholesky(h))
+        # L L^T = h once (LAPACK potrf); each update is then two triangular
+        # solves. No explicit inverse: inverting costs more than factorising.
+        self.factor = cho_factor(h, lower=True, check_finite=False)
         return []
 
     def update(self, u, e):
         rhs = self.g.T @ (self.q_lifted * e)
-        return u + self.lower_inverse.T @ (self.lower_inverse @ rhs)
+        return u + cho_solve(self.factor, rhs, check_finite=False)
 
 
 def main():
