@@ -104,6 +104,11 @@ install(FILES models/hummingbird_stand.xml
         DESTINATION ${HBIRD_INSTALL_DATADIR}/models)
 install(FILES
   scenarios/dryden_moderate.yaml
+  scenarios/events_gust.yaml
+  scenarios/events_payload.yaml
+  scenarios/events_reference_switch.yaml
+  scenarios/events_reference_switch_reset.yaml
+  scenarios/manoeuvre_references.yaml
   scenarios/mismatch_com_offset.yaml
   scenarios/mismatch_inertia.yaml
   scenarios/mismatch_motor_lag.yaml

@@ -80,6 +80,7 @@ hbird_part_tests(disturbances SOURCES
   disturbances/disturbances_test.cc
   LIBS hbird_disturbances hbird_trial)
 hbird_part_tests(trial SOURCES
+  trial/campaign_events_test.cc
   trial/campaign_safety_test.cc
   trial/lift_rows_test.cc
   trial/paper_scenarios_test.cc

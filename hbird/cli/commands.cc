@@ -173,12 +173,17 @@ int RunCommand(const RunOptions& options, LawRegistry& registry,
       writer->AddTrial(record, metrics);
       any_diverged = any_diverged || metrics.diverged;
       if (options.quiet) return;
+      std::string events;
+      for (const std::string& name : metrics.events) {
+        events += (events.empty() ? "  [" : ", ") + name;
+      }
+      if (!events.empty()) events += "]";
       err << fmt::format(
                  "trial {}/{}  error 2-norm roll {:.3e} pitch {:.3e} "
-                 "yaw {:.3e} rad  ({:.2f} s, elapsed {:.1f} s){}",
+                 "yaw {:.3e} rad  ({:.2f} s, elapsed {:.1f} s){}{}",
                  metrics.trial, scenario.trials, metrics.error_2norm[0],
                  metrics.error_2norm[1], metrics.error_2norm[2],
-                 metrics.elapsed_s, SecondsSince(start),
+                 metrics.elapsed_s, SecondsSince(start), events,
                  metrics.diverged ? "  DIVERGED" : "")
           << std::endl;  // flushed: progress must show while running
     };

@@ -14,6 +14,7 @@
 #include "hbird/cli/command_errors.h"
 #include "hbird/disturbances/disturbance_set.h"
 #include "hbird/laws/law_registry.h"
+#include "hbird/plots/comparison_plot.h"
 #include "hbird/rig/learning_state.h"
 #include "hbird/rig/rig_files.h"
 #include "hbird/scenario/scenario_emitter.h"
@@ -164,14 +165,22 @@ int Learn(const LearnOptions& options, LawRegistry& registry, std::ostream& out,
   return kExitOk;
 }
 
+// Where `replay --compare` draws its plot: beside --out, FILE_compare.png.
+std::string ComparisonPlotPath(const std::string& log_file) {
+  return fs::path(log_file).replace_extension("").string() + "_compare.png";
+}
+
 int Replay(const ReplayOptions& options, LawRegistry& registry,
-           std::ostream& out) {
+           std::ostream& out, std::ostream& err) {
   if (options.input_file.empty() || options.log_file.empty()) {
     throw RigInputError("replay needs --input and --out");
   }
   const Scenario scenario =
       LoadScenarioFile(options.scenario_file, registry, options.overrides);
   RefuseExisting(options.log_file, "--out");
+  if (!options.compare_file.empty()) {
+    RefuseExisting(ComparisonPlotPath(options.log_file), "the comparison plot");
+  }
   const CampaignSetup setup = PrepareCampaign(scenario);
   const double ts = scenario.timing.sample_period_s;
   Eigen::MatrixXd torque;
@@ -214,6 +223,22 @@ int Replay(const ReplayOptions& options, LawRegistry& registry,
         setup.Lift(measured->angles_rad) - setup.Lift(record.output_rad));
     out << "measured:  error 2-norm " << NormsText(real) << "\n";
     out << "measured - simulated: 2-norm " << NormsText(gap) << "\n";
+    TrialComparison comparison;
+    comparison.title =
+        fmt::format("{}, trial {}", scenario.name, options.trial);
+    comparison.time_s =
+        Eigen::VectorXd::LinSpaced(setup.rows, 0.0, ts * (setup.rows - 1));
+    comparison.reference_rad = setup.reference;
+    comparison.measured_rad = measured->angles_rad;
+    comparison.simulated_rad = record.output_rad;
+    const std::string plot = ComparisonPlotPath(options.log_file);
+    try {
+      WriteComparisonPlot(comparison, plot);
+      out << "plot written to " << plot << "\n";
+    } catch (const std::exception& error) {
+      // The numbers are the result; a missing picture is only a warning.
+      err << "hbird: warning: no comparison plot: " << error.what() << "\n";
+    }
   }
   out << "log written to " << options.log_file << "\n";
   return kExitOk;
@@ -230,7 +255,7 @@ int LearnCommand(const LearnOptions& options, LawRegistry& registry,
 int ReplayCommand(const ReplayOptions& options, LawRegistry& registry,
                   std::ostream& out, std::ostream& err) {
   return RunReportingErrors(err, kExitRuntimeFailure,
-                            [&] { return Replay(options, registry, out); });
+                            [&] { return Replay(options, registry, out, err); });
 }
 
 }  // namespace hbird

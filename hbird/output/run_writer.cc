@@ -110,6 +110,26 @@ std::string TimeSeriesCsv(const TrialRecord& record) {
   return fmt::to_string(out);
 }
 
+// A CSV cell: quoted (quotes doubled) when it holds a separator or quote.
+std::string CsvText(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+// The names of the events covering a trial, ';'-separated.
+std::string EventsCell(const std::vector<std::string>& names) {
+  std::string joined;
+  for (const std::string& name : names) {
+    joined += (joined.empty() ? "" : ";") + name;
+  }
+  return CsvText(joined);
+}
+
 std::string TrialsCsvHeader() {
   std::string header = "trial";
   for (const char* metric : {"error_2norm", "error_rms_rad"}) {
@@ -147,7 +167,13 @@ RunWriter::RunWriter(const Scenario& scenario, std::string directory,
       law_name_(scenario.law.name),
       planned_trials_(scenario.trials),
       time_series_(scenario.output.time_series),
+      events_(scenario.events),
       trials_csv_(TrialsCsvHeader()) {
+  // Runs without events keep the columns they always had.
+  if (!events_.empty()) {
+    trials_csv_.back() = ',';
+    trials_csv_ += "events\n";
+  }
   CreateDirectory(directory_);
   // An earlier run's files are kept, not removed (previous_results.h).
   previous_results_ = MovePreviousResultsAside(directory_, RunResultNames());
@@ -183,7 +209,12 @@ void RunWriter::AddTrial(const TrialRecord& record,
   }
   trials_.push_back({metrics, record.divergence_reason,
                      record.disturbance_seeds, record.measurement_seed});
-  trials_csv_ += TrialsCsvRow(metrics);
+  std::string row = TrialsCsvRow(metrics);
+  if (!events_.empty()) {
+    row.back() = ',';
+    row += EventsCell(metrics.events) + "\n";
+  }
+  trials_csv_ += row;
   WriteTrialsCsv();
   WriteTiming();
   WriteSummary();
@@ -233,10 +264,25 @@ void RunWriter::WriteSummary() const {
     if (m.diverged) trial["divergence_reason"] = entry.divergence_reason;
     trial["disturbance_seeds"] = entry.disturbance_seeds;
     trial["measurement_seed"] = entry.measurement_seed;
+    if (!events_.empty()) trial["events"] = m.events;
     any_diverged = any_diverged || m.diverged;
     trials.push_back(std::move(trial));
   }
   summary["trials"] = std::move(trials);
+  if (!events_.empty()) {
+    Json events = Json::array();
+    for (const EventSettings& event : events_) {
+      Json set = Json::object();
+      for (const EventAssignment& a : event.set) set[a.key] = a.value_yaml;
+      events.push_back({{"name", event.name},
+                        {"from_trial", event.from_trial},
+                        {"to_trial", event.to_trial},
+                        {"set", set},
+                        {"reset_law", event.reset_law},
+                        {"model_follows", event.model == EventModel::kFollows}});
+    }
+    summary["events"] = std::move(events);
+  }
   summary["trials_planned"] = planned_trials_;
   summary["finished"] = finished_;
   summary["diverged"] = any_diverged || result_.diverged;

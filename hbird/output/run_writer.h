@@ -83,6 +83,7 @@ class RunWriter {
   std::string law_name_;
   int planned_trials_ = 0;
   bool time_series_ = true;
+  std::vector<EventSettings> events_;
   Provenance provenance_;
   std::vector<TrialEntry> trials_;
   std::string trials_csv_;  // header and rows so far (rewritten each trial)

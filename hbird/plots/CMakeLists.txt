@@ -1,5 +1,6 @@
 # plots: PNG plots of a run or a sweep, drawn by gnuplot from data files.
 add_library(hbird_plots STATIC
+  comparison_plot.cc
   gnuplot.cc
   plots.cc
   png_check.cc
@@ -10,6 +11,7 @@ target_compile_options(hbird_plots PRIVATE ${HBIRD_WARNINGS})
 
 # Installed as hbird::plots (hbirdConfig.cmake), headers under include/hbird/plots.
 hbird_install_part(plots HEADERS
+  comparison_plot.h
   plots.h
   robustness_plot.h
 )

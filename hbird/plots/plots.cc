@@ -94,6 +94,24 @@ std::string Script(const RunDirectory& run, bool time_series) {
   plots +=
       "set logscale y\nset format y '10^{%L}'\nset grid\nset key top "
       "right\nset xlabel 'trial'\nset ylabel 'error 2-norm (rad)'\n";
+  // Events: a dotted line where each starts (and ends), between trials.
+  int tag = 100;  // label numbers of their own, cleared with the others
+  for (const EventSettings& event : run.scenario.events) {
+    std::vector<double> edges = {event.from_trial - 0.5};
+    if (event.to_trial != 0) edges.push_back(event.to_trial + 0.5);
+    for (double x : edges) {
+      plots += fmt::format(
+          "set arrow {} from first {}, graph 0 to first {}, graph 1 nohead "
+          "dt 3 lw 1.5 lc rgb 'gray30'\n",
+          tag, x, x);
+      plots += fmt::format(
+          "set label {} {} at first {}, graph 0.02 rotate by 90 left "
+          "offset -0.8,0 font ',9' tc rgb 'gray30'\n",
+          tag++, Label(x == edges.front() ? event.name
+                                          : event.name + " (ends)"),
+          x);
+    }
+  }
   std::vector<std::string> curves;
   const char* kChannelColours[] = {"#d62728", "#1f77b4", "#2ca02c"};
   for (std::size_t c = 0; c < kChannelNames.size(); ++c) {
@@ -140,7 +158,7 @@ std::string Script(const RunDirectory& run, bool time_series) {
     plots += plot + "\n";
   }
   plots +=
-      "unset label\nunset logscale y\nset format y '%g'\n"
+      "unset label\nunset arrow\nunset logscale y\nset format y '%g'\n"
       "set xrange [*:*]\nset yrange [*:*]\n";
 
   // Tracking and input: one panel per channel, the chosen trials overlaid.

@@ -5,6 +5,7 @@ add_library(hbird_scenario STATIC
   reference_keys.cc
   scenario_checks.cc
   scenario_emitter.cc
+  scenario_events.cc
   scenario_file.cc
   scenario_keys.cc
   scenario_limits.cc
@@ -23,6 +24,7 @@ hbird_install_part(scenario HEADERS
   scenario.h
   scenario_emitter.h
   scenario_error.h
+  scenario_events.h
   scenario_file.h
   scenario_keys.h
   scenario_overrides.h

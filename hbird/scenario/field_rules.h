@@ -102,6 +102,10 @@ struct TrialListRule {};
 // into the registry as they are read.
 struct PluginListRule {};
 
+// An event's `set`: a map of scenario key paths (as for --set) to values,
+// checked when the event's scenario is read (scenario_events.h).
+struct AssignmentsRule {};
+
 // The law's own settings: a map of name -> number or list of numbers,
 // checked by the law registry (not by the schema).
 struct LawSettingsRule {};
@@ -154,6 +158,20 @@ struct TypedListSpec {
 template <typename T>
 TypedListSpec<T> TypedList(std::string_view name, std::vector<T>* value,
                            std::string_view description) {
+  return {name, value, description};
+}
+
+// A list of maps, each read by its element's Serialize (events).
+template <typename T>
+struct SectionListSpec {
+  std::string_view name;
+  std::vector<T>* value;
+  std::string_view description;
+};
+
+template <typename T>
+SectionListSpec<T> SectionList(std::string_view name, std::vector<T>* value,
+                               std::string_view description) {
   return {name, value, description};
 }
 

@@ -176,6 +176,39 @@ struct OutputSettings {
   bool operator==(const OutputSettings&) const = default;
 };
 
+// One entry of `events:`: trials from_trial..to_trial (0: to the last) fly
+// the scenario with `set` applied (scenario_events.h). The campaign applies
+// events between trials.
+enum class EventModel {
+  kFixed,    // the controller keeps the model it had (what a rig would do)
+  kFollows,  // its model is rebuilt from the plant the event makes
+};
+struct EventAssignment {
+  std::string key;         // a scenario key path, as for --set
+  std::string value_yaml;  // its value, YAML (flow style)
+  std::string location;    // "FILE:LINE:COL" of the key, for messages
+
+  // Where it was written is not part of what it does.
+  bool operator==(const EventAssignment& other) const {
+    return key == other.key && value_yaml == other.value_yaml;
+  }
+};
+struct EventSettings {
+  std::string name;  // default: "event N" (1-based)
+  int from_trial = 1;
+  int to_trial = 0;  // last trial it applies to; 0 = to the end
+  std::vector<EventAssignment> set;
+  // At from_trial the input starts again from zero and the law is created
+  // anew: learning starts over.
+  bool reset_law = false;
+  EventModel model = EventModel::kFixed;
+
+  bool Covers(int trial) const {
+    return trial >= from_trial && (to_trial == 0 || trial <= to_trial);
+  }
+  bool operator==(const EventSettings&) const = default;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -196,6 +229,7 @@ struct Scenario {
   MeasurementSettings measurement;
   RenderSettings render;
   OutputSettings output;
+  std::vector<EventSettings> events;
 
   bool operator==(const Scenario&) const = default;
 };

@@ -83,6 +83,22 @@ class EmitArchive {
     *out_ << YAML::EndSeq;
   }
 
+  void Visit(const SectionListSpec<EventSettings>& list) {
+    *out_ << YAML::Key << std::string(list.name) << YAML::Value;
+    if (list.value->empty()) {
+      *out_ << YAML::Flow << YAML::BeginSeq << YAML::EndSeq;
+      return;
+    }
+    *out_ << YAML::Comment(std::string(list.description)) << YAML::BeginSeq;
+    for (EventSettings element : *list.value) {
+      *out_ << YAML::BeginMap;
+      EmitArchive child(out_, JoinPath(list.name) + "[]", omit_);
+      Serialize(&child, &element);
+      *out_ << YAML::EndMap;
+    }
+    *out_ << YAML::EndSeq;
+  }
+
   void Visit(const IgnoredSpec&) {}
   template <typename T>
   void Check(T*, CheckFn<T>) {}
@@ -155,6 +171,17 @@ void WriteValue(YAML::Emitter* out, PluginListRule,
   *out << YAML::Flow << YAML::BeginSeq;
   for (const std::string& path : value) *out << YAML::DoubleQuoted << path;
   *out << YAML::EndSeq;
+}
+
+// Each value as it was read (flow YAML), so it reads back the same.
+void WriteValue(YAML::Emitter* out, AssignmentsRule,
+                const std::vector<EventAssignment>& value) {
+  *out << YAML::Flow << YAML::BeginMap;
+  for (const EventAssignment& assignment : value) {
+    *out << YAML::Key << assignment.key << YAML::Value
+         << YAML::Load(assignment.value_yaml);
+  }
+  *out << YAML::EndMap;
 }
 
 void WriteValue(YAML::Emitter* out, const IntegerRule&, int value) {

@@ -8,6 +8,7 @@
 
 #include "hbird/base/text_file.h"
 #include "hbird/laws/law_registry.h"
+#include "hbird/scenario/scenario_events.h"
 #include "hbird/scenario/scenario_reader.h"
 #include "hbird/scenario/yaml_context.h"
 #include "hbird/scenario/yaml_scalars.h"
@@ -97,8 +98,11 @@ Scenario ParseScenario(const std::string& yaml_text,
     ApplyOverride(root, assignment);
     origins.push_back({OverridePath(assignment), assignment});
   }
-  return ReadScenario(ErrorContext(source_name, std::move(origins)), root,
-                      source_name, registry);
+  Scenario scenario =
+      ReadScenario(ErrorContext(source_name, std::move(origins)), root,
+                   source_name, registry, &registry);
+  CheckEvents(scenario, registry);
+  return scenario;
 }
 
 Scenario LoadScenarioFile(const std::string& path, LawRegistry& registry,

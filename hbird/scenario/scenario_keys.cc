@@ -58,6 +58,9 @@ TypeAndRule TypeOf(TrialListRule, const std::vector<int>*) {
 TypeAndRule TypeOf(PluginListRule, const std::vector<std::string>*) {
   return {"list of file names", "shared libraries exporting hbird_register_laws"};
 }
+TypeAndRule TypeOf(AssignmentsRule, const std::vector<EventAssignment>*) {
+  return {"map", "scenario key paths (as for --set) to values"};
+}
 TypeAndRule TypeOf(LawSettingsRule, const void*) {
   return {"map", "the law's settings, each a number or a list of numbers"};
 }
@@ -151,6 +154,14 @@ class KeyListArchive {
     ReferenceTerm defaults;
     // As --set addresses a one-term channel (a list repeats these keys).
     KeyListArchive child(keys_, Path(channel.name), Element::kReferenceTerm);
+    Serialize(&child, &defaults);
+  }
+
+  void Visit(const SectionListSpec<EventSettings>& list) {
+    keys_->push_back({Path(list.name), "list", "each a map", "[]", "",
+                      std::string(list.description)});
+    EventSettings defaults;
+    KeyListArchive child(keys_, Path(list.name) + "[]");
     Serialize(&child, &defaults);
   }
 

@@ -2,10 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <string_view>
 
 #include "hbird/laws/law_config.h"
 #include "hbird/reference/reference_csv.h"
@@ -217,8 +219,15 @@ void Read(Checker& c, const NodeRef& ref, PluginListRule,
       const fs::path text(entry.node.Scalar());
       const fs::path path =
           text.is_absolute() ? text : fs::absolute(c.scenario_dir() / text);
+      const std::string normal = path.lexically_normal().string();
+      if (c.plugin_loader() == nullptr) {
+        if (c.registry().FindPlugin(normal) == nullptr) {
+          c.Fail(entry, normal + ": plugin not loaded");
+        }
+        continue;
+      }
       try {
-        LoadLawPlugin(path.lexically_normal().string(), c.registry());
+        LoadLawPlugin(normal, *c.plugin_loader());
       } catch (const std::exception& error) {
         c.Fail(entry, error.what());
       }
@@ -227,6 +236,55 @@ void Read(Checker& c, const NodeRef& ref, PluginListRule,
   value->clear();
   for (const PluginRecord& plugin : c.registry().plugins()) {
     value->push_back(plugin.path);
+  }
+}
+
+// The top-level keys an event may not set: what identifies the run, sizes
+// every trial, or says where and how it is written.
+constexpr std::array<std::string_view, 10> kKeysEventsCannotSet = {
+    "name",   "description", "seed",   "trials", "plugins",
+    "timing", "output",      "render", "events", "sweep"};
+
+// Each key a path as for --set; each value any YAML, kept as flow text. The
+// values are checked when the event's scenario is read (scenario_events.h).
+void Read(Checker& c, const NodeRef& ref, AssignmentsRule,
+          std::vector<EventAssignment>* value) {
+  value->clear();
+  if (!ref.present || ref.node.IsNull()) return;
+  if (!ref.node.IsMap()) {
+    c.Fail(ref, "expected a map of scenario keys (for example "
+                "perturbation.mass_scale: 1.2) to values, got " +
+                    Describe(ref.node));
+  }
+  for (auto it = ref.node.begin(); it != ref.node.end(); ++it) {
+    const YAML::Node key = it->first;
+    if (!key.IsScalar() || key.Scalar().empty()) {
+      c.context().Fail(key, ref.path,
+                       "expected a scenario key path, got " + Describe(key));
+    }
+    const std::string path = JoinPath(ref.path, key.Scalar());
+    const std::string top = key.Scalar().substr(0, key.Scalar().find_first_of(".["));
+    if (std::find(kKeysEventsCannotSet.begin(), kKeysEventsCannotSet.end(),
+                  top) != kKeysEventsCannotSet.end()) {
+      c.context().Fail(key, path,
+                       fmt::format("an event cannot set '{}' (it cannot change "
+                                   "between trials: {})",
+                                   top, JoinNames(std::vector<std::string>(
+                                            kKeysEventsCannotSet.begin(),
+                                            kKeysEventsCannotSet.end()))));
+    }
+    for (const EventAssignment& seen : *value) {
+      if (seen.key == key.Scalar()) {
+        c.context().Fail(key, path,
+                         fmt::format("duplicate key '{}'", key.Scalar()));
+      }
+    }
+    YAML::Emitter flow;
+    flow << YAML::Flow << it->second;
+    const YAML::Mark mark = key.Mark();
+    value->push_back({key.Scalar(), flow.c_str(),
+                      fmt::format("{}:{}:{}", c.context().source(),
+                                  mark.line + 1, mark.column + 1)});
   }
 }
 
@@ -291,6 +349,10 @@ class NameArchive {
   template <typename T>
   void Visit(const ChannelTermsSpec<T>& channel) {
     names.emplace_back(channel.name);
+  }
+  template <typename T>
+  void Visit(const SectionListSpec<T>& list) {
+    names.emplace_back(list.name);
   }
   void Visit(const IgnoredSpec& ignored) { names.emplace_back(ignored.name); }
   template <typename T>
@@ -392,6 +454,47 @@ class ReadArchive {
     });
   }
 
+  void Visit(const SectionListSpec<EventSettings>& list) {
+    const NodeRef ref = Lookup(list.name);
+    list.value->clear();
+    if (!ref.present || ref.node.IsNull()) return;
+    if (!ref.node.IsSequence()) {
+      checker_->Fail(ref, "expected a list of events (maps with from_trial "
+                          "and set), got " +
+                              Describe(ref.node));
+    }
+    for (std::size_t i = 0; i < ref.node.size(); ++i) {
+      const NodeRef element{true, ref.node[i], ref.node,
+                            fmt::format("{}[{}]", ref.path, i)};
+      if (!element.node.IsMap()) {
+        checker_->Fail(element, "expected a map with from_trial and set, got " +
+                                    Describe(element.node));
+      }
+      EventSettings event;
+      ReadSection(element, &event, KeyNames<EventSettings>());
+      if (event.name.empty()) event.name = fmt::format("event {}", i + 1);
+      const int trials = scenario_->trials;
+      if (event.from_trial > trials) {
+        checker_->Fail(checker_->Ref(JoinPath(element.path, "from_trial")),
+                       fmt::format("expected a trial in [1, trials = {}], got {}",
+                                   trials, event.from_trial));
+      }
+      if (event.to_trial != 0 &&
+          (event.to_trial < event.from_trial || event.to_trial > trials)) {
+        checker_->Fail(
+            checker_->Ref(JoinPath(element.path, "to_trial")),
+            fmt::format("expected 0 (to the end) or a trial in [from_trial = "
+                        "{}, trials = {}], got {}",
+                        event.from_trial, trials, event.to_trial));
+      }
+      if (event.set.empty() && !event.reset_law) {
+        checker_->Fail(element, "an event must set a key or reset the law "
+                                "(it has neither set nor reset_law: true)");
+      }
+      list.value->push_back(std::move(event));
+    }
+  }
+
   void Visit(const IgnoredSpec& ignored) { Lookup(ignored.name); }
 
   template <typename T>
@@ -482,9 +585,9 @@ NodeRef Checker::Ref(const std::string& path) const {
 
 Scenario ReadScenario(const ErrorContext& context, const YAML::Node& root,
                       const std::string& source_name,
-                      LawRegistry& registry) {
+                      const LawRegistry& registry, LawRegistry* plugin_loader) {
   const fs::path source_path(source_name);
-  Checker checker(context, registry, source_path.parent_path());
+  Checker checker(context, registry, plugin_loader, source_path.parent_path());
   const NodeRef root_ref{true, root, YAML::Node(), ""};
   checker.Record(root_ref);
   const MapView map(context, root_ref, KeyNames<Scenario>());

@@ -21,10 +21,11 @@ namespace hbird {
 // reader has looked up is (present or not), and the law registry.
 class Checker {
  public:
-  Checker(const ErrorContext& context, LawRegistry& registry,
-          std::filesystem::path scenario_dir)
+  Checker(const ErrorContext& context, const LawRegistry& registry,
+          LawRegistry* plugin_loader, std::filesystem::path scenario_dir)
       : context_(context),
         registry_(registry),
+        plugin_loader_(plugin_loader),
         scenario_dir_(std::move(scenario_dir)) {}
 
   // The key at `path` as the reader found it; absent and unlocated if the
@@ -37,22 +38,26 @@ class Checker {
   }
 
   const ErrorContext& context() const { return context_; }
-  // Mutable: reading `plugins:` loads laws into it.
-  LawRegistry& registry() const { return registry_; }
+  const LawRegistry& registry() const { return registry_; }
+  // Where reading `plugins:` loads laws; nullptr: they must be loaded.
+  LawRegistry* plugin_loader() const { return plugin_loader_; }
   const std::filesystem::path& scenario_dir() const { return scenario_dir_; }
 
  private:
   const ErrorContext& context_;
-  LawRegistry& registry_;
+  const LawRegistry& registry_;
+  LawRegistry* plugin_loader_;
   std::filesystem::path scenario_dir_;
   std::map<std::string, NodeRef> refs_;
 };
 
 // `root` must be a map. `source_name` names the file in messages; its
 // directory resolves plant.model_file and its stem is the default name.
+// Plugins the document lists are loaded into `plugin_loader` (normally
+// `registry` itself); with nullptr they must already be in `registry`.
 Scenario ReadScenario(const ErrorContext& context, const YAML::Node& root,
                       const std::string& source_name,
-                      LawRegistry& registry);
+                      const LawRegistry& registry, LawRegistry* plugin_loader);
 
 }  // namespace hbird
 

@@ -55,6 +55,8 @@ inline constexpr std::array<Choice<ReferenceType>, 10> kReferenceTypeChoices = {
      {kReferenceTypeNames[9], ReferenceType::kCsv}}};
 inline constexpr std::array<Choice<ChirpSweep>, 2> kChirpSweepChoices = {
     {{"linear", ChirpSweep::kLinear}, {"log", ChirpSweep::kLogarithmic}}};
+inline constexpr std::array<Choice<EventModel>, 2> kEventModelChoices = {
+    {{"fixed", EventModel::kFixed}, {"follows", EventModel::kFollows}}};
 inline const std::vector<std::string>& DrydenSeverityNames() {
   static const std::vector<std::string> names = {"light", "moderate", "severe"};
   return names;
@@ -314,6 +316,22 @@ void Serialize(Archive* a, OutputSettings* s) {
 }
 
 template <typename Archive>
+void Serialize(Archive* a, EventSettings* s) {
+  a->Visit(Field("name", &s->name, TextRule{nullptr, "event N"}, "",
+                 "a label for the trial log and the plots"));
+  a->Visit(Field("from_trial", &s->from_trial, IntegerRule{1, kMaxTrials}, "",
+                 "first trial the event applies to"));
+  a->Visit(Field("to_trial", &s->to_trial, IntegerRule{0, kMaxTrials}, "",
+                 "last trial it applies to; 0: to the end"));
+  a->Visit(Field("set", &s->set, AssignmentsRule{}, "",
+                 "scenario keys (as for --set) and their values"));
+  a->Visit(Field("reset_law", &s->reset_law, FlagRule{}, "",
+                 "at from_trial the input restarts from zero, the law anew"));
+  a->Visit(Field("model", &s->model, ChoiceRule<EventModel>{kEventModelChoices},
+                 "", "fixed: the controller keeps its model; follows: rebuilt"));
+}
+
+template <typename Archive>
 void Serialize(Archive* a, Scenario* s) {
   a->Visit(Field("name", &s->name, TextRule{nullptr, "the file's stem"}, "",
                  "scenario name, also the default run directory"));
@@ -345,6 +363,8 @@ void Serialize(Archive* a, Scenario* s) {
                    "noise and delay on what the law learns from"));
   a->Visit(Section("output", &s->output, "what a run writes"));
   a->Check(s, &DefaultOutputDirectory);
+  a->Visit(SectionList("events", &s->events,
+                       "changes between trials (scenario_events.h)"));
   a->Visit(Ignored("sweep", "sweep section of sweep files (sweep_spec.h)"));
   a->Check(s, &CheckModelFileExists);  // last: it is about the machine
 }

@@ -42,8 +42,10 @@ void ErrorContext::Fail(const YAML::Node& node, const std::string& path,
   if (const OverrideOrigin* origin = OriginOf(path, node)) {
     const std::string where =
         (path == origin->path || path.empty()) ? "" : path + ": ";
-    throw ScenarioError(
-        fmt::format("--set {}: {}{}", origin->assignment, where, message));
+    const std::string who = origin->label.empty()
+                                ? "--set " + origin->assignment
+                                : origin->label;
+    throw ScenarioError(fmt::format("{}: {}{}", who, where, message));
   }
   std::string location = source_;
   YAML::Mark mark = node.Mark();

@@ -21,10 +21,13 @@ struct NodeRef {
   std::string path;
 };
 
-// The key path an override assigned, and the assignment as typed.
+// The key path an override assigned, and the assignment as typed. Errors
+// in what it assigned start "--set ASSIGNMENT: ", or `label` if given (an
+// event's assignment names the event and where it is written).
 struct OverrideOrigin {
   std::string path;
   std::string assignment;
+  std::string label;
 };
 
 // True if `path` is `prefix` or lies inside it ("a.b" and "a[0]" are in "a").

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <optional>
 
 #include "hbird/base/channels.h"
@@ -15,6 +16,7 @@
 #include "hbird/plant/controller_model.h"
 #include "hbird/plant/plant.h"
 #include "hbird/reference/reference.h"
+#include "hbird/scenario/scenario_events.h"
 #include "hbird/trial/campaign_setup.h"
 #include "hbird/trial/lift_rows.h"
 #include "hbird/trial/trial_runner.h"
@@ -39,45 +41,101 @@ TrialMetrics TrialMetricsOf(const TrialRecord& record,
   return metrics;
 }
 
+// What the trials between two changes of the active events share: the
+// scenario they fly, its plant and reference, and the controller's model.
+// Events whose model is fixed change only the first; those that follow the
+// plant change both (scenario_events.h).
+struct Phase {
+  std::vector<int> flown_events;     // active (indices into Scenario::events)
+  std::vector<int> believed_events;  // the active ones the model follows
+  Scenario flown;
+  std::shared_ptr<const CampaignSetup> plant;   // plant() flies
+  std::shared_ptr<const CampaignSetup> belief;  // model, lifted, degrees
+  Eigen::MatrixXd reference;         // rows x 3
+  Eigen::VectorXd lifted_reference;  // 3N
+  std::unique_ptr<DisturbanceSet> disturbances;
+  std::unique_ptr<TrialRunner> runner;
+};
+
+// The phase trial `trial` flies; `previous` (or nullptr) is reused where
+// the events leave it unchanged, so a scenario without events builds one.
+std::unique_ptr<Phase> MakePhase(const Scenario& base, int trial,
+                                 Phase* previous,
+                                 const LawRegistry& registry) {
+  auto phase = std::make_unique<Phase>();
+  phase->flown_events = ActiveEvents(base, trial);
+  phase->believed_events = FollowedEvents(base, phase->flown_events);
+  phase->flown = ApplyEvents(base, phase->flown_events, registry);
+  if (previous != nullptr && previous->flown_events == phase->flown_events) {
+    phase->plant = previous->plant;
+  } else {
+    phase->plant = std::make_shared<const CampaignSetup>(
+        PrepareCampaign(phase->flown));
+  }
+  if (previous != nullptr &&
+      previous->believed_events == phase->believed_events) {
+    phase->belief = previous->belief;
+  } else if (phase->believed_events.empty() && phase->flown_events.empty()) {
+    phase->belief = phase->plant;  // no event: the nominal model, as built
+  } else {
+    const Scenario believed =
+        ApplyEvents(base, phase->believed_events, registry);
+    phase->belief = std::make_shared<const CampaignSetup>(PrepareCampaign(
+        believed, /*model_from_true_plant=*/!phase->believed_events.empty()));
+  }
+  const CampaignSetup& belief = *phase->belief;
+  const double ts = phase->flown.timing.sample_period_s;
+  // Sampled and lifted as the controller counts samples (its degrees).
+  phase->reference = SampleReference(phase->flown.reference, ts, belief.rows);
+  phase->lifted_reference = belief.Lift(phase->reference);
+  const Plant& plant = phase->plant->plant();
+  phase->disturbances = std::make_unique<DisturbanceSet>(
+      phase->flown, plant.rotor_positions_m(), plant.model()->opt.timestep);
+  phase->runner = std::make_unique<TrialRunner>(
+      plant, TrialSettings{ts, belief.rows, phase->flown.feedback});
+  phase->runner->set_disturbances(phase->disturbances.get());
+  return phase;
+}
+
+std::vector<std::string> EventNames(const Scenario& base,
+                                    const std::vector<int>& events) {
+  std::vector<std::string> names;
+  for (int i : events) names.push_back(base.events[i].name);
+  return names;
+}
+
 }  // namespace
 
 CampaignResult RunCampaign(const Scenario& scenario,
                            const LawRegistry& registry,
                            const TrialObserver& observer) {
   using Clock = std::chrono::steady_clock;
-  const CampaignSetup setup = PrepareCampaign(scenario);
-  const Plant& plant = setup.plant();
-  const int delay = scenario.perturbation.input_delay_samples;
-  const double ts = scenario.timing.sample_period_s;
-  const int num_samples = setup.num_samples;
-  const int rows = setup.rows;
+  std::unique_ptr<Phase> phase = MakePhase(scenario, 1, nullptr, registry);
+  const int num_samples = phase->belief->num_samples;
   CampaignResult result;
-  result.relative_degrees = setup.relative_degrees;
+  result.relative_degrees = phase->belief->relative_degrees;
 
-  std::unique_ptr<LearningLaw> law =
-      registry.Create(scenario.law.name, scenario.law.settings, 3);
-  result.warnings = law->Reset(*setup.lifted);
-
-  TrialRunner runner(plant, {ts, rows, scenario.feedback});
-  DisturbanceSet disturbances(scenario, plant.rotor_positions_m(),
-                              plant.model()->opt.timestep);
-  runner.set_disturbances(&disturbances);
-  const Eigen::MatrixXd& reference = setup.reference;
-  const Eigen::VectorXd& lifted_reference = setup.lifted_reference;
+  std::unique_ptr<LearningLaw> law = registry.Create(
+      phase->flown.law.name, phase->flown.law.settings, kChannelCount);
+  result.warnings = law->Reset(*phase->belief->lifted);
 
   Eigen::VectorXd input = Eigen::VectorXd::Zero(num_samples * 3);
   for (int k = 1; k <= scenario.trials; ++k) {
     const auto start = Clock::now();
-    const Eigen::MatrixXd torque = TorqueRows(input, num_samples, rows, delay);
-    const std::vector<std::uint64_t> seeds = disturbances.BeginTrial(k);
-    TrialRecord record = runner.Run(k, torque, reference);
+    const Scenario& flown = phase->flown;
+    const CampaignSetup& belief = *phase->belief;
+    const Eigen::MatrixXd torque =
+        TorqueRows(input, num_samples, belief.rows,
+                   flown.perturbation.input_delay_samples);
+    const std::vector<std::uint64_t> seeds = phase->disturbances->BeginTrial(k);
+    TrialRecord record = phase->runner->Run(k, torque, phase->reference);
     record.disturbance_seeds = seeds;
     // Stream 0 of the scenario seed is the measurement noise's.
     record.measurement_seed =
-        DeriveSeed(scenario.seed, 0, scenario.measurement.repeating ? 0 : k);
-    record.measured_rad = IsIdeal(scenario.measurement)
+        DeriveSeed(scenario.seed, 0, flown.measurement.repeating ? 0 : k);
+    record.measured_rad = IsIdeal(flown.measurement)
                               ? record.output_rad
-                              : Measure(record.output_rad, scenario.measurement,
+                              : Measure(record.output_rad, flown.measurement,
                                         record.measurement_seed);
     // The metrics are of the true tracking error; the law learns from what
     // it measured.
@@ -85,26 +143,48 @@ CampaignResult RunCampaign(const Scenario& scenario,
         Eigen::VectorXd::Constant(num_samples * 3, std::nan(""));
     Eigen::VectorXd measured_error = error;
     if (!record.diverged) {
-      error = lifted_reference -
-              LiftRows(record.output_rad, result.relative_degrees, num_samples);
+      error = phase->lifted_reference - belief.Lift(record.output_rad);
       measured_error =
-          lifted_reference -
-          LiftRows(record.measured_rad, result.relative_degrees, num_samples);
+          phase->lifted_reference - belief.Lift(record.measured_rad);
     }
     TrialMetrics metrics = TrialMetricsOf(record, error, input);
+    metrics.events = EventNames(scenario, phase->flown_events);
     metrics.law_gain = std::nan("");  // the last trial has no successor
+    bool reset = false;
     if (!record.diverged && k < scenario.trials) {
       try {
-        input = law->Update(input, measured_error);
+        // Trial k+1's input comes from its own law and model: events that
+        // start there apply first.
+        if (!scenario.events.empty()) {
+          std::unique_ptr<Phase> next =
+              MakePhase(scenario, k + 1, phase.get(), registry);
+          reset = ResetsLawAt(scenario, k + 1);
+          if (reset || next->flown.law != phase->flown.law) {
+            law = registry.Create(next->flown.law.name,
+                                  next->flown.law.settings, kChannelCount);
+          }
+          if (reset || next->flown.law != phase->flown.law ||
+              next->belief != phase->belief) {
+            for (const std::string& warning : law->Reset(*next->belief->lifted)) {
+              result.warnings.push_back(
+                  fmt::format("from trial {}: {}", k + 1, warning));
+            }
+          }
+          if (reset) input.setZero();
+          phase = std::move(next);
+          if (!reset) input = law->Update(input, measured_error);
+        } else {
+          input = law->Update(input, measured_error);
+        }
       } catch (...) {
-        // The trial was flown: report it before the law's failure.
+        // The trial was flown: report it before the failure.
         metrics.elapsed_s =
             std::chrono::duration<double>(Clock::now() - start).count();
         result.trials.push_back(metrics);
         if (observer) observer(record, metrics);
         throw;
       }
-      metrics.law_gain = law->last_gain();
+      if (!reset) metrics.law_gain = law->last_gain();
     }
     metrics.elapsed_s =
         std::chrono::duration<double>(Clock::now() - start).count();
@@ -124,7 +204,7 @@ CampaignResult RunCampaign(const Scenario& scenario,
       result.divergence_message = fmt::format(
           "the {} update after trial {} produced a non-finite input "
           "(law.settings out of range?)",
-          scenario.law.name, k);
+          phase->flown.law.name, k);
       break;
     }
   }
@@ -133,19 +213,27 @@ CampaignResult RunCampaign(const Scenario& scenario,
 
 std::vector<std::string> CheckCampaign(const Scenario& scenario,
                                        const LawRegistry& registry) {
-  const Plant nominal = Plant::Load(scenario.plant);
-  if (!(scenario.perturbation == PerturbationSettings{})) {
-    Plant::Perturbed(nominal, scenario.perturbation);
+  std::unique_ptr<Phase> phase = MakePhase(scenario, 1, nullptr, registry);
+  std::unique_ptr<LearningLaw> law = registry.Create(
+      phase->flown.law.name, phase->flown.law.settings, kChannelCount);
+  std::vector<std::string> warnings = law->Reset(*phase->belief->lifted);
+  // Every phase the events make, built as the run would build it.
+  for (int k = 2; k <= scenario.trials && !scenario.events.empty(); ++k) {
+    if (ActiveEvents(scenario, k) == phase->flown_events &&
+        !ResetsLawAt(scenario, k)) {
+      continue;
+    }
+    std::unique_ptr<Phase> next = MakePhase(scenario, k, phase.get(), registry);
+    if (next->flown.law != phase->flown.law || ResetsLawAt(scenario, k)) {
+      law = registry.Create(next->flown.law.name, next->flown.law.settings,
+                            kChannelCount);
+    }
+    for (const std::string& warning : law->Reset(*next->belief->lifted)) {
+      warnings.push_back(fmt::format("from trial {}: {}", k, warning));
+    }
+    phase = std::move(next);
   }
-  const int num_samples = static_cast<int>(std::lround(
-      scenario.timing.trial_length_s / scenario.timing.sample_period_s));
-  const DiscreteLinearModel model = BuildControllerModel(scenario, nominal);
-  const std::vector<int> degrees = RelativeDegrees(
-      model, scenario.controller_model.relative_degree_tolerance);
-  const StateSpaceLiftedModel lifted(model, num_samples, degrees);
-  std::unique_ptr<LearningLaw> law =
-      registry.Create(scenario.law.name, scenario.law.settings, 3);
-  return law->Reset(lifted);
+  return warnings;
 }
 
 }  // namespace hbird

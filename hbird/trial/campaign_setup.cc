@@ -13,7 +13,8 @@ Eigen::VectorXd CampaignSetup::Lift(const Eigen::MatrixXd& rows_3) const {
   return LiftRows(rows_3, relative_degrees, num_samples);
 }
 
-CampaignSetup PrepareCampaign(const Scenario& scenario) {
+CampaignSetup PrepareCampaign(const Scenario& scenario,
+                              bool model_from_true_plant) {
   CampaignSetup setup{Plant::Load(scenario.plant)};
   // The controller's model comes from the nominal plant; the trials fly the
   // true one, which differs from it only by scenario.perturbation.
@@ -23,7 +24,8 @@ CampaignSetup PrepareCampaign(const Scenario& scenario) {
   const double ts = scenario.timing.sample_period_s;
   setup.num_samples =
       static_cast<int>(std::lround(scenario.timing.trial_length_s / ts));
-  setup.model = BuildControllerModel(scenario, setup.nominal);
+  setup.model = BuildControllerModel(
+      scenario, model_from_true_plant ? setup.plant() : setup.nominal);
   setup.relative_degrees = RelativeDegrees(
       setup.model, scenario.controller_model.relative_degree_tolerance);
   const int max_degree = *std::max_element(setup.relative_degrees.begin(),

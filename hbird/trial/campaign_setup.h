@@ -37,8 +37,12 @@ struct CampaignSetup {
   Eigen::VectorXd Lift(const Eigen::MatrixXd& rows_3) const;
 };
 
-// Throws std::runtime_error (one line) if the model cannot be loaded.
-CampaignSetup PrepareCampaign(const Scenario& scenario);
+// Throws std::runtime_error (one line) if the model cannot be loaded. The
+// controller's model comes from the nominal plant, or with
+// model_from_true_plant from the plant the trials fly (an event whose model
+// follows the plant: the controller is told the truth).
+CampaignSetup PrepareCampaign(const Scenario& scenario,
+                              bool model_from_true_plant = false);
 
 // The rows x 3 torque the plant receives for the lifted input u: u(n - d)
 // for an input delay of d samples, zero before and after.

@@ -4,6 +4,8 @@
 #define HBIRD_TRIAL_TRIAL_METRICS_H_
 
 #include <array>
+#include <string>
+#include <vector>
 
 namespace hbird {
 
@@ -16,6 +18,7 @@ struct TrialMetrics {
   bool diverged = false;
   double law_gain = 0.0;   // gain the law used to make this trial's successor
   double elapsed_s = 0.0;  // wall time of this trial (simulation + update)
+  std::vector<std::string> events;  // names of the events covering it
 };
 
 }  // namespace hbird

@@ -138,6 +138,29 @@ TEST_F(PluginCliTest, ScenarioPluginListRunsAndIsRecordedInProvenance) {
   EXPECT_EQ(FileText(root_ / "again/trials.csv"), FileText(out / "trials.csv"));
 }
 
+// A sweep runs a plugin law in every case (two workers): each case learns.
+TEST_F(PluginCliTest, ASweepRunsAPluginLawInEveryCase) {
+  const std::string scenario = Scenario(
+      "plugin_sweep", "{name: test-gradient, settings: {beta: 0.04}}",
+      "plugins: [lib/laws.so]\n"
+      "sweep:\n  grid:\n    perturbation.inertia_scale: "
+      "{values: [1.0, 1.5], format: \"[{}, {}, 1]\"}\n");
+  const fs::path out = root_ / "sweep";
+  const Result result = RunHbird("sweep '" + scenario + "' -q -j 2 --out '" +
+                                 out.string() + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const nlohmann::json table =
+      nlohmann::json::parse(FileText(out / "sweep.json"));
+  ASSERT_EQ(table["cases"].size(), 2u) << table.dump();
+  for (const nlohmann::json& row : table["cases"]) {
+    EXPECT_EQ(row["law"], "test-gradient") << row.dump();
+    EXPECT_EQ(row["error"], "") << row.dump();
+    // beta = 0.04 is inside the gradient law's monotone range on both
+    // plants: the last trial's error is below the first's.
+    EXPECT_LT(row["measured"]["final_ratio"].get<double>(), 1.0) << row.dump();
+  }
+}
+
 TEST_F(PluginCliTest, BadPluginArgumentsExitOneWithOneLine) {
   const std::string scenario = Scenario("s", "{name: norm-optimal}");
   const std::string missing = (root_ / "nope.so").string();

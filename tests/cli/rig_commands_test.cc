@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "hbird/base/exit_code.h"
+#include "hbird/plots/png_check.h"
 #include "hbird/rig/learning_state.h"
 #include "hbird/scenario/scenario_file.h"
 #include "hbird/trial/campaign.h"
@@ -94,6 +95,31 @@ TEST_F(RigCommandsTest, LearnOnTheSimulatedRigEqualsTheCampaign) {
   // And learning worked: the last error is well below the first.
   EXPECT_LT(state.error_2norm_history[3][0],
             0.1 * state.error_2norm_history[0][0]);
+}
+
+TEST_F(RigCommandsTest, ReplayComparesAMeasuredTrialAndPlotsIt) {
+  ASSERT_EQ(Learn("", Path("input_1.csv")), kExitOk) << err_.str();
+  ASSERT_EQ(Replay(Path("input_1.csv"), Path("log_1.csv")), kExitOk);
+  // The "measured" trial is the twin's own: the two agree exactly.
+  ReplayOptions options{scenario_, {}, Path("input_1.csv"), Path("sim_1.csv"),
+                        Path("log_1.csv"), 1};
+  out_.str("");
+  ASSERT_EQ(ReplayCommand(options, testing::BuiltinLaws(), out_, err_), kExitOk)
+      << err_.str();
+  EXPECT_NE(out_.str().find("measured - simulated: 2-norm roll 0.000000e+00 "
+                            "pitch 0.000000e+00 yaw 0.000000e+00 rad"),
+            std::string::npos)
+      << out_.str();
+  const std::string plot = Path("sim_1_compare.png");
+  EXPECT_EQ(PngDefect(plot), "") << plot;
+  // A second comparison into the same name is refused before it flies.
+  fs::remove(Path("sim_1.csv"));
+  EXPECT_EQ(ReplayCommand(options, testing::BuiltinLaws(), out_, err_),
+            kExitBadInput);
+  EXPECT_NE(err_.str().find("sim_1_compare.png: the file exists"),
+            std::string::npos)
+      << err_.str();
+  EXPECT_FALSE(fs::exists(Path("sim_1.csv")));
 }
 
 TEST_F(RigCommandsTest, RefusesToOverwriteAndToLearnFromAnotherTrial) {

@@ -5,6 +5,7 @@
 // stays at rest under the first input (zero), so trial 1's error is the
 // reference itself: its 2-norm must match the reference's, computed here in
 // closed form.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -92,7 +93,7 @@ void CheckSmokeCampaign(const std::string& file, const Scenario& scenario) {
 
   const CampaignResult result = RunCampaign(scenario, testing::BuiltinLaws());
   ASSERT_FALSE(result.diverged) << result.divergence_message;
-  ASSERT_EQ(result.trials.size(), 1u);
+  ASSERT_EQ(result.trials.size(), static_cast<std::size_t>(scenario.trials));
   const TrialMetrics& trial = result.trials.front();
   EXPECT_FALSE(trial.diverged);
   const int samples = static_cast<int>(std::lround(
@@ -123,8 +124,17 @@ TEST(ShippedScenariosTest, EveryFileParsesRoundTripsAndRunsOneTrial) {
       at_rest += StartsAtRest(first);
       CheckSmokeCampaign(file, first);
     } else {
+      // A file with events runs up to the trial the last one starts at.
+      std::vector<std::string> overrides = kShort;
+      const Scenario full =
+          LoadScenarioFile(file, testing::BuiltinLaws(), {kShort[1]});
+      for (const EventSettings& event : full.events) {
+        overrides[0] = fmt::format(
+            "trials={}",
+            std::max(std::stoi(overrides[0].substr(7)), event.from_trial));
+      }
       const Scenario scenario =
-          LoadScenarioFile(file, testing::BuiltinLaws(), kShort);
+          LoadScenarioFile(file, testing::BuiltinLaws(), overrides);
       at_rest += StartsAtRest(scenario);
       CheckSmokeCampaign(file, scenario);
     }

@@ -154,6 +154,40 @@ TEST_F(RunWriterTest, SummaryHasTheDocumentedShapeAndTypes) {
             std::string::npos);
 }
 
+TEST_F(RunWriterTest, EventsAreRecordedPerTrialInTheCsvAndTheSummary) {
+  Scenario scenario = TestScenario();
+  scenario.events = {
+      {"payload, heavy", 2, 0, {{"perturbation.mass_scale", "1.5", ""}},
+       false, EventModel::kFixed},
+      {"reset", 3, 3, {}, true, EventModel::kFollows}};
+  RunWriter writer(scenario, (root_ / "events").string());
+  const std::vector<std::vector<std::string>> covering = {
+      {}, {"payload, heavy"}, {"payload, heavy", "reset"}};
+  for (int k = 1; k <= 3; ++k) {
+    TrialMetrics metrics = TestMetrics(k);
+    metrics.events = covering[k - 1];
+    writer.AddTrial(TestRecord(k, 5, 2), metrics);
+  }
+  writer.Finish(CampaignResult{}, 1.0);
+  std::istringstream csv(testing::FileText(root_ / "events/trials.csv"));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(csv, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_TRUE(lines[0].ends_with(",law_gain,events")) << lines[0];
+  EXPECT_TRUE(lines[1].ends_with(",")) << lines[1];  // no event: empty
+  // A name with a comma is quoted; names are ';'-separated.
+  EXPECT_TRUE(lines[3].ends_with(",\"payload, heavy;reset\"")) << lines[3];
+  const Json summary =
+      Json::parse(testing::FileText(root_ / "events/summary.json"));
+  EXPECT_EQ(summary["trials"][2]["events"],
+            Json({"payload, heavy", "reset"}));
+  ASSERT_EQ(summary["events"].size(), 2u);
+  EXPECT_EQ(summary["events"][0]["set"]["perturbation.mass_scale"], "1.5");
+  EXPECT_EQ(summary["events"][1]["to_trial"], 3);
+  EXPECT_EQ(summary["events"][1]["reset_law"], true);
+  EXPECT_EQ(summary["events"][1]["model_follows"], true);
+}
+
 TEST_F(RunWriterTest, SameDataGivesByteIdenticalFilesExceptTiming) {
   WriteRun(root_ / "a", 3, false, 0.0);
   WriteRun(root_ / "b", 3, false, 5.0);  // different wall times

@@ -56,6 +56,9 @@ disturbances:
   - {type: constant_wind, wind_mps: [0, 0, 1]}
 render: {trials: [2, last], layout: side-by-side, camera: free}
 trials: 5
+events:
+  - {name: calm, from_trial: 2, to_trial: 3, model: follows, set: {disturbances: [], perturbation.mass_scale: 1.5, reference.roll: {type: step, amplitude_rad: 0.1}}}
+  - {from_trial: 4, reset_law: true}
 )";
   }
 
@@ -91,6 +94,8 @@ TEST_F(ScenarioSchemaTest, KeyListCoversEveryKeyTheEmitterWrites) {
   for (const std::string& path : emitted) {
     // A law's settings belong to the law (see `hbird laws`).
     if (path.rfind("law.settings.", 0) == 0) continue;
+    // So do an event's assignments: they are other keys' values.
+    if (path.rfind("events[].set.", 0) == 0) continue;
     EXPECT_EQ(listed.count(path), 1u) << path;
   }
 }
@@ -178,6 +183,11 @@ TEST_F(ScenarioSchemaTest, EmitParseEmitIsAFixedPointWithEveryDisturbance) {
   EXPECT_EQ(second.disturbances[0].frame, TorqueFrame::kWorld);
   EXPECT_EQ(second.disturbances[3].severity, "severe");
   EXPECT_EQ(second.render.trials, (std::vector<int>{2, kLastTrial}));
+  ASSERT_EQ(second.events.size(), 2u);
+  EXPECT_EQ(second.events[0].set.size(), 3u);
+  EXPECT_EQ(second.events[0].model, EventModel::kFollows);
+  EXPECT_EQ(second.events[1].name, "event 2");
+  EXPECT_TRUE(second.events[1].reset_law);
 }
 
 TEST(YamlScalarsTest, NumbersAreExactAndOnlyPlainScalarsAreNumbers) {
