@@ -32,7 +32,10 @@ law:
   name: norm-optimal
   settings:
     q: [1.0, 1.0, 1.0]           # 1/rad^2
-    r: [1.0e-4, 1.0e-4, 1.0e-4]  # 1/(N m)^2
+    # Ten times paper_noilc's r: with 1e-4 the nominal model's bolder steps
+    # settle at a plateau ten times higher once the payload is on (about
+    # 5e-3 rad, reached after a dip at trial 12).
+    r: [1.0e-3, 1.0e-3, 1.0e-3]  # 1/(N m)^2
 
 events:
   - name: payload

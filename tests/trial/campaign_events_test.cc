@@ -234,16 +234,16 @@ TEST(CampaignEventsTest, WithoutResetTheLearntInputCarriesOver) {
 }
 
 TEST(CampaignEventsTest, RelearningAfterAPayloadReachesTheNewPlantsOwnLevel) {
-  // Payload at trial 9 of 20; the controller keeps its model. After 12
-  // trials of re-learning the error is within 10% of what a campaign on the
-  // payload plant from trial 1 (same model) reaches in 12 trials.
+  // Payload at trial 9 of 20; the controller keeps its model. By trial 20
+  // the error is within 10% of the level a campaign on the payload plant
+  // from trial 1 (same model, same length) settles at.
   const std::string base = Base(kNormOptimal, 20);
   const CampaignResult events = RunCampaign(
       Parse(base + "events:\n  - {name: payload, from_trial: 9, set: " +
             kPayload + "}\n"),
       Laws());
   const CampaignResult own = RunCampaign(
-      Parse(Base(kNormOptimal, 12) +
+      Parse(Base(kNormOptimal, 20) +
             "perturbation: {inertia_scale: [1.4, 1.4, 1.2], com_offset_m: "
             "[0.0, 0.0, -0.01]}\n"),
       Laws());
