@@ -2,16 +2,25 @@
   AscTec Hummingbird on a three-axis test stand (roll, pitch, yaw only).
 
   Sources
-  - Mass, inertia, arm length, rotor inertia and the rotor speed limit:
-    Foudeh, Luk & Whidborne, Energies 13(12):3223 (2020), Table 2.
+  - Mass, inertia, arm length and rotor inertia: Foudeh, Luk & Whidborne,
+    Energies 13(12):3223 (2020), Table 2.
   - Thrust and drag coefficients (the paper gives none): RotorS
     (ethz-asl/rotors_simulator, rotors_description/urdf/hummingbird.xacro):
     thrust k_f = 8.54858e-6 N/(rad/s)^2 and moment constant k_m = 0.016 m, so
     the yaw drag coefficient is d = k_m * k_f = 1.367773e-7 N m/(rad/s)^2.
     RotorS also places the rotors 0.01 m above the body; we do the same.
+  - Rotor speed limit Omega_max = 838 rad/s, RotorS's max_rot_velocity for
+    the same rotors as k_f (the pair was identified together). Table 2's
+    "Omega_max = 200" is AscTec's motor command scale 0..200, not rad/s: the
+    AscTec SDK maps a command c to (25 + 175 c / 200) * 43 rpm, so 200 is
+    8600 rpm = 900.6 rad/s; 838 rad/s is command 184. At 200 rad/s four
+    rotors would lift 1.37 N, a quarter of the weight m g = 5.37 N; hover
+    needs 396 rad/s per rotor (command 72), a thrust-to-weight ratio of 4.5
+    at 838 rad/s. hbird's scenarios can set plant.omega_max_rad_s.
   - Stand: a steel post with a precision spherical rolling joint at its top
-    (paper, section 4.2). Damping, friction and the tilt stop are not given
-    there; the values below are small, documented choices (see README).
+    (paper, section 4.2). Its damping and friction are not given there:
+    they are the scenario's (plant.joint_damping_nms_per_rad,
+    plant.joint_frictionloss_nm, set by stand.preset), zero in this file.
 
   Frames: world z up. Body axes x forward, y left, z up. Roll, pitch and yaw
   are torques / rotations about body +x, +y, +z.
@@ -26,7 +35,7 @@
                                         about +z); 2, 4 counter-clockwise
   Each actuator is a site transmission whose gear is the wrench per unit
   control: force b along the site's z, torque +-d about it. ctrl = Omega^2 in
-  (rad/s)^2, limited to [0, Omega_max^2] = [0, 200^2].
+  (rad/s)^2, limited to [0, Omega_max^2] = [0, 838^2].
 
   The whole moving assembly is one rigid body whose inertial element is the
   paper's Table 2 (rotors included), with its CoM at the pivot by default: a
@@ -74,7 +83,8 @@
     <geom contype="0" conaffinity="0" mass="0"/>
     <site size="0.005" rgba="1 1 1 0"/>
     <default class="rotor">
-      <general ctrlrange="0 40000"/>
+      <!-- [0, Omega_max^2], Omega_max = 838 rad/s (RotorS). -->
+      <general ctrlrange="0 702244"/>
     </default>
     <default class="arm">
       <geom type="capsule" size="0.006" material="frame"/>
@@ -104,13 +114,12 @@
 
     <!-- The Hummingbird; its frame origin is the pivot (the ball centre). -->
     <body name="hummingbird" pos="0 0 1.0">
-      <!-- Spherical bearing. Damping (N m s/rad per axis) gives a decay time
-           I / c of about 50 s, negligible over a 10 s trial; the friction
-           (N m) is about 2% of the torque the shipped reference needs. No
-           joint range: MuJoCo's ball-joint limit bounds the total rotation
-           angle, yaw included, while a stand's stop limits tilt only; hbird
-           ends a trial at plant.tilt_limit_rad instead. -->
-      <joint name="stand_ball" type="ball" damping="2e-4" frictionloss="1e-5"/>
+      <!-- Spherical bearing, ideal here: damping and friction come from the
+           scenario (stand.preset). No joint range: MuJoCo's ball-joint limit
+           bounds the total rotation angle, yaw included, while a stand's
+           stop limits tilt only; hbird ends a trial at
+           plant.tilt_limit_rad instead. -->
+      <joint name="stand_ball" type="ball" damping="0" frictionloss="0"/>
       <!-- Paper, Table 2 (whole vehicle, rotors included), CoM at the pivot. -->
       <inertial pos="0 0 0" mass="0.547" diaginertia="10.7e-3 10.7e-3 18.4e-3"/>
 

@@ -191,7 +191,7 @@ int Replay(const ReplayOptions& options, LawRegistry& registry,
     applied.row(n) = torque.row(n - delay);
 
   const Plant& plant = setup.plant();
-  TrialRunner runner(plant, {ts, setup.rows, scenario.feedback});
+  TrialRunner runner(plant, TrialSettingsOf(scenario, setup.rows));
   DisturbanceSet disturbances(scenario, plant.rotor_positions_m(),
                               plant.model()->opt.timestep);
   runner.set_disturbances(&disturbances);

@@ -1,5 +1,6 @@
 #include "hbird/disturbances/disturbance_set.h"
 
+#include <random>
 #include <stdexcept>
 
 #include "hbird/base/splitmix64.h"
@@ -64,7 +65,8 @@ std::uint64_t DeriveSeed(std::uint64_t scenario_seed, std::uint64_t stream,
 DisturbanceSet::DisturbanceSet(
     const Scenario& scenario,
     const std::array<Eigen::Vector3d, 4>& rotor_positions_m, double timestep_s)
-    : scenario_seed_(scenario.seed) {
+    : scenario_seed_(scenario.seed),
+      variation_(scenario.stand.disturbance_variation) {
   const AerodynamicModel aerodynamics(scenario.aerodynamics, rotor_positions_m);
   for (const DisturbanceSettings& settings : scenario.disturbances) {
     sources_.push_back(MakeSource(settings, aerodynamics, timestep_s,
@@ -82,12 +84,22 @@ std::vector<std::uint64_t> DisturbanceSet::BeginTrial(int trial) {
     sources_[i]->BeginTrial(seed);
     seeds.push_back(seed);
   }
+  trial_scale_ = 1.0;
+  if (variation_ > 0) {
+    std::mt19937_64 rng(
+        DeriveSeed(scenario_seed_, kDisturbanceVariationStream, trial));
+    trial_scale_ += variation_ * std::normal_distribution<double>(0, 1)(rng);
+  }
   return seeds;
 }
 
 Wrench DisturbanceSet::Evaluate(const BodyState& state) {
   Wrench total;
   for (const auto& source : sources_) total += source->Evaluate(state);
+  if (trial_scale_ != 1.0) {
+    total.force_n *= trial_scale_;
+    total.torque_nm *= trial_scale_;
+  }
   return total;
 }
 

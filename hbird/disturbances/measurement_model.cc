@@ -12,6 +12,9 @@ Eigen::MatrixXd Measure(const Eigen::MatrixXd& output,
   Eigen::MatrixXd measured(rows, output.cols());
   for (int n = 0; n < rows; ++n) {
     measured.row(n) = output.row(std::max(0, n - settings.delay_samples));
+    for (int c = 0; c < std::min<int>(3, measured.cols()); ++c) {
+      measured(n, c) += settings.bias_rad[c];
+    }
   }
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 namespace hbird {
 namespace {
@@ -93,9 +94,18 @@ Plant Plant::Load(const PlantSettings& settings) {
       m->dof_damping[plant.dof_address_ + i] =
           settings.joint_damping_nms_per_rad;
     }
-    if (settings.joint_frictionloss_nm >= 0) {
-      m->dof_frictionloss[plant.dof_address_ + i] =
-          settings.joint_frictionloss_nm;
+  }
+  if (plant.settings_.joint_frictionloss_nm < 0) {  // -1: the file's
+    plant.settings_.joint_frictionloss_nm = m->dof_frictionloss[plant.dof_address_];
+  }
+  plant.ApplyJointFriction(m);
+  if (settings.omega_max_rad_s > 0) {
+    for (const char* name : kRotorNames) {
+      const int a = mj_name2id(m, mjOBJ_ACTUATOR, name);
+      if (a >= 0) {
+        m->actuator_ctrlrange[2 * a + 1] =
+            settings.omega_max_rad_s * settings.omega_max_rad_s;
+      }
     }
   }
 
@@ -134,17 +144,58 @@ Plant Plant::Load(const PlantSettings& settings) {
       RotorSet(allocation, spin, rotor_inertia, std::sqrt(max_control));
 
   const double max_thrust = allocation.row(0).sum() * max_control;
+  // Hover: the thrust that would hold the vehicle's own weight, from the
+  // model's mass and gravity (on the stand the pivot carries it).
+  const double hover_thrust =
+      m->body_subtreemass[plant.body_id_] * mju_norm3(m->opt.gravity);
   plant.collective_thrust_n_ = settings.collective_thrust_n >= 0
                                    ? settings.collective_thrust_n
-                                   : 0.5 * max_thrust;
+                                   : hover_thrust;
   if (plant.collective_thrust_n_ > max_thrust) {
-    throw ModelError(
-        fmt::format("plant.collective_thrust_n: expected at most {:.4g} N "
-                    "(4 b Omega_max^2), got {:.4g}",
-                    max_thrust, plant.collective_thrust_n_));
+    throw ModelError(fmt::format(
+        "plant.collective_thrust_n: expected at most {:.4g} N (4 b "
+        "Omega_max^2 at Omega_max = {:.4g} rad/s), got {:.4g} N{}",
+        max_thrust, std::sqrt(max_control), plant.collective_thrust_n_,
+        settings.collective_thrust_n >= 0
+            ? ""
+            : " (hover, m g): raise plant.omega_max_rad_s"));
   }
   plant.model_ = std::move(model);
   return plant;
+}
+
+void Plant::ApplyJointFriction(mjModel* m) {
+  const bool smooth = settings_.friction_model == FrictionModel::kSmooth;
+  for (int i = 0; i < 3; ++i) {
+    m->dof_frictionloss[dof_address_ + i] =
+        smooth ? 0.0 : settings_.joint_frictionloss_nm;
+  }
+  smooth_friction_nm_ = smooth ? settings_.joint_frictionloss_nm : 0.0;
+}
+
+Eigen::Vector3d Plant::TorqueAuthority() const {
+  const Eigen::Vector4d trim = TrimControl();
+  const double max_control = rotors_.max_control();
+  Eigen::Vector3d authority;
+  for (int axis = 0; axis < 3; ++axis) {
+    // W = trim + t m: the largest |t| for which every W_i stays in
+    // [0, Omega_max^2], in both directions; the smaller of the two.
+    const Eigen::Vector4d per_nm = rotors_.mixer().col(1 + axis);
+    double up = std::numeric_limits<double>::infinity();
+    double down = up;
+    for (int i = 0; i < 4; ++i) {
+      const double slope = per_nm[i];
+      if (slope > 0) {
+        up = std::min(up, (max_control - trim[i]) / slope);
+        down = std::min(down, trim[i] / slope);
+      } else if (slope < 0) {
+        up = std::min(up, trim[i] / -slope);
+        down = std::min(down, (max_control - trim[i]) / -slope);
+      }
+    }
+    authority[axis] = std::max(0.0, std::min(up, down));
+  }
+  return authority;
 }
 
 std::array<Eigen::Vector3d, 4> Plant::rotor_positions_m() const {

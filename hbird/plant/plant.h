@@ -5,6 +5,7 @@
 #define HBIRD_PLANT_PLANT_H_
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -50,6 +51,26 @@ class Plant {
   // Rotor thrust points in body axes from the pivot (m).
   std::array<Eigen::Vector3d, 4> rotor_positions_m() const;
 
+  // Largest body torque about each axis alone (N m) that the mixer can
+  // produce around the collective thrust without clipping a rotor, the
+  // smaller of the two signs.
+  Eigen::Vector3d TorqueAuthority() const;
+
+  // The stand joint's smooth dry friction per body axis (friction_model:
+  // smooth), -F_c tanh(omega / omega_s); zero for the constraint model,
+  // whose friction MuJoCo applies itself.
+  Eigen::Vector3d SmoothFrictionTorque(const double* body_rate) const {
+    Eigen::Vector3d torque = Eigen::Vector3d::Zero();
+    if (smooth_friction_nm_ > 0) {
+      const double inverse_scale = 1.0 / settings_.friction_smoothing_radps;
+      for (int i = 0; i < 3; ++i) {
+        torque[i] =
+            -smooth_friction_nm_ * std::tanh(body_rate[i] * inverse_scale);
+      }
+    }
+    return torque;
+  }
+
   // Total thrust around which torques are mixed (N).
   double collective_thrust_n() const { return collective_thrust_n_; }
   // W_i at level attitude with zero torque.
@@ -63,6 +84,9 @@ class Plant {
 
  private:
   Plant() = default;
+  // Puts settings_.joint_frictionloss_nm where settings_.friction_model
+  // says: MuJoCo's dof_frictionloss, or the plant's smooth torque.
+  void ApplyJointFriction(mjModel* m);
 
   PlantSettings settings_;
   UniqueMjModel model_;
@@ -72,6 +96,7 @@ class Plant {
   int dof_address_ = -1;
   std::array<int, 4> actuator_ids_ = {-1, -1, -1, -1};
   double collective_thrust_n_ = 0.0;
+  double smooth_friction_nm_ = 0.0;  // F_c of the smooth model, N m
 };
 
 // After editing a compiled body's inertial frame (body_ipos): MuJoCo 2.2.2

@@ -30,9 +30,6 @@ Plant Plant::Perturbed(const Plant& nominal,
     if (p.joint_damping_nms_per_rad >= 0) {
       m->dof_damping[plant.dof_address_ + i] = p.joint_damping_nms_per_rad;
     }
-    if (p.joint_frictionloss_nm >= 0) {
-      m->dof_frictionloss[plant.dof_address_ + i] = p.joint_frictionloss_nm;
-    }
   }
   if (p.joint_damping_nms_per_rad >= 0) {
     plant.settings_.joint_damping_nms_per_rad = p.joint_damping_nms_per_rad;
@@ -40,6 +37,8 @@ Plant Plant::Perturbed(const Plant& nominal,
   if (p.joint_frictionloss_nm >= 0) {
     plant.settings_.joint_frictionloss_nm = p.joint_frictionloss_nm;
   }
+  plant.smooth_friction_nm_ = nominal.smooth_friction_nm_;
+  plant.ApplyJointFriction(m);  // in the nominal plant's friction model
   // The trial runner and the linearisation read the lag from the settings.
   if (p.motor_time_constant_s >= 0) {
     plant.settings_.motor_time_constant_s = p.motor_time_constant_s;

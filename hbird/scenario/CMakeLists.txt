@@ -10,6 +10,7 @@ add_library(hbird_scenario STATIC
   scenario_limits.cc
   scenario_overrides.cc
   scenario_reader.cc
+  stand_preset.cc
   yaml_context.cc
   yaml_scalars.cc
 )
@@ -27,4 +28,5 @@ hbird_install_part(scenario HEADERS
   scenario_keys.h
   scenario_overrides.h
   scenario_schema.h
+  stand_preset.h
 )

@@ -36,9 +36,12 @@ inline constexpr NumberRule kNonNegativeOrKeep{
 inline constexpr NumberRule kNonNegativeOrNominal{
     "a number >= 0 (or -1: the nominal plant's)",
     [](double v) { return v >= 0 || v == -1; }, "-1: the nominal plant's"};
-inline constexpr NumberRule kPositiveOrHalfThrust{
-    "a number > 0 (or -1: half the maximum thrust)",
-    [](double v) { return v > 0 || v == -1; }, "-1: half the maximum"};
+inline constexpr NumberRule kPositiveOrHover{
+    "a number > 0 (or -1: hover, m g)",
+    [](double v) { return v > 0 || v == -1; }, "-1: hover, m g"};
+inline constexpr NumberRule kPositiveOrModel{
+    "a number > 0 (or -1: the model file's)",
+    [](double v) { return v > 0 || v == -1; }, "-1: the model file's"};
 inline constexpr NumberRule kPositiveOrInfinity{"a number > 0 (or .inf: never)",
                                                 [](double v) { return v > 0; },
                                                 nullptr, true};

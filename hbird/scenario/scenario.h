@@ -20,24 +20,62 @@ enum class Integrator { kEuler, kRk4 };
 enum class ModelSource { kAnalytic, kLinearised };
 enum class Discretisation { kZeroOrderHold, kEuler };
 
+// How the stand's joint friction is modelled (README: The stand).
+enum class FrictionModel {
+  // tau = -F_c tanh(omega / omega_s) per axis, applied by the plant through
+  // qfrc_applied: as cheap as frictionless stepping, creeps below breakaway.
+  kSmooth,
+  // MuJoCo's dof_frictionloss constraints: sticks below breakaway, about
+  // twice the cost of a step.
+  kConstraint,
+};
+
 // Physical plant: the MJCF file plus overrides of its documented parameters.
+// The stand's imperfections among them (CoM offset, joint damping and
+// friction) take their defaults from stand.preset (StandSettings); the
+// values here are the ideal stand's.
 struct PlantSettings {
   std::string model_file;  // absolute after parsing (relative to the scenario)
   double timestep_s = 0.001;
   Integrator integrator = Integrator::kEuler;
   Vec3 com_offset_m = {0.0, 0.0, 0.0};  // CoM relative to the pivot, body axes
-  // Negative = keep the value in the MJCF file.
-  double joint_damping_nms_per_rad = -1.0;
-  double joint_frictionloss_nm = -1.0;
+  // -1 = keep the value in the MJCF file (which has none: 0).
+  double joint_damping_nms_per_rad = 0.0;
+  double joint_frictionloss_nm = 0.0;  // Coulomb (breakaway) torque per axis
+  FrictionModel friction_model = FrictionModel::kSmooth;
+  // omega_s of the smooth model: the rate at which tanh reaches 76% of F_c.
+  double friction_smoothing_radps = 0.005;
   bool gyroscopic = true;              // rotor J_p * Omega coupling
   double motor_time_constant_s = 0.0;  // 0 = no lag
-  // Total rotor thrust around which torques are mixed; negative = half of the
-  // maximum (4 b Omega_max^2 / 2), which leaves equal up/down authority.
+  // -1 = the MJCF's ctrlrange (sqrt of its upper end).
+  double omega_max_rad_s = -1.0;
+  // Total rotor thrust around which torques are mixed; negative = hover,
+  // m g from the model's own mass and gravity.
   double collective_thrust_n = -1.0;
   // Beyond this tilt the trial is declared diverged.
   double tilt_limit_rad = 0.7;
 
   bool operator==(const PlantSettings&) const = default;
+};
+
+// The stand as built: `preset` sets every imperfection key the file does not
+// give (plant.com_offset_m, plant.joint_damping_nms_per_rad,
+// plant.joint_frictionloss_nm, measurement.noise_std_rad,
+// measurement.bias_rad and the trial-to-trial keys below); the resolved
+// scenario.yaml lists the preset and every value (stand_preset.h).
+enum class StandPreset { kIdeal, kRealistic };
+struct StandSettings {
+  StandPreset preset = StandPreset::kIdeal;
+  // Initial-state scatter: each trial starts at angles and body rates drawn
+  // from N(0, std^2) per axis, seeded per trial (the paper's assumption II
+  // holds when both are zero).
+  Vec3 initial_angle_std_rad = {0.0, 0.0, 0.0};
+  Vec3 initial_rate_std_radps = {0.0, 0.0, 0.0};
+  // Non-repeating part of every disturbance: its wrench is scaled by
+  // 1 + disturbance_variation * n_k, n_k ~ N(0, 1) new each trial.
+  double disturbance_variation = 0.0;
+
+  bool operator==(const StandSettings&) const = default;
 };
 
 struct TimingSettings {
@@ -142,10 +180,11 @@ struct AerodynamicsSettings {
   bool operator==(const AerodynamicsSettings&) const = default;
 };
 
-// What the ILC measures: the angles plus seeded Gaussian noise, delayed by
-// whole ILC samples (the paper's stand has both).
+// What the ILC measures: the angles plus a constant bias and seeded Gaussian
+// noise, delayed by whole ILC samples (the paper's stand has all three).
 struct MeasurementSettings {
   Vec3 noise_std_rad = {0.0, 0.0, 0.0};
+  Vec3 bias_rad = {0.0, 0.0, 0.0};  // constant offset of the estimate
   int delay_samples = 0;
   bool repeating = false;  // true: the same noise every trial
 
@@ -184,6 +223,7 @@ struct Scenario {
   int trials = 16;
   // Law plugins (absolute paths) loaded when the scenario was read.
   std::vector<std::string> plugins;
+  StandSettings stand;
   PlantSettings plant;
   TimingSettings timing;
   ReferenceSettings reference;

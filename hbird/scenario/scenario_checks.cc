@@ -10,6 +10,7 @@
 #include "hbird/laws/law_config.h"
 #include "hbird/scenario/scenario_reader.h"
 #include "hbird/scenario/scenario_schema.h"
+#include "hbird/scenario/stand_preset.h"
 #include "hbird/scenario/yaml_scalars.h"
 
 namespace hbird {
@@ -160,6 +161,16 @@ void CheckModelFileExists(Scenario* scenario, const Checker& checker) {
                                   : "default model file not found: " + path +
                                         " (set plant.model_file)");
   }
+}
+
+// The preset is read first; the keys after it overwrite what it set only
+// where the file gives them.
+void ApplyStandPreset(StandSettings* stand, const Checker&) {
+  ApplyStandPresetToStand(stand);
+}
+
+void ApplyStandPresetElsewhere(Scenario* scenario, const Checker&) {
+  ApplyStandPresetToScenario(scenario);
 }
 
 }  // namespace hbird

@@ -39,6 +39,11 @@ inline constexpr std::array<Choice<Discretisation>, 2> kDiscretisationChoices =
 inline constexpr std::array<Choice<RenderLayout>, 2> kLayoutChoices = {
     {{"single", RenderLayout::kSingle},
      {"side-by-side", RenderLayout::kSideBySide}}};
+inline constexpr std::array<Choice<FrictionModel>, 2> kFrictionModelChoices = {
+    {{"smooth", FrictionModel::kSmooth},
+     {"constraint", FrictionModel::kConstraint}}};
+inline constexpr std::array<Choice<StandPreset>, 2> kStandPresetChoices = {
+    {{"ideal", StandPreset::kIdeal}, {"realistic", StandPreset::kRealistic}}};
 inline constexpr std::array<Choice<TorqueFrame>, 2> kTorqueFrameChoices = {
     {{"body", TorqueFrame::kBody}, {"world", TorqueFrame::kWorld}}};
 
@@ -68,6 +73,9 @@ void CheckLawSettings(LawSettings* law, const Checker& checker);
 void CheckRenderLayout(RenderSettings* render, const Checker& checker);
 void DefaultOutputDirectory(Scenario* scenario, const Checker& checker);
 void CheckModelFileExists(Scenario* scenario, const Checker& checker);
+// stand.preset sets the keys it owns before they are read (stand_preset.h).
+void ApplyStandPreset(StandSettings* stand, const Checker& checker);
+void ApplyStandPresetElsewhere(Scenario* scenario, const Checker& checker);
 
 template <typename Archive>
 void Serialize(Archive* a, PlantSettings* s) {
@@ -79,20 +87,47 @@ void Serialize(Archive* a, PlantSettings* s) {
                  ChoiceRule<Integrator>{kIntegratorChoices}, "",
                  "MuJoCo integrator"));
   a->Visit(Field("com_offset_m", &s->com_offset_m, kAnyNumber, "m",
-                 "centre of mass relative to the pivot, body axes"));
+                 "centre of mass relative to the pivot, body axes "
+                 "(stand.preset)"));
   a->Visit(Field("joint_damping_nms_per_rad", &s->joint_damping_nms_per_rad,
-                 kNonNegativeOrKeep, "N m s/rad", "stand joint damping"));
+                 kNonNegativeOrKeep, "N m s/rad",
+                 "stand joint viscous damping (stand.preset)"));
   a->Visit(Field("joint_frictionloss_nm", &s->joint_frictionloss_nm,
-                 kNonNegativeOrKeep, "N m", "stand joint dry friction"));
+                 kNonNegativeOrKeep, "N m",
+                 "stand joint dry friction, breakaway torque (stand.preset)"));
+  a->Visit(Field("friction_model", &s->friction_model,
+                 ChoiceRule<FrictionModel>{kFrictionModelChoices}, "",
+                 "smooth (tanh torque) or constraint (MuJoCo frictionloss)"));
+  a->Visit(Field("friction_smoothing_radps", &s->friction_smoothing_radps,
+                 kPositive, "rad/s", "smooth friction: omega_s of tanh"));
   a->Visit(Field("gyroscopic", &s->gyroscopic, FlagRule{}, "",
                  "rotor gyroscopic coupling J_p * Omega"));
   a->Visit(Field("motor_time_constant_s", &s->motor_time_constant_s,
                  kNonNegative, "s", "first-order motor lag (0: none)"));
+  a->Visit(Field("omega_max_rad_s", &s->omega_max_rad_s, kPositiveOrModel,
+                 "rad/s", "rotor speed limit (ctrlrange = [0, Omega_max^2])"));
   a->Visit(Field("collective_thrust_n", &s->collective_thrust_n,
-                 kPositiveOrHalfThrust, "N",
+                 kPositiveOrHover, "N",
                  "total thrust the torques are mixed around"));
   a->Visit(Field("tilt_limit_rad", &s->tilt_limit_rad, kTiltLimit, "rad",
                  "tilt beyond which a trial is declared diverged"));
+}
+
+template <typename Archive>
+void Serialize(Archive* a, StandSettings* s) {
+  a->Visit(Field("preset", &s->preset,
+                 ChoiceRule<StandPreset>{kStandPresetChoices}, "",
+                 "ideal or realistic: the default of every imperfection key"));
+  a->Check(s, &ApplyStandPreset);
+  a->Visit(Field("initial_angle_std_rad", &s->initial_angle_std_rad,
+                 kNonNegative, "rad",
+                 "initial attitude scatter per trial (stand.preset)"));
+  a->Visit(Field("initial_rate_std_radps", &s->initial_rate_std_radps,
+                 kNonNegative, "rad/s",
+                 "initial body-rate scatter per trial (stand.preset)"));
+  a->Visit(Field("disturbance_variation", &s->disturbance_variation,
+                 kNonNegative, "",
+                 "non-repeating share of each disturbance (stand.preset)"));
 }
 
 template <typename Archive>
@@ -296,7 +331,9 @@ void Serialize(Archive* a, AerodynamicsSettings* s) {
 template <typename Archive>
 void Serialize(Archive* a, MeasurementSettings* s) {
   a->Visit(Field("noise_std_rad", &s->noise_std_rad, kNonNegative, "rad",
-                 "Gaussian noise on the measured angles, per channel"));
+                 "Gaussian noise on the measured angles (stand.preset)"));
+  a->Visit(Field("bias_rad", &s->bias_rad, kAnyNumber, "rad",
+                 "constant bias of the measured angles (stand.preset)"));
   a->Visit(Field("delay_samples", &s->delay_samples,
                  IntegerRule{0, kMaxDelaySamples}, "samples",
                  "measurement delay in ILC samples"));
@@ -325,6 +362,9 @@ void Serialize(Archive* a, Scenario* s) {
                  "trials in the campaign"));
   a->Visit(Field("plugins", &s->plugins, PluginListRule{}, "",
                  "law plugins (shared libraries), loaded before the law"));
+  a->Visit(Section("stand", &s->stand,
+                   "the stand's imperfections: a preset and its keys"));
+  a->Check(s, &ApplyStandPresetElsewhere);
   a->Visit(Section("plant", &s->plant,
                    "the MJCF stand plus overrides of its parameters"));
   a->Visit(Section("timing", &s->timing, "ILC sampling and trial length"));

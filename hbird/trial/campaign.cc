@@ -48,7 +48,6 @@ CampaignResult RunCampaign(const Scenario& scenario,
   const CampaignSetup setup = PrepareCampaign(scenario);
   const Plant& plant = setup.plant();
   const int delay = scenario.perturbation.input_delay_samples;
-  const double ts = scenario.timing.sample_period_s;
   const int num_samples = setup.num_samples;
   const int rows = setup.rows;
   CampaignResult result;
@@ -58,7 +57,7 @@ CampaignResult RunCampaign(const Scenario& scenario,
       registry.Create(scenario.law.name, scenario.law.settings, 3);
   result.warnings = law->Reset(*setup.lifted);
 
-  TrialRunner runner(plant, {ts, rows, scenario.feedback});
+  TrialRunner runner(plant, TrialSettingsOf(scenario, rows));
   DisturbanceSet disturbances(scenario, plant.rotor_positions_m(),
                               plant.model()->opt.timestep);
   runner.set_disturbances(&disturbances);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 namespace hbird {
@@ -28,6 +29,47 @@ bool IsFinite(const double* v, int n) {
 }
 
 }  // namespace
+
+TrialSettings TrialSettingsOf(const Scenario& scenario, int num_samples) {
+  TrialSettings settings;
+  settings.sample_period_s = scenario.timing.sample_period_s;
+  settings.num_samples = num_samples;
+  settings.feedback = scenario.feedback;
+  settings.initial_angle_std_rad = scenario.stand.initial_angle_std_rad;
+  settings.initial_rate_std_radps = scenario.stand.initial_rate_std_radps;
+  settings.seed = scenario.seed;
+  return settings;
+}
+
+Eigen::Matrix<double, 6, 1> TrialRunner::ScatterInitialState(
+    int trial, mjData* data) const {
+  Eigen::Matrix<double, 6, 1> drawn = Eigen::Matrix<double, 6, 1>::Zero();
+  bool any = false;
+  for (int i = 0; i < 3; ++i) {
+    any |= settings_.initial_angle_std_rad[i] > 0 ||
+           settings_.initial_rate_std_radps[i] > 0;
+  }
+  if (!any) return drawn;
+  std::mt19937_64 rng(DeriveSeed(settings_.seed, kInitialStateStream,
+                                 static_cast<std::uint64_t>(trial)));
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int i = 0; i < 3; ++i) {
+    drawn[i] = settings_.initial_angle_std_rad[i] * normal(rng);
+  }
+  for (int i = 0; i < 3; ++i) {
+    drawn[3 + i] = settings_.initial_rate_std_radps[i] * normal(rng);
+  }
+  const Eigen::Quaterniond q =
+      Eigen::AngleAxisd(drawn[2], Eigen::Vector3d::UnitZ()) *
+      Eigen::AngleAxisd(drawn[1], Eigen::Vector3d::UnitY()) *
+      Eigen::AngleAxisd(drawn[0], Eigen::Vector3d::UnitX());
+  double* quat = data->qpos + plant_.qpos_address();
+  quat[0] = q.w(), quat[1] = q.x(), quat[2] = q.y(), quat[3] = q.z();
+  for (int i = 0; i < 3; ++i) {
+    data->qvel[plant_.dof_address() + i] = drawn[3 + i];
+  }
+  return drawn;
+}
 
 TrialRunner::TrialRunner(const Plant& plant, const TrialSettings& settings)
     : plant_(plant),
@@ -101,13 +143,12 @@ bool TrialRunner::Step(const Eigen::Vector3d& torque_nm,
   for (int i = 0; i < 4; ++i) d->ctrl[ids[i]] = rotor_control_[i];
   *applied_sum += rotors.Torque(rotor_control_);
 
+  // Ball-joint dofs are body axes, so a body torque is their force.
   Eigen::Map<Eigen::Vector3d> joint_force(d->qfrc_applied +
                                           plant_.dof_address());
+  joint_force = plant_.SmoothFrictionTorque(body_rate.data());
   if (plant_.settings().gyroscopic) {
-    // Ball-joint dofs are body axes, so a body torque is their force.
-    joint_force = rotors.GyroscopicTorque(body_rate, rotor_control_);
-  } else {
-    joint_force.setZero();
+    joint_force += rotors.GyroscopicTorque(body_rate, rotor_control_);
   }
 
   if (disturbances_ != nullptr && !disturbances_->empty()) {
@@ -138,6 +179,7 @@ TrialRecord TrialRunner::Run(int trial, const Eigen::MatrixXd& ilc_torque_nm,
   const mjModel* m = plant_.model();
   mjData* d = data_.get();
   plant_.ResetToInitialState(d);
+  ScatterInitialState(trial, d);
   for (int i = 0; i < 4; ++i)
     rotor_control_[i] = d->ctrl[plant_.actuator_ids()[i]];
 

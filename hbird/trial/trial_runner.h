@@ -20,7 +20,17 @@ struct TrialSettings {
   double sample_period_s = 0.01;
   int num_samples = 1000;  // S: rows recorded; the input is held S-1 times
   FeedbackSettings feedback;
+  // Initial-state scatter (stand.initial_*_std), drawn per trial from
+  // DeriveSeed(seed, kInitialStateStream, trial); zero: the paper's
+  // assumption II, every trial from level and rest.
+  Vec3 initial_angle_std_rad = {0.0, 0.0, 0.0};
+  Vec3 initial_rate_std_radps = {0.0, 0.0, 0.0};
+  std::uint64_t seed = 0;
 };
+
+// The scenario's settings of one trial (sample period, rows, feedback and
+// the stand's initial-state scatter).
+TrialSettings TrialSettingsOf(const Scenario& scenario, int num_samples);
 
 class TrialRunner {
  public:
@@ -33,6 +43,12 @@ class TrialRunner {
                   const Eigen::MatrixXd& reference_rad);
 
   int steps_per_sample() const { return steps_per_sample_; }
+
+  // Sets `data` (already reset) to trial `trial`'s scattered initial state:
+  // ZYX angles and body rates from N(0, std^2) per axis. Returns the angles
+  // and rates drawn (zero without scatter).
+  Eigen::Matrix<double, 6, 1> ScatterInitialState(int trial,
+                                                  mjData* data) const;
 
   // Disturbances summed into xfrc_applied every physics step (not owned;
   // nullptr or empty: none). The caller seeds them before each Run.
