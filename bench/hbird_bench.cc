@@ -3,7 +3,9 @@
 //  - raw mj_step of the stand model (the floor);
 //  - a full 16-trial campaign of each paper scenario, in physics steps/s;
 //  - the ILC update of every law at N = 1000 samples x 3 channels;
-//  - the norm-optimal factorisation (done once per campaign).
+//  - the norm-optimal factorisation (done once per campaign);
+//  - a trial's physics step with the stand's joint friction modelled
+//    smoothly or by MuJoCo's constraints, against frictionless stepping.
 // At the end it prints campaign-vs-raw stepping ratios.
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
@@ -18,6 +20,7 @@
 #include "hbird/plant/plant.h"
 #include "hbird/scenario/scenario_file.h"
 #include "hbird/trial/campaign.h"
+#include "hbird/trial/trial_runner.h"
 
 namespace hbird {
 namespace {
@@ -64,6 +67,39 @@ void BM_RawMjStep(benchmark::State& state, double initial_rate_rad_s) {
 }
 BENCHMARK_CAPTURE(BM_RawMjStep, at_rest, 0.0)->MinTime(1.0);
 BENCHMARK_CAPTURE(BM_RawMjStep, turning, 0.05)->MinTime(1.0);
+
+// One 10 s trial per iteration through TrialRunner (the PD stabiliser of
+// paper_noilc, a 0.01 N m sine torque on roll and pitch with a 2 s period,
+// so the joint keeps reversing), with the stand's joint friction (2e-4 N m,
+// the realistic preset) modelled as `model`: none, the plant's smooth tanh
+// torque, or MuJoCo's frictionloss constraints. Counts physics steps.
+void BM_FrictionTrial(benchmark::State& state, const std::string& model) {
+  Scenario scenario = LoadScenarioFile(ScenarioPath("paper_noilc"), Laws());
+  scenario.plant.joint_frictionloss_nm = model == "none" ? 0.0 : 2e-4;
+  scenario.plant.friction_model = model == "constraint"
+                                      ? FrictionModel::kConstraint
+                                      : FrictionModel::kSmooth;
+  const Plant plant = Plant::Load(scenario.plant);
+  const int rows = 1001;
+  TrialRunner runner(plant, TrialSettingsOf(scenario, rows));
+  Eigen::MatrixXd torque = Eigen::MatrixXd::Zero(rows, 3);
+  for (int n = 0; n < rows; ++n) {
+    const double t = n * scenario.timing.sample_period_s;
+    torque(n, 0) = torque(n, 1) = 0.01 * std::sin(M_PI * t);
+  }
+  const Eigen::MatrixXd reference = Eigen::MatrixXd::Zero(rows, 3);
+  std::int64_t steps = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(runner.Run(1, torque, reference));
+    steps += static_cast<std::int64_t>(rows - 1) * runner.steps_per_sample();
+  }
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(steps),
+                         benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_FrictionTrial, none, "none")->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_FrictionTrial, smooth, "smooth")->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_FrictionTrial, constraint, "constraint")->MinTime(2.0);
 
 // One full campaign per iteration; counts physics steps.
 void BM_Campaign(benchmark::State& state, const std::string& scenario_name,
@@ -210,6 +246,20 @@ class RatioReporter : public benchmark::ConsoleReporter {
     for (const auto& [name, rate] : rates_) {
       if (name.rfind("BM_RawMjStep/", 0) == 0) {
         raw[name.substr(13, name.find('/', 13) - 13)] = rate;
+      }
+    }
+    std::map<std::string, double> friction;
+    for (const auto& [name, rate] : rates_) {
+      if (name.rfind("BM_FrictionTrial/", 0) == 0) {
+        friction[name.substr(17, name.find('/', 17) - 17)] = rate;
+      }
+    }
+    if (friction.count("none") != 0) {
+      fmt::print("\n");
+      for (const auto& [kind, rate] : friction) {
+        fmt::print("trial step, friction {}: {:.0f} steps/s, {:.2f}x the "
+                   "frictionless step's time\n",
+                   kind, rate, friction["none"] / rate);
       }
     }
     if (raw.empty()) return;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <ostream>
+#include <sstream>
 
 #include "hbird/base/atomic_file.h"
 #include "hbird/base/directory_lock.h"
@@ -20,6 +21,8 @@
 #include "hbird/plots/plots.h"
 #include "hbird/scenario/scenario_file.h"
 #include "hbird/sweep/sweep_spec.h"
+#include "hbird/trial/campaign_setup.h"
+#include "hbird/trial/feasibility.h"
 
 namespace hbird {
 namespace {
@@ -90,6 +93,23 @@ std::vector<std::string> CheckRunnable(const Scenario& scenario,
   return warnings;
 }
 
+// Feasibility before trial 1 (trial/feasibility.h): its lines to `lines`
+// (each prefixed), its warnings to `err`.
+void ReportFeasibility(const Scenario& scenario, const LawRegistry& registry,
+                       const std::string& prefix, std::ostream* lines,
+                       std::ostream& err, const std::string& warn_prefix) {
+  const CampaignSetup setup = PrepareCampaign(scenario);
+  const Feasibility feasibility = CheckFeasibility(scenario, setup, registry);
+  if (lines != nullptr) {
+    for (const std::string& line : FeasibilityLines(feasibility)) {
+      *lines << prefix << line << "\n";
+    }
+  }
+  for (const std::string& warning : feasibility.warnings) {
+    err << "hbird: warning: " << warn_prefix << warning << "\n";
+  }
+}
+
 }  // namespace
 
 int ValidateCommand(const std::vector<std::string>& files,
@@ -116,6 +136,7 @@ int ValidateCommand(const std::vector<std::string>& files,
       for (const std::string& warning : warnings) {
         err << "hbird: warning: " << file << ": " << warning << "\n";
       }
+      ReportFeasibility(scenario, registry, "  ", &out, err, file + ": ");
     } catch (const std::exception& error) {
       err << kErrorPrefix << error.what() << "\n";
       exit_code = kExitBadInput;
@@ -140,6 +161,14 @@ int RunCommand(const RunOptions& options, LawRegistry& registry,
     return kExitOk;
   });
   if (loaded != kExitOk) return loaded;
+  const int feasible = RunReportingErrors(err, kExitBadInput, [&] {
+    std::ostringstream lines;
+    ReportFeasibility(scenario, registry, "hbird: feasibility: ",
+                      options.quiet ? nullptr : &lines, err, "");
+    err << lines.str();
+    return kExitOk;
+  });
+  if (feasible != kExitOk) return feasible;
   if (!options.output_directory.empty()) {
     scenario.output.directory = options.output_directory;
   }

@@ -158,6 +158,21 @@ ContractionPrediction PredictContraction(LearningLaw& law,
   return prediction;
 }
 
+std::unique_ptr<LearningLaw> AsFixedMap(std::unique_ptr<LearningLaw> law,
+                                        const LiftedModel& nominal,
+                                        const Eigen::VectorXd& first_error,
+                                        double* first_gain, bool* fixed_map) {
+  *first_gain = std::nan("");
+  *fixed_map = !law->gain_varies_per_trial();
+  if (*fixed_map) return law;
+  law->Update(Eigen::VectorXd::Zero(nominal.input_size()), first_error);
+  *first_gain = law->last_gain();
+  std::unique_ptr<LearningLaw> frozen = law->FrozenAtLastGain();
+  if (frozen == nullptr) return law;
+  frozen->Reset(nominal);
+  return frozen;
+}
+
 MeasuredContraction MeasureContraction(const Eigen::VectorXd& error_norms) {
   MeasuredContraction measured;
   const Eigen::Index trials = error_norms.size();

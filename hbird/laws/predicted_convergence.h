@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 #include <limits>
+#include <memory>
 
 #include "hbird/ilc/lifted_model.h"
 #include "hbird/laws/learning_law.h"
@@ -81,6 +82,15 @@ ContractionPrediction PredictContraction(LearningLaw& law,
                                          const LiftedModel& g_true,
                                          const Eigen::VectorXd& first_error,
                                          int trials, bool with_spectrum);
+
+// `law` (Reset on `nominal`) as a fixed linear map: itself, or for a law
+// whose gain varies per trial (gradient-optimal) the law frozen at the gain
+// of its first update from `first_error`, as the law defines it. Sets
+// *first_gain (NaN for a fixed map) and *fixed_map.
+std::unique_ptr<LearningLaw> AsFixedMap(std::unique_ptr<LearningLaw> law,
+                                        const LiftedModel& nominal,
+                                        const Eigen::VectorXd& first_error,
+                                        double* first_gain, bool* fixed_map);
 
 // Measured counterparts from the error norms ||e_1||..||e_K||.
 struct MeasuredContraction {

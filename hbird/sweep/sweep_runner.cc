@@ -50,17 +50,10 @@ std::unique_ptr<LearningLaw> PredictionLaw(const LawRegistry& registry,
                                            const Eigen::VectorXd& first_error,
                                            double* first_gain,
                                            bool* fixed_map) {
-  *first_gain = std::nan("");
   auto law = registry.Create(scenario.law.name, scenario.law.settings, 3);
   law->Reset(nominal);
-  *fixed_map = !law->gain_varies_per_trial();
-  if (*fixed_map) return law;
-  law->Update(Eigen::VectorXd::Zero(nominal.input_size()), first_error);
-  *first_gain = law->last_gain();
-  std::unique_ptr<LearningLaw> frozen = law->FrozenAtLastGain();
-  if (frozen == nullptr) return law;
-  frozen->Reset(nominal);
-  return frozen;
+  return AsFixedMap(std::move(law), nominal, first_error, first_gain,
+                    fixed_map);
 }
 
 Json Predict(const LawRegistry& registry, const Scenario& scenario,

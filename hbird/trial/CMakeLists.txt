@@ -3,6 +3,7 @@
 add_library(hbird_trial STATIC
   campaign.cc
   campaign_setup.cc
+  feasibility.cc
   lift_rows.cc
   trial_runner.cc
 )
@@ -14,6 +15,7 @@ target_compile_options(hbird_trial PRIVATE ${HBIRD_WARNINGS})
 hbird_install_part(trial HEADERS
   campaign.h
   campaign_setup.h
+  feasibility.h
   lift_rows.h
   campaign_result.h
   trial_metrics.h

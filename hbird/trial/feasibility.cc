@@ -1,0 +1,181 @@
+#include "hbird/trial/feasibility.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "hbird/base/channels.h"
+#include "hbird/ilc/lifted_model.h"
+#include "hbird/laws/predicted_convergence.h"
+
+namespace hbird {
+namespace {
+
+Eigen::Quaterniond QuaternionFromZyx(const Eigen::Vector3d& angles) {
+  return Eigen::AngleAxisd(angles[2], Eigen::Vector3d::UnitZ()) *
+         Eigen::AngleAxisd(angles[1], Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(angles[0], Eigen::Vector3d::UnitX());
+}
+
+// Body angular velocity that turns `from` into `to` over `dt`.
+Eigen::Vector3d BodyRate(const Eigen::Quaterniond& from,
+                         const Eigen::Quaterniond& to, double dt) {
+  const Eigen::AngleAxisd turn(from.conjugate() * to);
+  return turn.axis() * turn.angle() / dt;
+}
+
+}  // namespace
+
+Eigen::MatrixXd ReferenceTorque(const Plant& plant,
+                                const Eigen::MatrixXd& reference_rad,
+                                double sample_period_s) {
+  const int rows = static_cast<int>(reference_rad.rows());
+  Eigen::MatrixXd torque = Eigen::MatrixXd::Zero(rows, 3);
+  if (rows < 3) return torque;
+  // Friction is added below as the steady force it is; the constraint
+  // solver's share of it is left out of the inverse.
+  UniqueMjModel model = CopyModel(plant.model());
+  model->opt.disableflags |= mjDSBL_FRICTIONLOSS;
+  UniqueMjData data = MakeData(model.get());
+  std::vector<Eigen::Quaterniond> q(rows);
+  for (int n = 0; n < rows; ++n) {
+    q[n] = QuaternionFromZyx(reference_rad.row(n).transpose());
+  }
+  std::vector<Eigen::Vector3d> rate(rows);
+  for (int n = 0; n < rows; ++n) {
+    const int a = std::max(0, n - 1), b = std::min(rows - 1, n + 1);
+    rate[n] = BodyRate(q[a], q[b], (b - a) * sample_period_s);
+  }
+  const PlantSettings& s = plant.settings();
+  const double friction = s.joint_frictionloss_nm;
+  const int qadr = plant.qpos_address(), dadr = plant.dof_address();
+  for (int n = 0; n < rows; ++n) {
+    const int a = std::max(0, n - 1), b = std::min(rows - 1, n + 1);
+    const Eigen::Vector3d accel =
+        (rate[b] - rate[a]) / ((b - a) * sample_period_s);
+    mj_resetData(model.get(), data.get());
+    data->qpos[qadr] = q[n].w(), data->qpos[qadr + 1] = q[n].x();
+    data->qpos[qadr + 2] = q[n].y(), data->qpos[qadr + 3] = q[n].z();
+    for (int i = 0; i < 3; ++i) {
+      data->qvel[dadr + i] = rate[n][i];
+      data->qacc[dadr + i] = accel[i];
+    }
+    mj_inverse(model.get(), data.get());
+    for (int i = 0; i < 3; ++i) {
+      const double w = rate[n][i];
+      const double dry =
+          s.friction_model == FrictionModel::kSmooth
+              ? friction * std::tanh(w / s.friction_smoothing_radps)
+              : (w > 0 ? friction : w < 0 ? -friction : 0.0);
+      torque(n, i) = data->qfrc_inverse[dadr + i] + dry;
+    }
+  }
+  return torque;
+}
+
+Feasibility CheckFeasibility(const Scenario& scenario,
+                             const CampaignSetup& setup,
+                             const LawRegistry& registry) {
+  Feasibility f;
+  const Plant& plant = setup.plant();
+  const Eigen::MatrixXd torque = ReferenceTorque(
+      plant, setup.reference, scenario.timing.sample_period_s);
+  f.peak_torque_nm = torque.cwiseAbs().colwise().maxCoeff().transpose();
+  f.authority_nm = plant.TorqueAuthority();
+  for (int c = 0; c < 3; ++c) {
+    const double need = f.peak_torque_nm[c], have = f.authority_nm[c];
+    if (need > have) {
+      f.warnings.push_back(fmt::format(
+          "the reference needs {:.3g} N m on {}, above the {:.3g} N m the "
+          "rotors give about the collective thrust: the rotors will saturate "
+          "(reduce the {} reference's amplitude or slope, or raise "
+          "plant.omega_max_rad_s)",
+          need, kChannelNames[c], have, kChannelNames[c]));
+    } else if (need > kAuthorityMargin * have) {
+      f.warnings.push_back(fmt::format(
+          "the reference needs {:.3g} N m on {}, {:.0f}% of the {:.3g} N m "
+          "authority: disturbances and the transient will saturate the rotors",
+          need, kChannelNames[c], 100.0 * need / have, have,
+          kChannelNames[c]));
+    }
+  }
+
+  const LiftedModel& g = *setup.lifted;
+  const Eigen::VectorXd& e1 = setup.lifted_reference;  // trial 1: u = 0
+  auto law = registry.Create(scenario.law.name, scenario.law.settings, 3);
+  law->Reset(g);
+  double first_gain = Feasibility::kNaN;
+  law = AsFixedMap(std::move(law), g, e1, &first_gain, &f.fixed_map);
+  const bool with_spectrum = g.output_size() <= kFeasibilityDenseLimit;
+  const ContractionPrediction p =
+      PredictContraction(*law, g, e1, scenario.trials, with_spectrum);
+  f.predicted_final_ratio = p.final_ratio;
+  f.predicted_monotone = p.monotone;
+  f.spectral_radius = p.spectral_radius;
+  f.norm_2 = p.norm_2;
+
+  const double sigma = LargestSingularValue(g);
+  f.gain_bound = 2.0 / (sigma * sigma);
+  // Is L = beta G^T? Compare one step with G^T e.
+  const Eigen::VectorXd step = LearningStep(*law, e1, g.input_size());
+  const Eigen::VectorXd adjoint = g.Adjoint(e1);
+  const double beta = adjoint.squaredNorm() > 0
+                          ? step.dot(adjoint) / adjoint.squaredNorm()
+                          : Feasibility::kNaN;
+  if (std::isfinite(beta) &&
+      (step - beta * adjoint).norm() <= 1e-9 * step.norm()) {
+    f.gradient_gain = beta;
+  }
+
+  const bool diverges = !(p.final_ratio < 1.0) ||
+                        (std::isfinite(p.spectral_radius) &&
+                         p.spectral_radius >= 1.0);
+  if (std::isfinite(f.gradient_gain) && f.gradient_gain >= f.gain_bound) {
+    f.warnings.push_back(fmt::format(
+        "the law's gain {:.3g} is at or above the monotone bound 2 / "
+        "sigma_max(G)^2 = {:.3g}: the error will grow (lower law.settings "
+        "beta below {:.3g})",
+        f.gradient_gain, f.gain_bound, f.gain_bound));
+  } else if (diverges) {
+    f.warnings.push_back(fmt::format(
+        "the law is predicted to diverge on the nominal model (||e_K|| / "
+        "||e_1|| = {:.3g}): lower its gain (law.settings) or weight the "
+        "input more",
+        p.final_ratio));
+  } else if (!p.monotone) {
+    f.warnings.push_back(
+        "the error is predicted not to fall every trial on the nominal model "
+        "(||E||_2 >= 1 for this e_1): expect a transient rise before it "
+        "converges");
+  }
+  return f;
+}
+
+std::vector<std::string> FeasibilityLines(const Feasibility& f) {
+  std::vector<std::string> lines;
+  lines.push_back(fmt::format(
+      "peak torque the reference needs (roll, pitch, yaw) {:.3g}, {:.3g}, "
+      "{:.3g} N m; authority about the collective {:.3g}, {:.3g}, {:.3g} N m",
+      f.peak_torque_nm[0], f.peak_torque_nm[1], f.peak_torque_nm[2],
+      f.authority_nm[0], f.authority_nm[1], f.authority_nm[2]));
+  std::string spectrum =
+      std::isfinite(f.spectral_radius)
+          ? fmt::format("rho(E) {:.4g}, ||E||_2 {:.4g}", f.spectral_radius,
+                        f.norm_2)
+          : fmt::format("rho(E) and ||E||_2 not formed (3N above {})",
+                        kFeasibilityDenseLimit);
+  lines.push_back(fmt::format(
+      "predicted on the nominal model{}: ||e_K|| / ||e_1|| = {:.3g}{}, {}",
+      f.fixed_map ? "" : " (gain frozen at its first value)",
+      f.predicted_final_ratio,
+      f.predicted_monotone ? " (monotone)" : " (not monotone)", spectrum));
+  std::string gain = fmt::format(
+      "monotone gain bound 2 / sigma_max(G)^2 = {:.4g}", f.gain_bound);
+  if (std::isfinite(f.gradient_gain)) {
+    gain += fmt::format(", the law's gain {:.4g}", f.gradient_gain);
+  }
+  lines.push_back(gain);
+  return lines;
+}
+
+}  // namespace hbird

@@ -1,0 +1,64 @@
+// Feasibility before trial 1 (`hbird validate`, `hbird run`): from the model
+// alone, whether the reference fits in the rotors' authority and whether
+// the law contracts on the nominal lifted model.
+//   - peak torque: inverse dynamics of the reference on the true plant
+//     (MuJoCo mj_inverse at each ILC sample, plus the joint's dry friction),
+//     the body torque the rotors must make once the error is learnt, against
+//     Plant::TorqueAuthority() about the collective thrust;
+//   - contraction: the law's error map E = I - G L on the nominal G
+//     (laws/predicted_convergence.h): the predicted ||e_K|| / ||e_1|| from
+//     e_1 = r, and rho(E), ||E||_2 when 3N is at most kFeasibilityDenseLimit;
+//   - the monotone-convergence gain bound 2 / sigma_max(G)^2 of a gradient
+//     step L = beta G^T, compared with the law's gain when L is of that form.
+// Disturbances, noise and the stand's scatter are not part of it.
+#ifndef HBIRD_TRIAL_FEASIBILITY_H_
+#define HBIRD_TRIAL_FEASIBILITY_H_
+
+#include <Eigen/Dense>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "hbird/laws/law_registry.h"
+#include "hbird/scenario/scenario.h"
+#include "hbird/trial/campaign_setup.h"
+
+namespace hbird {
+
+// Lifted sizes 3N above which rho(E) and ||E||_2 are not formed (dense
+// O((3N)^3); `hbird sweep` has its own limit, max_dense_size).
+inline constexpr int kFeasibilityDenseLimit = 1200;
+// Peak torque above this share of the authority is reported as close.
+inline constexpr double kAuthorityMargin = 0.8;
+
+struct Feasibility {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Vector3d peak_torque_nm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d authority_nm = Eigen::Vector3d::Zero();
+  double predicted_final_ratio = kNaN;  // ||e_K|| / ||e_1||, e_1 = r
+  bool predicted_monotone = true;
+  double spectral_radius = kNaN;  // of E; NaN above the dense limit
+  double norm_2 = kNaN;
+  bool fixed_map = true;       // false: gain frozen at beta_1 (eq. 35)
+  double gain_bound = kNaN;    // 2 / sigma_max(G)^2
+  double gradient_gain = kNaN; // beta when L = beta G^T, else NaN
+  std::vector<std::string> warnings;  // what will go wrong, what to change
+};
+
+// `setup` must be PrepareCampaign(scenario).
+Feasibility CheckFeasibility(const Scenario& scenario,
+                             const CampaignSetup& setup,
+                             const LawRegistry& registry);
+
+// The body torque (rows x 3, N m) the true plant needs to follow
+// `reference_rad` (rows x 3 ZYX angles at sample period ts).
+Eigen::MatrixXd ReferenceTorque(const Plant& plant,
+                                const Eigen::MatrixXd& reference_rad,
+                                double sample_period_s);
+
+// Report lines ("peak torque ...", "predicted ...") without the warnings.
+std::vector<std::string> FeasibilityLines(const Feasibility& feasibility);
+
+}  // namespace hbird
+
+#endif  // HBIRD_TRIAL_FEASIBILITY_H_
