@@ -69,18 +69,23 @@ hbird_part_tests(scenario SOURCES
   scenario/scenario_file_test.cc
   scenario/scenario_limits_test.cc
   scenario/scenario_schema_test.cc
+  scenario/stand_preset_test.cc
   LIBS hbird_scenario)
 hbird_part_tests(plant SOURCES
+  plant/actuator_authority_test.cc
   plant/plant_linearisation_test.cc
   plant/plant_perturbation_test.cc
   plant/plant_test.cc
+  plant/stand_imperfections_test.cc
   LIBS hbird_plant hbird_trial)
 hbird_part_tests(disturbances SOURCES
   disturbances/disturbance_campaign_test.cc
   disturbances/disturbances_test.cc
+  disturbances/stand_variation_test.cc
   LIBS hbird_disturbances hbird_trial)
 hbird_part_tests(trial SOURCES
   trial/campaign_safety_test.cc
+  trial/feasibility_test.cc
   trial/lift_rows_test.cc
   trial/paper_scenarios_test.cc
   LIBS hbird_trial)

@@ -42,7 +42,7 @@ TEST(PlantTest, AllocationIsEquation53WithAlternatingYawRow) {
       kDrag, -kDrag, kDrag, -kDrag;
   EXPECT_LT((plant.rotors().allocation() - expected).cwiseAbs().maxCoeff(),
             1e-6 * kDrag);
-  EXPECT_DOUBLE_EQ(plant.rotors().omega_max_rad_s(), 200.0);     // Table 2
+  EXPECT_DOUBLE_EQ(plant.rotors().omega_max_rad_s(), 838.0);     // RotorS
   EXPECT_DOUBLE_EQ(plant.rotors().rotor_inertia_kgm2(), 47e-6);  // Table 2
 }
 
@@ -225,14 +225,17 @@ TEST(TrialRunnerTest, TorqueBeyondRotorAuthorityIsClippedAndCounted) {
   const Plant plant = Plant::Load(testing::IdealPlantSettings());
   const int rows = 21;
   TrialRunner runner(plant, {0.01, rows, {}});
-  // Authority about x at trim: l b Omega_max^2 / 2 * 2 rotors = 0.0574 N m.
+  // About hover each rotor has W_h = m g / (4 b); 1 N m of roll asks rotor 4
+  // for W_h - 1 / (2 l b) < 0 (clipped to 0) and rotor 2 for
+  // W_h + 1 / (2 l b) (below Omega_max^2), so the roll torque made is
+  // l b (W_h + 1 / (2 l b)) = l m g / 4 + 0.5 N m.
   Eigen::MatrixXd torque = Eigen::MatrixXd::Zero(rows, 3);
-  torque.block(0, 0, 10, 1).setConstant(0.2);
+  torque.block(0, 0, 10, 1).setConstant(1.0);
   const TrialRecord record =
       runner.Run(1, torque, Eigen::MatrixXd::Zero(rows, 3));
   EXPECT_EQ(record.saturated_samples, 10);
-  const double authority = kArm * kThrust * 40000.0;  // rotor 2 full, 4 off
-  EXPECT_NEAR(record.applied_torque_nm(0, 0), authority, 1e-9);
+  const double applied = kArm * kMass * 9.81 / 4.0 + 0.5;
+  EXPECT_NEAR(record.applied_torque_nm(0, 0), applied, 1e-9);
 }
 
 TEST(TrialRunnerTest, DivergingTrialIsFlaggedNotCrashed) {

@@ -1,0 +1,84 @@
+// Feasibility before trial 1: the torque a reference needs (against a hand
+// calculation), and the warnings for a reference beyond the rotors'
+// authority and a gain beyond the monotone bound, none for the shipped
+// paper_gilc.
+#include "hbird/trial/feasibility.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hbird/scenario/scenario_file.h"
+#include "tests/support/test_support.h"
+
+namespace hbird {
+namespace {
+
+std::string Shipped(const std::string& name) {
+  return std::string(HBIRD_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+
+Feasibility FeasibilityOf(const std::vector<std::string>& overrides) {
+  const Scenario scenario = LoadScenarioFile(
+      Shipped("paper_gilc"), testing::BuiltinLaws(), overrides);
+  const CampaignSetup setup = PrepareCampaign(scenario);
+  return CheckFeasibility(scenario, setup, testing::BuiltinLaws());
+}
+
+bool AnyWarningHas(const Feasibility& f, const std::string& text) {
+  for (const std::string& w : f.warnings) {
+    if (w.find(text) != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(FeasibilityTest, ReferenceTorqueOfASineIsInertiaTimesAcceleration) {
+  // roll = A sin(w t) on the ideal stand: tau = -I A w^2 sin(w t), peak
+  // I A w^2 = 5.28e-3 N m.
+  const Plant plant = Plant::Load(testing::IdealPlantSettings());
+  const double a = 0.05, w = M_PI, ts = 0.01, ixx = 10.7e-3;
+  Eigen::MatrixXd reference = Eigen::MatrixXd::Zero(201, 3);
+  for (int n = 0; n < 201; ++n) reference(n, 0) = a * std::sin(w * n * ts);
+  const Eigen::MatrixXd torque = ReferenceTorque(plant, reference, ts);
+  for (int n = 1; n < 200; ++n) {
+    const double expected = -ixx * a * w * w * std::sin(w * n * ts);
+    ASSERT_NEAR(torque(n, 0), expected, 2e-3 * ixx * a * w * w) << n;
+    ASSERT_NEAR(torque(n, 1), 0.0, 1e-9);
+  }
+}
+
+TEST(FeasibilityTest, ShippedGradientOptimalNeedsNoWarning) {
+  const Feasibility f = FeasibilityOf({});
+  EXPECT_TRUE(f.warnings.empty()) << f.warnings.front();
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_LT(f.peak_torque_nm[c], kAuthorityMargin * f.authority_nm[c]);
+  }
+  EXPECT_LT(f.predicted_final_ratio, 0.1);
+  EXPECT_FALSE(f.fixed_map);  // eq. 35's gain, frozen for the prediction
+  EXPECT_GT(f.gain_bound, 0.0);
+  // The frozen optimal gain is a gradient step below the bound.
+  EXPECT_LT(f.gradient_gain, f.gain_bound);
+  EXPECT_EQ(FeasibilityLines(f).size(), 3u);
+}
+
+TEST(FeasibilityTest, GainAboveTheMonotoneBoundWarnsWhatToChange) {
+  const double bound = FeasibilityOf({}).gain_bound;
+  const Feasibility f = FeasibilityOf(
+      {"law.name=gradient",
+       "law.settings={beta: " + std::to_string(3 * bound) + "}"});
+  EXPECT_NEAR(f.gradient_gain, 3 * bound, 1e-6 * bound);
+  EXPECT_GT(f.predicted_final_ratio, 1.0);
+  EXPECT_TRUE(AnyWarningHas(f, "lower law.settings beta below"))
+      << (f.warnings.empty() ? "no warning" : f.warnings.front());
+}
+
+TEST(FeasibilityTest, StepBeyondTheAuthorityWarnsItWillSaturate) {
+  const Feasibility f = FeasibilityOf(
+      {"reference.roll={type: step, amplitude_rad: 0.5, start_s: 1.0}"});
+  EXPECT_GT(f.peak_torque_nm[0], f.authority_nm[0]);
+  EXPECT_TRUE(AnyWarningHas(f, "the rotors will saturate"));
+  EXPECT_TRUE(AnyWarningHas(f, "roll"));
+}
+
+}  // namespace
+}  // namespace hbird
