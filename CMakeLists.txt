@@ -114,6 +114,7 @@ install(FILES
   scenarios/paper_gilc_gust.yaml
   scenarios/paper_noilc.yaml
   scenarios/paper_noilc_gust.yaml
+  scenarios/realistic_stand.yaml
   DESTINATION ${HBIRD_INSTALL_DATADIR}/scenarios)
 install(FILES
   examples/custom_law/CMakeLists.txt

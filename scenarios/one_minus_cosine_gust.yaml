@@ -24,7 +24,7 @@ reference:
 
 # Natural frequency sqrt(kp / I) = 4.3 rad/s, damping ratio 0.7. kp is kept
 # low because the stabiliser pulls toward level: the ILC input must supply
-# kp * r = 0.02 N m, well inside the 0.057 N m roll authority.
+# kp * r = 0.02 N m, well inside the 0.45 N m roll authority about hover.
 feedback:
   enabled: true
   kp_nm_per_rad: [0.2, 0.2, 0.2]

@@ -23,6 +23,10 @@ plant:
   model_file: ../models/hummingbird_stand.xml
   timestep_s: 0.001
   integrator: euler
+  # RotorS's rotor limit for its k_f (the MJCF's value). Table 2's "200" is
+  # AscTec's 0..200 motor command (200 = 8600 rpm = 900.6 rad/s), not rad/s.
+  # Torques are mixed about hover (collective_thrust_n -1: m g).
+  omega_max_rad_s: 838
 
 timing:
   sample_period_s: 0.01
@@ -35,7 +39,7 @@ reference:
 
 # Natural frequency sqrt(kp / I) = 4.3 rad/s, damping ratio 0.7. kp is kept
 # low because the stabiliser pulls toward level: the ILC input must supply
-# kp * r = 0.02 N m, well inside the 0.057 N m roll authority.
+# kp * r = 0.02 N m, well inside the 0.45 N m roll authority about hover.
 feedback:
   enabled: true
   kp_nm_per_rad: [0.2, 0.2, 0.2]

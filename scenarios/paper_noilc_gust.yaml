@@ -21,7 +21,7 @@ reference:
 
 # Natural frequency sqrt(kp / I) = 4.3 rad/s, damping ratio 0.7. kp is kept
 # low because the stabiliser pulls toward level: the ILC input must supply
-# kp * r = 0.02 N m, well inside the 0.057 N m roll authority.
+# kp * r = 0.02 N m, well inside the 0.45 N m roll authority about hover.
 feedback:
   enabled: true
   kp_nm_per_rad: [0.2, 0.2, 0.2]
@@ -44,7 +44,7 @@ law:
 
 # The paper's disturbance (section 5): torques exp(-0.1 t) (sin t, cos t, 0)
 # on roll and pitch for 2 < t < 6 s, the same every trial. The paper gives
-# no unit or scale: 0.005 N m is 9% of the 0.057 N m roll/pitch authority,
+# no unit or scale: 0.005 N m is 1.1% of the 0.45 N m roll/pitch authority,
 # and deflects the stabilised stand by about 0.02 rad (kp = 0.2 N m/rad).
 disturbances:
   - type: paper_gust

@@ -1,7 +1,8 @@
 // Every file in scenarios/ (found at run time, so a new file is covered
 // without listing it): it parses, its resolved YAML is a fixed point, and a
 // short one-trial campaign of it (of its first case, for a sweep file) runs
-// finite and undiverged. With no disturbance and no CoM offset the plant
+// finite and undiverged. With no disturbance, no CoM offset and no
+// initial-state scatter the plant
 // stays at rest under the first input (zero), so trial 1's error is the
 // reference itself: its 2-norm must match the reference's, computed here in
 // closed form.
@@ -77,7 +78,9 @@ double ReferenceNorm(const ChannelReference& r, double sample_period_s,
 bool StartsAtRest(const Scenario& s) {
   const Vec3 zero = {0.0, 0.0, 0.0};
   return s.disturbances.empty() && s.plant.com_offset_m == zero &&
-         s.perturbation.com_offset_m == zero;
+         s.perturbation.com_offset_m == zero &&
+         s.stand.initial_angle_std_rad == zero &&
+         s.stand.initial_rate_std_radps == zero;
 }
 
 void CheckSmokeCampaign(const std::string& file, const Scenario& scenario) {
