@@ -96,7 +96,8 @@ Plant Plant::Load(const PlantSettings& settings) {
     }
   }
   if (plant.settings_.joint_frictionloss_nm < 0) {  // -1: the file's
-    plant.settings_.joint_frictionloss_nm = m->dof_frictionloss[plant.dof_address_];
+    plant.settings_.joint_frictionloss_nm =
+        m->dof_frictionloss[plant.dof_address_];
   }
   plant.ApplyJointFriction(m);
   if (settings.omega_max_rad_s > 0) {
@@ -151,14 +152,19 @@ Plant Plant::Load(const PlantSettings& settings) {
   plant.collective_thrust_n_ = settings.collective_thrust_n >= 0
                                    ? settings.collective_thrust_n
                                    : hover_thrust;
-  if (plant.collective_thrust_n_ > max_thrust) {
+  if (settings.collective_thrust_n < 0 && hover_thrust > max_thrust) {
     throw ModelError(fmt::format(
-        "plant.collective_thrust_n: expected at most {:.4g} N (4 b "
-        "Omega_max^2 at Omega_max = {:.4g} rad/s), got {:.4g} N{}",
-        max_thrust, std::sqrt(max_control), plant.collective_thrust_n_,
-        settings.collective_thrust_n >= 0
-            ? ""
-            : " (hover, m g): raise plant.omega_max_rad_s"));
+        "{}: plant.omega_max_rad_s: {:.4g} rad/s cannot hover: four rotors "
+        "give at most {:.4g} N (4 b Omega_max^2), the weight m g is {:.4g} N; "
+        "expected at least {:.4g} rad/s",
+        file, std::sqrt(max_control), max_thrust, hover_thrust,
+        std::sqrt(hover_thrust / allocation.row(0).sum())));
+  }
+  if (plant.collective_thrust_n_ > max_thrust) {
+    throw ModelError(
+        fmt::format("{}: plant.collective_thrust_n: expected at most {:.4g} N "
+                    "(4 b Omega_max^2), got {:.4g}",
+                    file, max_thrust, plant.collective_thrust_n_));
   }
   plant.model_ = std::move(model);
   return plant;

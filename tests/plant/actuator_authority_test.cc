@@ -81,6 +81,8 @@ TEST(ActuatorAuthorityTest, PaperLiteralOmegaMaxCannotHoverAndSaysSo) {
     const std::string what = e.what();
     EXPECT_NE(what.find("1.368 N"), std::string::npos) << what;
     EXPECT_NE(what.find("plant.omega_max_rad_s"), std::string::npos) << what;
+    EXPECT_NE(what.find("at least 396"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos);
   }
 }
 
