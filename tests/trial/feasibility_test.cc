@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "hbird/scenario/scenario_file.h"
 #include "tests/support/test_support.h"
@@ -63,9 +64,10 @@ TEST(FeasibilityTest, ShippedGradientOptimalNeedsNoWarning) {
 
 TEST(FeasibilityTest, GainAboveTheMonotoneBoundWarnsWhatToChange) {
   const double bound = FeasibilityOf({}).gain_bound;
+  char beta[32];
+  std::snprintf(beta, sizeof(beta), "%.17g", 3 * bound);
   const Feasibility f = FeasibilityOf(
-      {"law.name=gradient",
-       "law.settings={beta: " + std::to_string(3 * bound) + "}"});
+      {"law.name=gradient", std::string("law.settings={beta: ") + beta + "}"});
   EXPECT_NEAR(f.gradient_gain, 3 * bound, 1e-6 * bound);
   EXPECT_GT(f.predicted_final_ratio, 1.0);
   EXPECT_TRUE(AnyWarningHas(f, "lower law.settings beta below"))

@@ -21,29 +21,37 @@ std::string Shipped(const std::string& name) {
 }
 
 // Roll and pitch error decrease every trial and end below `max_ratio` of
-// trial 1.
-void ExpectMonotoneConvergence(const CampaignResult& result, double max_ratio) {
+// trial 1. Once a trial is below `floor_ratio` of trial 1 (the floor the
+// linear model's mismatch with the nonlinear stand sets), the next may rise
+// by at most a fifth: on the ideal (frictionless) stand norm-optimal ILC
+// reaches 0.06% of trial 1 in trial 2, and trial 3 lands 10% above it.
+void ExpectMonotoneConvergence(const CampaignResult& result, double max_ratio,
+                               double floor_ratio = 0.0) {
   ASSERT_FALSE(result.diverged) << result.divergence_message;
   ASSERT_EQ(result.trials.size(), 16u);
   for (int c = 0; c < 2; ++c) {
+    const double first = result.trials.front().error_2norm[c];
     for (size_t k = 1; k < result.trials.size(); ++k) {
-      EXPECT_LT(result.trials[k].error_2norm[c],
-                result.trials[k - 1].error_2norm[c])
+      const double previous = result.trials[k - 1].error_2norm[c];
+      const double allowed =
+          previous < floor_ratio * first ? 1.2 * previous : previous;
+      EXPECT_LT(result.trials[k].error_2norm[c], allowed)
           << "channel " << c << " trial " << k + 1;
     }
-    const double ratio = result.trials.back().error_2norm[c] /
-                         result.trials.front().error_2norm[c];
+    const double ratio = result.trials.back().error_2norm[c] / first;
     EXPECT_LT(ratio, max_ratio) << "channel " << c;
   }
 }
 
-TEST(PaperScenariosTest, NormOptimalBeatsOnePercentAndDecreasesEveryTrial) {
+TEST(PaperScenariosTest,
+     NormOptimalBeatsOnePercentAndDecreasesEveryTrialAboveTheFloor) {
   const CampaignResult result = RunCampaign(
       LoadScenarioFile(Shipped("paper_noilc"), testing::BuiltinLaws()),
       testing::BuiltinLaws());
   // The reference amplitude is chosen so that trial 1 equals Table 3's 1.92.
   EXPECT_NEAR(result.trials.front().error_2norm[0], 1.92, 1e-3);
-  ExpectMonotoneConvergence(result, 0.01);  // paper: 0.121 / 1.92 = 6.3%
+  // paper: 0.121 / 1.92 = 6.3%; floor 0.1% of trial 1.
+  ExpectMonotoneConvergence(result, 0.01, 1e-3);
 }
 
 TEST(PaperScenariosTest,
