@@ -129,7 +129,7 @@ Feasibility CheckFeasibility(const Scenario& scenario,
 
   const bool diverges = !(p.final_ratio < 1.0) ||
                         (std::isfinite(p.spectral_radius) &&
-                         p.spectral_radius >= 1.0);
+                         p.spectral_radius > 1.0 + 1e-9);
   if (std::isfinite(f.gradient_gain) && f.gradient_gain >= f.gain_bound) {
     f.warnings.push_back(fmt::format(
         "the law's gain {:.3g} is at or above the monotone bound 2 / "
@@ -160,7 +160,7 @@ std::vector<std::string> FeasibilityLines(const Feasibility& f) {
       f.authority_nm[0], f.authority_nm[1], f.authority_nm[2]));
   std::string spectrum =
       std::isfinite(f.spectral_radius)
-          ? fmt::format("rho(E) {:.4g}, ||E||_2 {:.4g}", f.spectral_radius,
+          ? fmt::format("rho(E) {:.6g}, ||E||_2 {:.6g}", f.spectral_radius,
                         f.norm_2)
           : fmt::format("rho(E) and ||E||_2 not formed (3N above {})",
                         kFeasibilityDenseLimit);
