@@ -161,14 +161,15 @@ int RunCommand(const RunOptions& options, LawRegistry& registry,
     return kExitOk;
   });
   if (loaded != kExitOk) return loaded;
-  const int feasible = RunReportingErrors(err, kExitBadInput, [&] {
-    std::ostringstream lines;
+  // Advisory: a model or law that cannot be prepared fails the campaign
+  // itself next, with its own line and exit code (`validate` reports it).
+  try {
+    std::ostringstream lines, warnings;
     ReportFeasibility(scenario, registry, "hbird: feasibility: ",
-                      options.quiet ? nullptr : &lines, err, "");
-    err << lines.str();
-    return kExitOk;
-  });
-  if (feasible != kExitOk) return feasible;
+                      options.quiet ? nullptr : &lines, warnings, "");
+    err << lines.str() << warnings.str();
+  } catch (const std::exception&) {
+  }
   if (!options.output_directory.empty()) {
     scenario.output.directory = options.output_directory;
   }

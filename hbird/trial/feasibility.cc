@@ -127,7 +127,8 @@ Feasibility CheckFeasibility(const Scenario& scenario,
     f.gradient_gain = beta;
   }
 
-  const bool diverges = !(p.final_ratio < 1.0) ||
+  // A zero reference (e_1 = 0) has nothing to learn: its ratio is NaN.
+  const bool diverges = (!std::isnan(p.final_ratio) && p.final_ratio >= 1.0) ||
                         (std::isfinite(p.spectral_radius) &&
                          p.spectral_radius > 1.0 + 1e-9);
   if (std::isfinite(f.gradient_gain) && f.gradient_gain >= f.gain_bound) {
