@@ -41,10 +41,10 @@ std::string ScenarioPath(const std::string& name) {
 }
 
 // Raw mj_step of the stand model, reset every 10 s of simulated time like a
-// trial. At rest the joint-friction constraints are idle and a step is about
-// a third cheaper than in a trial; "turning" starts each 10 s at 0.05 rad/s
-// per axis (the reference peaks at 0.075 rad/s), which keeps them active as
-// in a real trial. Both are reported; ratios are quoted against both.
+// trial, at rest and "turning" (each 10 s starts at 0.05 rad/s per axis; the
+// reference peaks at 0.075 rad/s). With MuJoCo's friction constraints on the
+// joint (plant.friction_model: constraint) only the turning case keeps them
+// active; the shipped model has none. Ratios are quoted against both.
 void BM_RawMjStep(benchmark::State& state, double initial_rate_rad_s) {
   const Scenario scenario =
       LoadScenarioFile(ScenarioPath("paper_noilc"), Laws());
