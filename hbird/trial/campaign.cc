@@ -92,7 +92,7 @@ std::unique_ptr<Phase> MakePhase(const Scenario& base, int trial,
   phase->disturbances = std::make_unique<DisturbanceSet>(
       phase->flown, plant.rotor_positions_m(), plant.model()->opt.timestep);
   phase->runner = std::make_unique<TrialRunner>(
-      plant, TrialSettings{ts, belief.rows, phase->flown.feedback});
+      plant, TrialSettingsOf(phase->flown, belief.rows));
   phase->runner->set_disturbances(phase->disturbances.get());
   return phase;
 }
