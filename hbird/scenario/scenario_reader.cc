@@ -245,6 +245,19 @@ constexpr std::array<std::string_view, 10> kKeysEventsCannotSet = {
     "name",   "description", "seed",   "trials", "plugins",
     "timing", "output",      "render", "events", "sweep"};
 
+void SetFlowStyle(YAML::Node node) {
+  if (node.IsMap() || node.IsSequence()) {
+    node.SetStyle(YAML::EmitterStyle::Flow);
+    if (node.IsMap()) {
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        SetFlowStyle(it->second);
+      }
+    } else {
+      for (std::size_t i = 0; i < node.size(); ++i) SetFlowStyle(node[i]);
+    }
+  }
+}
+
 // Each key a path as for --set; each value any YAML, kept as flow text. The
 // values are checked when the event's scenario is read (scenario_events.h).
 void Read(Checker& c, const NodeRef& ref, AssignmentsRule,
@@ -279,8 +292,12 @@ void Read(Checker& c, const NodeRef& ref, AssignmentsRule,
                          fmt::format("duplicate key '{}'", key.Scalar()));
       }
     }
+    // One line, whatever style the file used, so that emitting and reading
+    // the value again gives the same text.
+    YAML::Node one_line = YAML::Clone(it->second);
+    SetFlowStyle(one_line);
     YAML::Emitter flow;
-    flow << YAML::Flow << it->second;
+    flow << one_line;
     const YAML::Mark mark = key.Mark();
     value->push_back({key.Scalar(), flow.c_str(),
                       fmt::format("{}:{}:{}", c.context().source(),

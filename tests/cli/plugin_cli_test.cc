@@ -144,7 +144,7 @@ TEST_F(PluginCliTest, ASweepRunsAPluginLawInEveryCase) {
       "plugin_sweep", "{name: test-gradient, settings: {beta: 0.04}}",
       "plugins: [lib/laws.so]\n"
       "sweep:\n  grid:\n    perturbation.inertia_scale: "
-      "{values: [1.0, 1.5], format: \"[{}, {}, 1]\"}\n");
+      "{linspace: [1.0, 1.5, 2], format: \"[{}, {}, 1]\"}\n");
   const fs::path out = root_ / "sweep";
   const Result result = RunHbird("sweep '" + scenario + "' -q -j 2 --out '" +
                                  out.string() + "'");
