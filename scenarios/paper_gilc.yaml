@@ -17,6 +17,7 @@
 # each mode at a rate set by its singular value squared. The stabiliser flattens G over the reference band.
 name: paper_gilc
 description: Gradient ILC with optimal gain (eq. 35), Table 3 setting (no disturbance), PD-stabilised stand
+paper_table: 3  # its values beside this run's (plots, report.html)
 seed: 0
 trials: 16
 

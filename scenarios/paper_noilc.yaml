@@ -16,6 +16,7 @@
 # scenarios/open_loop_noilc.yaml and the README for the measured numbers).
 name: paper_noilc
 description: Norm-optimal ILC, Table 3 setting (no disturbance), PD-stabilised stand
+paper_table: 3  # its values beside this run's (plots, report.html)
 seed: 0
 trials: 16
 

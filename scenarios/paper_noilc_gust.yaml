@@ -2,6 +2,7 @@
 # loop of scenarios/paper_noilc.yaml, 10 trials, with the paper's wind gust.
 name: paper_noilc_gust
 description: Norm-optimal ILC, Table 3 setting with the paper's gust (Table 4 setting), PD-stabilised stand
+paper_table: 4  # its values beside this run's (plots, report.html)
 seed: 0
 trials: 10
 

@@ -31,30 +31,15 @@ std::string WriteMat(const ReportOptions& options) {
 }  // namespace
 
 PaperReferenceLookup PaperTablesLookup() {
-  return [tables = PaperTables()](
-             const std::string& scenario) -> std::optional<PaperReference> {
-    const PaperTable* best_table = nullptr;
-    const PaperTableEntry* best = nullptr;
-    for (const PaperTable& table : tables) {
-      for (const PaperTableEntry& entry : table.entries) {
-        if (scenario.starts_with(entry.scenario) &&
-            (best == nullptr ||
-             entry.scenario.size() > best->scenario.size())) {
-          best = &entry;
-          best_table = &table;
-        }
-      }
-    }
-    if (best == nullptr) return std::nullopt;
-    PaperReference reference{
-        best_table->title,
-        best->law_label,
-        "the scenario name prefix '" + best->scenario + "'",
-        best->trials,
-        {}};
-    for (std::size_t i = 0; i < best->channels.size(); ++i) {
-      reference.columns.push_back(
-          {best->channels[i], best->channel_labels[i], best->paper_values[i]});
+  return [](int table, const std::string& law) -> std::optional<PaperReference> {
+    const PaperTableEntry* entry = FindPaperEntry(table, law);
+    if (entry == nullptr) return std::nullopt;
+    PaperReference reference{FindPaperTable(table)->title, entry->law_label,
+                             entry->trials, {}};
+    for (std::size_t i = 0; i < entry->channels.size(); ++i) {
+      reference.columns.push_back({entry->channels[i],
+                                   entry->channel_labels[i],
+                                   entry->paper_values[i]});
     }
     return reference;
   };

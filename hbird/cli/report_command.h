@@ -18,9 +18,8 @@ struct ReportOptions {
   SweepSource sweep_source;  // for a sweep's re-run commands, if known
 };
 
-// The paper tables (paper_report.h) as the report's lookup: the entry whose
-// scenario name is the longest prefix of the run's scenario name. The
-// scenario does not declare which table it reproduces yet.
+// The paper tables (output/paper_tables.h) as the report's lookup: the row
+// group of the table the scenario declares (paper_table) for its law.
 PaperReferenceLookup PaperTablesLookup();
 
 // `hbird report`: writes the files and prints their paths on `out`. A

@@ -4,9 +4,10 @@ namespace hbird {
 
 const std::vector<PaperTable>& PaperTables() {
   static const std::vector<PaperTable> tables = [] {
-    PaperTable table3{"Table 3: simulation, no disturbance", "table3", {}};
+    PaperTable table3{3, "Table 3: simulation, no disturbance", "table3", {}};
     table3.entries.push_back(
         {"G-ILC (without disturbance)",
+         "gradient-optimal",
          "paper_gilc",
          {1, 3, 6, 16},
          {"pitch", "roll"},
@@ -14,6 +15,7 @@ const std::vector<PaperTable>& PaperTables() {
          {{{1.92, 1.38, 0.532, 0.309}, {1.92, 1.38, 0.532, 0.303}}}});
     table3.entries.push_back(
         {"NO-ILC (without disturbance)",
+         "norm-optimal",
          "paper_noilc",
          {1, 3, 6, 16},
          {"pitch", "roll"},
@@ -21,9 +23,10 @@ const std::vector<PaperTable>& PaperTables() {
          {{{1.92, 1.24, 0.476, 0.121}, {1.92, 1.24, 0.476, 0.119}}}});
     // Table 4 is the paper's experiment; its second column is headed e_psi.
     PaperTable table4{
-        "Table 4: with the wind gust (the paper's experiment)", "table4", {}};
+        4, "Table 4: with the wind gust (the paper's experiment)", "table4", {}};
     table4.entries.push_back(
         {"G-ILC + Disturbance Injection",
+         "gradient-optimal",
          "paper_gilc_gust",
          {1, 3, 7, 10},
          {"pitch", "yaw"},
@@ -31,6 +34,7 @@ const std::vector<PaperTable>& PaperTables() {
          {{{1.277, 0.920, 0.612, 0.574}, {2.834, 1.281, 0.705, 0.534}}}});
     table4.entries.push_back(
         {"NO-ILC + Disturbance Injection",
+         "norm-optimal",
          "paper_noilc_gust",
          {1, 3, 7, 10},
          {"pitch", "yaw"},
@@ -41,20 +45,20 @@ const std::vector<PaperTable>& PaperTables() {
   return tables;
 }
 
-const PaperTableEntry* FindPaperEntry(const std::string& scenario_name) {
-  const PaperTableEntry* best = nullptr;
-  for (const PaperTable& table : PaperTables()) {
-    for (const PaperTableEntry& entry : table.entries) {
-      const bool matches = scenario_name == entry.scenario ||
-                           scenario_name.starts_with(entry.scenario + "_");
-      // The longest match: paper_noilc_gust is not paper_noilc.
-      if (matches &&
-          (best == nullptr || entry.scenario.size() > best->scenario.size())) {
-        best = &entry;
-      }
-    }
+const PaperTable* FindPaperTable(int table) {
+  for (const PaperTable& candidate : PaperTables()) {
+    if (candidate.number == table) return &candidate;
   }
-  return best;
+  return nullptr;
+}
+
+const PaperTableEntry* FindPaperEntry(int table, const std::string& law_name) {
+  const PaperTable* found = FindPaperTable(table);
+  if (found == nullptr) return nullptr;
+  for (const PaperTableEntry& entry : found->entries) {
+    if (entry.law_name == law_name) return &entry;
+  }
+  return nullptr;
 }
 
 }  // namespace hbird

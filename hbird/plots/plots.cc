@@ -109,8 +109,10 @@ std::string Script(const RunDirectory& run, bool time_series) {
                     "rgb '{}' title '{}'",
                     data.Add(rows), kChannelColours[c], kChannelNames[c]));
   }
-  // The paper's values (paper_tables.h) as markers, on the channel's colour.
-  if (const PaperTableEntry* paper = FindPaperEntry(run.scenario.name)) {
+  // The paper's values (paper_tables.h) as markers, on the channel's colour,
+  // where the scenario declares the table it reproduces (paper_table).
+  if (const PaperTableEntry* paper = FindPaperEntry(
+          run.scenario.paper_table, run.scenario.law.name)) {
     for (int c = 0; c < 2; ++c) {
       const auto channel = std::find(kChannelNames.begin(), kChannelNames.end(),
                                      paper->channels[c]);

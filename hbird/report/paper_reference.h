@@ -15,7 +15,6 @@ namespace hbird {
 struct PaperReference {
   std::string table_title;  // e.g. "Table 3: simulation, no disturbance"
   std::string law_label;    // as the paper prints it
-  std::string matched_by;   // why this table, e.g. "scenario name prefix 'x'"
   std::vector<int> trials;  // the trials the paper reports
   struct Column {
     std::string channel;         // hbird channel name: roll, pitch, yaw
@@ -25,9 +24,10 @@ struct PaperReference {
   std::vector<Column> columns;
 };
 
-// The paper table a scenario reproduces, if any.
-using PaperReferenceLookup =
-    std::function<std::optional<PaperReference>(const std::string& scenario)>;
+// The values of paper table `table` (a scenario's paper_table: 3 or 4) for
+// the law `law` (canonical name), if the paper reports that law there.
+using PaperReferenceLookup = std::function<std::optional<PaperReference>(
+    int table, const std::string& law)>;
 
 }  // namespace hbird
 

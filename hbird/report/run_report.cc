@@ -87,6 +87,20 @@ std::string DescriptionOf(const std::string& yaml_text) {
   return "";
 }
 
+// The paper table the resolved scenario declares (paper_table: 3 or 4), or
+// 0 (none, or a scenario.yaml that does not parse).
+int DeclaredPaperTable(const std::string& yaml_text) {
+  try {
+    const YAML::Node root = YAML::Load(yaml_text);
+    if (root.IsMap() && root["paper_table"] && root["paper_table"].IsScalar()) {
+      const std::string text = root["paper_table"].Scalar();
+      if (text == "3" || text == "4") return std::stoi(text);
+    }
+  } catch (const YAML::Exception&) {
+  }
+  return 0;
+}
+
 std::string DefinitionList(
     const std::vector<std::pair<std::string, std::string>>& items) {
   std::string html = "<dl>\n";
@@ -162,7 +176,7 @@ std::string StatusSection(const RunSummary& summary) {
   return html + "</ul>\n";
 }
 
-std::string TrialsSection(const RunSummary& summary,
+std::string TrialsSection(const RunSummary& summary, int paper_table,
                           const std::optional<PaperReference>& paper) {
   std::vector<std::string> headings = {"trial"};
   for (const char* channel : kChannelNames) {
@@ -216,10 +230,16 @@ std::string TrialsSection(const RunSummary& summary,
   if (paper) {
     html += fmt::format(
         "<p id=\"paper-note\">Beside hbird's values: Foudeh, Luk &amp; "
-        "Whidborne (2020), {}, {}, at the trials it reports. Chosen by {}: "
-        "the scenario does not yet declare which table it reproduces.</p>\n",
+        "Whidborne (2020), {}, {}, at the trials it reports (the scenario "
+        "declares <code>paper_table: {}</code>).</p>\n",
         HtmlEscape(paper->table_title), HtmlEscape(paper->law_label),
-        HtmlEscape(paper->matched_by));
+        paper_table);
+  } else if (paper_table != 0) {
+    html += fmt::format(
+        "<p id=\"paper-note\">The scenario declares <code>paper_table: "
+        "{}</code>, but that table has no row for the law <code>{}</code>: "
+        "no paper values to set beside these.</p>\n",
+        paper_table, HtmlEscape(summary.law));
   }
   html += "<p>Click a heading to sort.</p>\n";
   return html + SortableTable("trials-table", headings, rows);
@@ -296,8 +316,10 @@ std::string RunReportHtml(const std::string& directory,
   const std::string scenario_text =
       ReadTextFileIfPresent((fs::path(directory) / "scenario.yaml").string());
   const std::string description = DescriptionOf(scenario_text);
+  const int paper_table = DeclaredPaperTable(scenario_text);
   const std::optional<PaperReference> reference =
-      paper ? paper(summary.scenario) : std::nullopt;
+      paper && paper_table != 0 ? paper(paper_table, summary.law)
+                                : std::nullopt;
 
   const bool diverged = summary.json.value("diverged", false);
   std::string html = PageBegin("hbird run: " + summary.scenario);
@@ -317,7 +339,7 @@ std::string RunReportHtml(const std::string& directory,
       {"last / first error 2-norm", HtmlEscape(ChannelRatios(summary.trials))},
   });
   html += StatusSection(summary);
-  html += TrialsSection(summary, reference);
+  html += TrialsSection(summary, paper_table, reference);
   html += PlotsSection(directory);
   html += VideosSection(directory);
   html += ProvenanceSection(summary, scenario_text);

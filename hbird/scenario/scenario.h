@@ -179,6 +179,9 @@ struct OutputSettings {
 struct Scenario {
   std::string name;
   std::string description;
+  // The table of Foudeh et al. (2020) this scenario reproduces (3 or 4), or
+  // 0: none. Decides the paper markers on the plots and report.html.
+  int paper_table = 0;
   std::string source_file;  // path the scenario was read from
   std::uint64_t seed = 0;
   int trials = 16;

@@ -39,6 +39,10 @@ inline constexpr std::array<Choice<Discretisation>, 2> kDiscretisationChoices =
 inline constexpr std::array<Choice<RenderLayout>, 2> kLayoutChoices = {
     {{"single", RenderLayout::kSingle},
      {"side-by-side", RenderLayout::kSideBySide}}};
+// Foudeh et al. (2020) print their results in Table 3 (no disturbance) and
+// Table 4 (the wind gust); 0 is written `none`.
+inline constexpr std::array<Choice<int>, 3> kPaperTableChoices = {
+    {{"none", 0}, {"3", 3}, {"4", 4}}};
 inline constexpr std::array<Choice<TorqueFrame>, 2> kTorqueFrameChoices = {
     {{"body", TorqueFrame::kBody}, {"world", TorqueFrame::kWorld}}};
 
@@ -319,6 +323,10 @@ void Serialize(Archive* a, Scenario* s) {
                  "scenario name, also the default run directory"));
   a->Check(s, &CheckScenarioName);
   a->Visit(Field("description", &s->description, TextRule{}, "", "free text"));
+  a->Visit(Field("paper_table", &s->paper_table,
+                 ChoiceRule<int>{kPaperTableChoices}, "",
+                 "the paper table this reproduces: its values beside the "
+                 "run's on the plots and report.html"));
   a->Visit(
       Field("seed", &s->seed, SeedRule{}, "", "seed of every random source"));
   a->Visit(Field("trials", &s->trials, IntegerRule{1, kMaxTrials}, "",

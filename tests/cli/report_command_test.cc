@@ -63,20 +63,24 @@ TEST_F(ReportCommandTest, UnwritableDirectoryIsExitTwo) {
   fs::permissions(root_ / "ro", fs::perms::owner_all);
 }
 
-TEST(PaperTablesLookupTest, LongestScenarioPrefixSelectsTheTable) {
+TEST(PaperTablesLookupTest, TableNumberAndLawSelectTheRowGroup) {
   const PaperReferenceLookup lookup = PaperTablesLookup();
-  const std::optional<PaperReference> gust = lookup("paper_gilc_gust_more");
+  const std::optional<PaperReference> gust = lookup(4, "gradient-optimal");
   ASSERT_TRUE(gust.has_value());
   EXPECT_EQ(gust->table_title, PaperTables()[1].title);  // Table 4
+  EXPECT_EQ(gust->law_label, "G-ILC + Disturbance Injection");
   EXPECT_EQ(gust->trials, std::vector<int>({1, 3, 7, 10}));
-  const std::optional<PaperReference> plain = lookup("paper_noilc");
+  const std::optional<PaperReference> plain = lookup(3, "norm-optimal");
   ASSERT_TRUE(plain.has_value());
   EXPECT_EQ(plain->table_title, PaperTables()[0].title);  // Table 3
   ASSERT_EQ(plain->columns.size(), 2u);
   EXPECT_EQ(plain->columns[0].channel, "pitch");
+  // The paper's NO-ILC Table 3 pitch column, as printed.
   EXPECT_EQ(plain->columns[0].values,
-            PaperTables()[0].entries[1].paper_values[0]);
-  EXPECT_FALSE(lookup("mismatch_inertia").has_value());
+            std::vector<double>({1.92, 1.24, 0.476, 0.121}));
+  EXPECT_FALSE(lookup(3, "p-type").has_value());  // no row for that law
+  EXPECT_FALSE(lookup(0, "norm-optimal").has_value());
+  EXPECT_FALSE(lookup(5, "norm-optimal").has_value());
 }
 
 }  // namespace

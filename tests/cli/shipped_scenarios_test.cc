@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "hbird/base/channels.h"
+#include "hbird/output/paper_tables.h"
 #include "hbird/reference/reference.h"
 #include "hbird/scenario/scenario_file.h"
 #include "hbird/sweep/sweep_spec.h"
@@ -130,6 +131,33 @@ TEST(ShippedScenariosTest, EveryFileParsesRoundTripsAndRunsOneTrial) {
     }
   }
   EXPECT_GE(at_rest, 3);  // the reference-norm check ran on some files
+}
+
+// The paper markers follow paper_table and the law, not the file name:
+// each scenario `hbird paper` runs declares the table it stands in, and
+// that table's row for its law is the one `hbird paper` prints it beside.
+TEST(ShippedScenariosTest, PaperScenariosDeclareTheirTable) {
+  int declared = 0;
+  for (const PaperTable& table : PaperTables()) {
+    for (const PaperTableEntry& entry : table.entries) {
+      const Scenario scenario = LoadScenarioFile(
+          std::string(HBIRD_SOURCE_DIR) + "/scenarios/" + entry.scenario +
+              ".yaml",
+          testing::BuiltinLaws());
+      EXPECT_EQ(scenario.paper_table, table.number) << entry.scenario;
+      EXPECT_EQ(FindPaperEntry(scenario.paper_table, scenario.law.name),
+                &entry)
+          << entry.scenario;
+      ++declared;
+    }
+  }
+  EXPECT_EQ(declared, 4);
+  // A scenario that reproduces no table declares none.
+  EXPECT_EQ(LoadScenarioFile(std::string(HBIRD_SOURCE_DIR) +
+                                 "/scenarios/mismatch_inertia.yaml",
+                             testing::BuiltinLaws())
+                .paper_table,
+            0);
 }
 
 }  // namespace

@@ -301,17 +301,18 @@ TEST_F(RunWriterTest, MovesAnEarlierRunAsideAndKeepsOtherFiles) {
   EXPECT_FALSE(fresh.previous_results().has_value());
 }
 
-TEST(PaperTablesTest, EachPaperScenarioFindsItsOwnTableEntry) {
-  ASSERT_NE(FindPaperEntry("paper_noilc"), nullptr);
-  EXPECT_EQ(FindPaperEntry("paper_noilc")->scenario, "paper_noilc");
-  EXPECT_EQ(FindPaperEntry("paper_noilc_gust")->scenario, "paper_noilc_gust");
-  EXPECT_EQ(FindPaperEntry("paper_gilc_gust_fast")->scenario,
+TEST(PaperTablesTest, TableAndLawFindTheRowGroup) {
+  ASSERT_NE(FindPaperEntry(3, "norm-optimal"), nullptr);
+  EXPECT_EQ(FindPaperEntry(3, "norm-optimal")->scenario, "paper_noilc");
+  EXPECT_EQ(FindPaperEntry(4, "norm-optimal")->scenario, "paper_noilc_gust");
+  EXPECT_EQ(FindPaperEntry(4, "gradient-optimal")->scenario,
             "paper_gilc_gust");
-  EXPECT_EQ(FindPaperEntry("paper_noilcx"), nullptr);
-  EXPECT_EQ(FindPaperEntry("mismatch_inertia"), nullptr);
+  EXPECT_EQ(FindPaperEntry(3, "p-type"), nullptr);
+  EXPECT_EQ(FindPaperEntry(0, "norm-optimal"), nullptr);
+  EXPECT_EQ(FindPaperTable(2), nullptr);
   // The paper's trial-1 value of Table 3 is the same for both laws.
-  EXPECT_EQ(FindPaperEntry("paper_gilc")->paper_values[0][0],
-            FindPaperEntry("paper_noilc")->paper_values[0][0]);
+  EXPECT_EQ(FindPaperEntry(3, "gradient-optimal")->paper_values[0][0],
+            FindPaperEntry(3, "norm-optimal")->paper_values[0][0]);
 }
 
 TEST_F(RunWriterTest, UnwritableDirectoryIsOneLineNamingThePath) {

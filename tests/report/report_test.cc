@@ -167,21 +167,37 @@ TEST_F(ReportTest, TrialTableCarriesSummaryNumbersExactly) {
   EXPECT_NE(html.find("No videos rendered"), std::string::npos);
 }
 
-TEST_F(ReportTest, PaperValuesStandBesideTheirTrials) {
-  const fs::path dir = WriteRun("paper_like", "d");
-  PaperReference reference{"Table X", "law L", "test", {1, 2}, {}};
+TEST_F(ReportTest, PaperValuesStandBesideTheirTrialsWhereTheScenarioSaysSo) {
+  const fs::path dir = WriteRun("any_name", "d");
+  PaperReference reference{"Table X", "law L", {1, 2}, {}};
   reference.columns.push_back({"pitch", "theta error", {1.5, 0.25}});
-  const std::string html =
-      RunReportHtml(dir.string(), [&](const std::string& scenario) {
-        return scenario == "paper_like" ? std::optional(reference)
-                                        : std::nullopt;
-      });
+  int asked_table = -1;
+  const PaperReferenceLookup lookup = [&](int table, const std::string& law) {
+    asked_table = table;
+    return table == 4 && law == "gradient-optimal" ? std::optional(reference)
+                                                   : std::nullopt;
+  };
+  // No paper_table: the lookup is not asked, whatever the name says.
+  EXPECT_EQ(RunReportHtml(dir.string(), lookup).find("paper:"),
+            std::string::npos);
+  EXPECT_EQ(asked_table, -1);
+
+  std::ofstream(dir / "scenario.yaml", std::ios::app) << "paper_table: 4\n";
+  const std::string html = RunReportHtml(dir.string(), lookup);
+  EXPECT_EQ(asked_table, 4);
   EXPECT_NE(html.find("paper: theta error (pitch, rad)"), std::string::npos);
   EXPECT_NE(html.find("<td class=\"paper\" data-v=\"1.5\">1.5</td>"),
             std::string::npos);
   EXPECT_NE(html.find("<td class=\"paper\" data-v=\"0.25\">0.25</td>"),
             std::string::npos);
+  EXPECT_NE(html.find("<code>paper_table: 4</code>"), std::string::npos);
   EXPECT_EQ(RunReportHtml(dir.string(), {}).find("paper:"), std::string::npos);
+
+  // A table without a row for the run's law: a note, no columns.
+  const std::string other = RunReportHtml(
+      dir.string(), [](int, const std::string&) { return std::nullopt; });
+  EXPECT_EQ(other.find("paper:"), std::string::npos);
+  EXPECT_NE(other.find("has no row for the law"), std::string::npos);
 }
 
 TEST_F(ReportTest, VideosAreReferencedRelativelyAndEscaped) {
