@@ -89,6 +89,8 @@ hbird_part_tests(output SOURCES
   LIBS hbird_output)
 hbird_part_tests(plots SOURCES
   plots/gnuplot_test.cc
+  plots/robustness_plot_test.cc
+  plots/run_plots_test.cc
   LIBS hbird_plots)
 hbird_part_tests(report SOURCES
   report/report_test.cc

@@ -21,6 +21,7 @@ target_compile_options(hbird_base PRIVATE ${HBIRD_WARNINGS})
 hbird_install_part(base HEADERS
   atomic_file.h
   channels.h
+  csv_cell.h
   directory_lock.h
   exit_code.h
   json_number.h

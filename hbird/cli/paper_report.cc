@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "hbird/base/atomic_file.h"
+#include "hbird/base/csv_cell.h"
 #include "hbird/base/text_file.h"
 #include "hbird/cli/commands.h"
 
@@ -39,8 +40,8 @@ int PaperCommand(const PaperOptions& options, LawRegistry& registry,
   std::string markdown;
   for (const PaperTable& table : tables) {
     std::string csv =
-        "law,scenario,trial,channel,paper,measured,paper_over_trial1,"
-        "measured_over_trial1\n";
+        "law,scenario,trial,channel,paper_error_2norm_rad,"
+        "measured_error_2norm_rad,paper_over_trial1,measured_over_trial1\n";
     markdown += fmt::format("\n### {}\n\n", table.title);
     for (const PaperTableEntry& entry : table.entries) {
       RunOptions run;
@@ -90,9 +91,12 @@ int PaperCommand(const PaperOptions& options, LawRegistry& registry,
           markdown +=
               fmt::format(" {} | {} | {} | {} |", Cell(paper), Cell(hbird),
                           Cell(paper_ratio), Cell(hbird_ratio));
-          csv += fmt::format("\"{}\",{},{},{},{},{},{},{}\n", entry.law_label,
-                             entry.scenario, trial, entry.channels[c], paper,
-                             hbird, paper_ratio, hbird_ratio);
+          // A trial the run did not reach is an empty cell.
+          csv += fmt::format("{},{},{},{},{},{},{},{}\n",
+                             CsvText(entry.law_label), entry.scenario, trial,
+                             entry.channels[c], CsvNumber(paper),
+                             CsvNumber(hbird), CsvNumber(paper_ratio),
+                             CsvNumber(hbird_ratio));
         }
         markdown += "\n";
       }

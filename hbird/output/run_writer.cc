@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "hbird/base/csv_cell.h"
 #include "hbird/base/json_number.h"
 #include "hbird/base/sha256.h"
 #include "hbird/base/version.h"
@@ -110,22 +111,27 @@ std::string TimeSeriesCsv(const TrialRecord& record) {
   return fmt::to_string(out);
 }
 
+// Units in the names, like trial_NNN.csv's; law_gain is the law's own (its
+// unit depends on the law).
 std::string TrialsCsvHeader() {
   std::string header = "trial";
-  for (const char* metric : {"error_2norm", "error_rms_rad"}) {
+  for (const char* metric : {"error_2norm", "error_rms"}) {
     for (const char* channel : kChannelNames) {
-      header += fmt::format(",{}_{}", metric, channel);
+      header += fmt::format(",{}_{}_rad", metric, channel);
     }
   }
-  return header + ",input_2norm,saturated_samples,diverged,law_gain\n";
+  return header + ",input_2norm_nm,saturated_samples,diverged,law_gain\n";
 }
 
+// A NaN (a diverged trial's norms, the last trial's law gain) is empty.
 std::string TrialsCsvRow(const TrialMetrics& m) {
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", m.trial,
-                     m.error_2norm[0], m.error_2norm[1], m.error_2norm[2],
-                     m.error_rms_rad[0], m.error_rms_rad[1], m.error_rms_rad[2],
-                     m.input_2norm, m.saturated_samples, m.diverged ? 1 : 0,
-                     m.law_gain);
+  std::string row = fmt::format("{}", m.trial);
+  for (const auto* values : {&m.error_2norm, &m.error_rms_rad}) {
+    for (double value : *values) row += "," + CsvNumber(value);
+  }
+  return row + fmt::format(",{},{},{},{}\n", CsvNumber(m.input_2norm),
+                           m.saturated_samples, m.diverged ? 1 : 0,
+                           CsvNumber(m.law_gain));
 }
 
 void CreateDirectory(const std::string& directory) {

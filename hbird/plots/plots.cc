@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <iterator>
@@ -72,10 +73,18 @@ std::string SeriesRows(const TrialRecord& record, const Eigen::MatrixXd& m,
 
 constexpr const char* kTrialColours[] = {"#d62728", "#ff7f0e", "#1f77b4"};
 
-// The plot script. It names no paths: gnuplot runs in a private workspace
-// and writes each picture under its fixed name (kPlotFiles); every user
-// string in it went through GnuplotText.
-std::string Script(const RunDirectory& run, bool time_series) {
+}  // namespace
+
+const std::array<ChannelStyle, 3> kChannelStyles = {{
+    {"#d62728", 7, 0.7, 1},  // roll: small filled circle, solid
+    {"#1f77b4", 4, 1.3, 2},  // pitch: open square, dashed
+    {"#2ca02c", 8, 1.9, 4},  // yaw: large open triangle, dash-dot
+}};
+
+// It names no paths: gnuplot runs in a private workspace and writes each
+// picture under its fixed name (kPlotFiles); every user string in it went
+// through GnuplotText.
+std::string RunPlotScript(const RunDirectory& run, bool time_series) {
   DataBlocks data;
   std::string plots;
   auto output = [&](const char* file) {
@@ -95,7 +104,10 @@ std::string Script(const RunDirectory& run, bool time_series) {
       "set logscale y\nset format y '10^{%L}'\nset grid\nset key top "
       "right\nset xlabel 'trial'\nset ylabel 'error 2-norm (rad)'\n";
   std::vector<std::string> curves;
-  const char* kChannelColours[] = {"#d62728", "#1f77b4", "#2ca02c"};
+  // Channels often coincide (roll and pitch of the paper's reference): each
+  // has its own colour, point type and dash, drawn from the smallest filled
+  // point to the largest open one, so a later curve rings an earlier one
+  // instead of hiding it.
   for (std::size_t c = 0; c < kChannelNames.size(); ++c) {
     std::string rows;
     for (const TrialMetrics& m : run.trials) {
@@ -104,11 +116,26 @@ std::string Script(const RunDirectory& run, bool time_series) {
       }
     }
     if (rows.empty()) continue;
-    curves.push_back(
-        fmt::format("{} with linespoints lw 2 pt 7 ps 0.6 lc "
-                    "rgb '{}' title '{}'",
-                    data.Add(rows), kChannelColours[c], kChannelNames[c]));
+    const ChannelStyle& style = kChannelStyles[c];
+    curves.push_back(fmt::format(
+        "{} with linespoints lw 2 dt {} pt {} ps {} lc rgb '{}' title '{}'",
+        data.Add(rows), style.dash_type, style.point_type, style.point_size,
+        style.colour, kChannelNames[c]));
   }
+  // A diverged trial has no norms (NaN): a vertical line marks where the
+  // campaign stopped. Only numbers reach the script here.
+  std::string diverged_marks;
+  for (const TrialMetrics& m : run.trials) {
+    if (!m.diverged) continue;
+    diverged_marks += fmt::format(
+        "set arrow from {0}, graph 0 to {0}, graph 1 nohead lw 2 dt 3 "
+        "lc rgb 'black'\n",
+        m.trial);
+    curves.push_back(fmt::format(
+        "1/0 with lines lw 2 dt 3 lc rgb 'black' title 'trial {} diverged'",
+        m.trial));
+  }
+  plots += diverged_marks;
   // The paper's values (paper_tables.h) as markers, on the channel's colour,
   // where the scenario declares the table it reproduces (paper_table).
   if (const PaperTableEntry* paper = FindPaperEntry(
@@ -124,7 +151,7 @@ std::string Script(const RunDirectory& run, bool time_series) {
       }
       curves.push_back(fmt::format(
           "{} with points pt 6 ps 2.2 lw 2 lc rgb '{}' title {}",
-          data.Add(rows), kChannelColours[channel - kChannelNames.begin()],
+          data.Add(rows), kChannelStyles[channel - kChannelNames.begin()].colour,
           Label(fmt::format("paper, {} ({})", paper->law_label,
                             paper->channel_labels[c]))));
     }
@@ -142,7 +169,7 @@ std::string Script(const RunDirectory& run, bool time_series) {
     plots += plot + "\n";
   }
   plots +=
-      "unset label\nunset logscale y\nset format y '%g'\n"
+      "unset label\nunset arrow\nunset logscale y\nset format y '%g'\n"
       "set xrange [*:*]\nset yrange [*:*]\n";
 
   // Tracking and input: one panel per channel, the chosen trials overlaid.
@@ -229,14 +256,12 @@ std::string Script(const RunDirectory& run, bool time_series) {
   return data.text() + plots;
 }
 
-}  // namespace
-
 std::vector<std::string> WriteRunPlots(const std::string& run_directory,
                                        std::vector<std::string>* notes) {
   const RunDirectory run = ReadRunDirectory(run_directory);
   const bool time_series = !run.trial_files.empty();
   const PlotWorkspace workspace(run_directory);
-  workspace.Write(kScriptName, Script(run, time_series));
+  workspace.Write(kScriptName, RunPlotScript(run, time_series));
   workspace.RunGnuplot(kScriptName);
   // Every picture checked before any is put in place.
   const std::size_t count = time_series ? std::size(kPlotFiles) : 1;

@@ -1,20 +1,38 @@
 // PNG plots of a run directory, drawn by gnuplot (a subprocess):
-//   convergence.png  error 2-norm per channel vs trial, log scale, with the
-//                    paper's Table 3 / 4 values as markers for the paper
-//                    scenarios (names paper_gilc*, paper_noilc*)
+//   convergence.png  error 2-norm per channel vs trial, log scale (each
+//                    channel its own point type and dash), a diverged
+//                    trial marked by a vertical line, and the paper's
+//                    values as markers where the scenario declares the
+//                    table it reproduces (paper_table)
 //   tracking.png     reference and output of the first, a middle and the
 //                    last trial, per channel
 //   input.png        input 2-norm per trial and the ILC input of those trials
 #ifndef HBIRD_PLOTS_PLOTS_H_
 #define HBIRD_PLOTS_PLOTS_H_
 
+#include <array>
 #include <iosfwd>
 #include <string>
 #include <vector>
 
+#include "hbird/output/run_directory.h"
 #include "hbird/plots/gnuplot.h"
 
 namespace hbird {
+
+// How a channel's curve is drawn on convergence.png (gnuplot's pointtype,
+// pointsize, dashtype), by channel index (roll, pitch, yaw).
+struct ChannelStyle {
+  const char* colour;
+  int point_type;
+  double point_size;
+  int dash_type;
+};
+extern const std::array<ChannelStyle, 3> kChannelStyles;
+
+// The gnuplot script of a run's plots, its data inline; convergence.png
+// only unless `time_series`. What WriteRunPlots runs; exposed for tests.
+std::string RunPlotScript(const RunDirectory& run, bool time_series);
 
 // Writes the plots into `run_directory` and returns their paths. gnuplot
 // draws them in a private workspace (gnuplot.h); each is checked complete

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "hbird/base/atomic_file.h"
+#include "hbird/base/csv_cell.h"
 #include "hbird/base/directory_lock.h"
 #include "hbird/base/json_number.h"
 #include "hbird/base/progress_bar.h"
@@ -113,21 +114,26 @@ std::string ScenarioKey(const Scenario& scenario) {
   return Sha256Hex(EmitResolved(scenario, /*include_output_directory=*/false));
 }
 
+// null (no value: a diverged case's ratios, a prediction that failed) is an
+// empty cell (base/csv_cell.h).
 std::string Csv(const Json& value) {
-  if (value.is_null()) return "nan";
+  if (value.is_null()) return "";
   if (value.is_boolean()) return value.get<bool>() ? "1" : "0";
   if (value.is_number_integer())
     return fmt::format("{}", value.get<long long>());
-  if (value.is_number()) return fmt::format("{}", value.get<double>());
-  std::string text =
-      value.is_string() ? value.get<std::string>() : value.dump();
-  if (text.find_first_of(",\"\n") != std::string::npos) {
-    std::string quoted = "\"";
-    for (char c : text)
-      quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return quoted + "\"";
-  }
-  return text;
+  if (value.is_number()) return CsvNumber(value.get<double>());
+  return CsvText(value.is_string() ? value.get<std::string>() : value.dump());
+}
+
+// "Never reached": null in the case files (-1 in those written before).
+Json TrialsTo(int trials) { return trials < 0 ? Json() : Json(trials); }
+
+// Whether a swept key already names the law (`law`, `law.name`), so the
+// law column would repeat it.
+bool LawIsSwept(const std::vector<std::string>& keys) {
+  return std::any_of(keys.begin(), keys.end(), [](const std::string& key) {
+    return key == "law" || key == "law.name";
+  });
 }
 
 }  // namespace
@@ -184,8 +190,8 @@ Json RunSweepCase(const SweepSpec& spec, const SweepCase& sweep_case,
         {"last_ratio",
          JsonNumber<Json>(complete ? m.last_ratio : std::nan(""))},
         {"monotone", m.monotone && !result.diverged},
-        {"trials_to_10_percent", m.trials_to_10_percent},
-        {"trials_to_1_percent", m.trials_to_1_percent}};
+        {"trials_to_10_percent", TrialsTo(m.trials_to_10_percent)},
+        {"trials_to_1_percent", TrialsTo(m.trials_to_1_percent)}};
     const int num_samples = static_cast<int>(std::lround(
         scenario.timing.trial_length_s / scenario.timing.sample_period_s));
     out["predicted"] =
@@ -206,10 +212,12 @@ Json RunSweepCase(const SweepSpec& spec, const SweepCase& sweep_case,
 std::string SweepTableCsv(const Json& table) {
   const std::vector<std::string> keys =
       table["keys"].get<std::vector<std::string>>();
+  const bool law_column = !LawIsSwept(keys);
   std::string csv = "case";
-  for (const std::string& key : keys) csv += "," + Csv(Json(key));
+  for (const std::string& key : keys) csv += "," + CsvText(key);
+  if (law_column) csv += ",law_name";
   csv +=
-      ",law_name,diverged,monotone,final_ratio,rate,last_ratio,"
+      ",diverged,monotone,final_ratio,rate,last_ratio,"
       "trials_to_10_percent,trials_to_1_percent,"
       "predicted_final_ratio,predicted_rate,predicted_spectral_radius,"
       "predicted_norm_2,predicted_monotone,agree,error\n";
@@ -220,16 +228,22 @@ std::string SweepTableCsv(const Json& table) {
     const Json& m = c.contains("measured") ? c["measured"] : empty;
     const Json& p = c.contains("predicted") ? c["predicted"] : empty;
     const auto field = [](const Json& object, const char* key) {
-      return object.contains(key) ? Csv(object[key]) : std::string("nan");
+      return object.contains(key) ? Csv(object[key]) : std::string();
     };
-    csv += "," + Csv(c["law"]) + "," + field(m, "diverged") + "," +
-           field(m, "monotone") + "," + field(m, "final_ratio") + "," +
-           field(m, "rate") + "," + field(m, "last_ratio") + "," +
-           field(m, "trials_to_10_percent") + "," +
-           field(m, "trials_to_1_percent") + "," + field(p, "final_ratio") +
-           "," + field(p, "rate") + "," + field(p, "spectral_radius") + "," +
-           field(p, "norm_2") + "," + field(p, "monotone") + "," +
-           field(c, "agree") + "," + Csv(c["error"]) + "\n";
+    const auto trials_to = [&](const char* key) {
+      const bool never = m.contains(key) && m[key].is_number_integer() &&
+                         m[key].get<long long>() < 0;
+      return never ? std::string() : field(m, key);
+    };
+    if (law_column) csv += "," + Csv(c["law"]);
+    csv += "," + field(m, "diverged") + "," + field(m, "monotone") + "," +
+           field(m, "final_ratio") + "," + field(m, "rate") + "," +
+           field(m, "last_ratio") + "," + trials_to("trials_to_10_percent") +
+           "," + trials_to("trials_to_1_percent") + "," +
+           field(p, "final_ratio") + "," + field(p, "rate") + "," +
+           field(p, "spectral_radius") + "," + field(p, "norm_2") + "," +
+           field(p, "monotone") + "," + field(c, "agree") + "," +
+           Csv(c["error"]) + "\n";
   }
   return csv;
 }

@@ -241,9 +241,32 @@ TEST_F(RunWriterTest, TrialCsvHasDocumentedColumnsAndExactValues) {
   std::istringstream trials(testing::FileText(root_ / "run/trials.csv"));
   std::getline(trials, header);
   EXPECT_EQ(header,
-            "trial,error_2norm_roll,error_2norm_pitch,error_2norm_yaw,"
-            "error_rms_rad_roll,error_rms_rad_pitch,error_rms_rad_yaw,"
-            "input_2norm,saturated_samples,diverged,law_gain");
+            "trial,error_2norm_roll_rad,error_2norm_pitch_rad,"
+            "error_2norm_yaw_rad,error_rms_roll_rad,error_rms_pitch_rad,"
+            "error_rms_yaw_rad,input_2norm_nm,saturated_samples,diverged,"
+            "law_gain");
+}
+
+TEST_F(RunWriterTest, TrialsCsvLeavesValuesWithoutMeaningEmpty) {
+  {
+    RunWriter writer(TestScenario(), (root_ / "run").string());
+    writer.AddTrial(TestRecord(1, 4, 2), TestMetrics(1));
+    TrialMetrics last = TestMetrics(2, /*diverged=*/true);
+    last.error_2norm = {std::nan(""), std::nan(""), std::nan("")};
+    writer.AddTrial(TestRecord(2, 4, 2), last);
+  }
+  std::istringstream trials(testing::FileText(root_ / "run/trials.csv"));
+  std::string header, first, second;
+  std::getline(trials, header);
+  std::getline(trials, first);
+  std::getline(trials, second);
+  // Trial 1 has a successor: its gain 0.5 is written; 0.1 + 0.2 exactly.
+  EXPECT_EQ(first, "1,0.1,0.3333333333333333,0,0.01,0.6666666666666666,0,"
+                   "0.30000000000000004,1,0,0.5");
+  // Trial 2 diverged (no norms) and is the last (no gain): empty, not nan.
+  EXPECT_EQ(second, "2,,,,0.02,0.6666666666666666,0,0.30000000000000004,2,1,");
+  EXPECT_EQ(testing::FileText(root_ / "run/trials.csv").find("nan"),
+            std::string::npos);
 }
 
 TEST_F(RunWriterTest, TrialCsvReadsBackAsTheRecordWritten) {

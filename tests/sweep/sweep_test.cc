@@ -219,5 +219,58 @@ TEST_F(SweepTest, MergeRefusesWronglyTypedOrOutOfRangeCasesBeforeWriting) {
   }
 }
 
+// One case of a sweep table as the case files hold it.
+nlohmann::json TableCase(int index, const nlohmann::json& trials_to_10) {
+  return {{"case", index},
+          {"parameters",
+           {{{"key", "perturbation.mass_scale"},
+             {"label", "1.5"},
+             {"value", 1.5}},
+            {{"key", "law"}, {"label", "norm-optimal"}, {"value", nullptr}}}},
+          {"law", "norm-optimal"},
+          {"measured",
+           {{"diverged", true},
+            {"monotone", false},
+            {"final_ratio", nullptr},
+            {"rate", nullptr},
+            {"last_ratio", nullptr},
+            {"trials_to_10_percent", trials_to_10},
+            {"trials_to_1_percent", nullptr}}},
+          {"predicted", {{"error", "no first trial"}}},
+          {"agree", false},
+          {"error", ""}};
+}
+
+TEST(SweepTableCsvTest, NoRepeatedLawColumnAndEmptyWhereNoValue) {
+  nlohmann::json table = {
+      {"keys", {"perturbation.mass_scale", "law"}},
+      {"cases", {TableCase(0, nullptr), TableCase(1, -1), TableCase(2, 4)}}};
+  std::istringstream csv(SweepTableCsv(table));
+  std::string header;
+  std::getline(csv, header);
+  // The swept `law` column is the law's name: no law_name beside it.
+  EXPECT_EQ(header,
+            "case,perturbation.mass_scale,law,diverged,monotone,final_ratio,"
+            "rate,last_ratio,trials_to_10_percent,trials_to_1_percent,"
+            "predicted_final_ratio,predicted_rate,predicted_spectral_radius,"
+            "predicted_norm_2,predicted_monotone,agree,error");
+  std::string row;
+  std::getline(csv, row);
+  EXPECT_EQ(row, "0,1.5,norm-optimal,1,0,,,,,,,,,,,0,");
+  std::getline(csv, row);  // -1 (case files written before): never reached
+  EXPECT_EQ(row, "1,1.5,norm-optimal,1,0,,,,,,,,,,,0,");
+  std::getline(csv, row);
+  EXPECT_EQ(row, "2,1.5,norm-optimal,1,0,,,,4,,,,,,,0,");
+
+  // Without a swept law the law's name has its own column.
+  table["keys"] = {"perturbation.mass_scale"};
+  for (auto& c : table["cases"]) c["parameters"].erase(1);
+  std::istringstream single(SweepTableCsv(table));
+  std::getline(single, header);
+  EXPECT_EQ(header.rfind("case,perturbation.mass_scale,law_name,diverged,", 0),
+            0u)
+      << header;
+}
+
 }  // namespace
 }  // namespace hbird
