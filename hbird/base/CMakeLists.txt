@@ -5,9 +5,11 @@ configure_file(version.h.in ${HBIRD_GENERATED_DIR}/hbird/base/version.h @ONLY)
 add_library(hbird_base STATIC
   atomic_file.cc
   directory_lock.cc
+  interrupt_watch.cc
   numeric_csv.cc
   progress_bar.cc
   sha256.cc
+  shell_quote.cc
   text_file.cc
 )
 target_include_directories(hbird_base PUBLIC
@@ -24,9 +26,11 @@ hbird_install_part(base HEADERS
   csv_cell.h
   directory_lock.h
   exit_code.h
+  interrupt_watch.h
   json_number.h
   numeric_csv.h
   sha256.h
+  shell_quote.h
   splitmix64.h
   text_file.h
   vec3.h

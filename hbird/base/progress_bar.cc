@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <iostream>
 #include <ostream>
 
 namespace hbird {
@@ -16,6 +17,15 @@ std::string FormatDuration(double seconds) {
 }
 
 bool StderrIsTerminal() { return isatty(STDERR_FILENO) != 0; }
+
+bool IsTerminal(const std::ostream& stream) {
+  if (stream.rdbuf() == std::cerr.rdbuf() ||
+      stream.rdbuf() == std::clog.rdbuf()) {
+    return StderrIsTerminal();
+  }
+  if (stream.rdbuf() == std::cout.rdbuf()) return isatty(STDOUT_FILENO) != 0;
+  return false;
+}
 
 ProgressBar::ProgressBar(std::ostream& err, int total, std::string unit,
                          bool terminal, OffTerminal off_terminal, bool quiet)
@@ -49,16 +59,25 @@ void ProgressBar::Advance(int steps, std::string_view note) {
   drawn_ = true;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double eta = elapsed / done_ * (total_ - done_);
+  const int percent = total_ > 0 ? 100 * done_ / total_ : 100;
+  const std::string note_text =
+      note.empty() ? "" : fmt::format("  ({})", note);
+  if (!terminal_) {
+    // A log line: no bar, no carriage return.
+    err_ << fmt::format("{}/{} {} ({}%), elapsed {}, ETA {}{}\n", done_,
+                        total_, unit_, percent, FormatDuration(elapsed),
+                        FormatDuration(eta), note_text)
+         << std::flush;
+    return;
+  }
   constexpr int kWidth = 30;
   const int filled =
       total_ > 0 ? std::min(kWidth, kWidth * done_ / total_) : kWidth;
-  err_ << fmt::format("{}[{}{}] {}/{} {}  {:3d}%  elapsed {}  ETA {}{}{}",
-                      terminal_ ? "\r" : "", std::string(filled, '#'),
+  err_ << fmt::format("\r[{}{}] {}/{} {}  {:3d}%  elapsed {}  ETA {}{}{}",
+                      std::string(filled, '#'),
                       std::string(kWidth - filled, ' '), done_, total_, unit_,
-                      total_ > 0 ? 100 * done_ / total_ : 100,
-                      FormatDuration(elapsed), FormatDuration(eta),
-                      note.empty() ? "" : fmt::format("  ({})", note),
-                      terminal_ && !last ? "" : "\n")
+                      percent, FormatDuration(elapsed), FormatDuration(eta),
+                      note_text, last ? "\n" : "")
        << std::flush;
 }
 

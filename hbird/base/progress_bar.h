@@ -1,6 +1,7 @@
 // A progress bar with elapsed time and ETA on stderr, shared by the sweep
 // (cases) and the renderer (frames). On a terminal it redraws one line in
-// place; elsewhere (a log, a pipe) it either prints one line per step or
+// place; elsewhere (a log, a pipe) no bar is drawn: it either prints one
+// plain line per step ("3/40 cases (7%), elapsed 0m12s, ETA 2m30s") or
 // nothing at all, as its user chooses.
 #ifndef HBIRD_BASE_PROGRESS_BAR_H_
 #define HBIRD_BASE_PROGRESS_BAR_H_
@@ -18,6 +19,11 @@ std::string FormatDuration(double seconds);
 
 // Whether the process's stderr is a terminal (isatty).
 bool StderrIsTerminal();
+
+// Whether `stream` writes to a terminal: std::cerr or std::clog on a
+// terminal stderr, std::cout on a terminal stdout; any other stream (a
+// string, a file) is not one.
+bool IsTerminal(const std::ostream& stream);
 
 class ProgressBar {
  public:

@@ -2,6 +2,7 @@
 # executable that parses arguments and calls them.
 add_library(hbird_commands STATIC
   command_errors.cc
+  command_suggestions.cc
   commands.cc
   paper_report.cc
   render_command.cc
@@ -23,6 +24,7 @@ target_compile_options(hbird_cli PRIVATE ${HBIRD_WARNINGS})
 # Installed as hbird::commands (hbirdConfig.cmake), headers under include/hbird/cli.
 hbird_install_part(commands DIRECTORY cli HEADERS
   command_errors.h
+  command_suggestions.h
   commands.h
   paper_report.h
   render_command.h

@@ -12,6 +12,7 @@
 
 #include "hbird/base/version.h"
 #include "hbird/cli/command_errors.h"
+#include "hbird/cli/command_suggestions.h"
 #include "hbird/cli/commands.h"
 #include "hbird/cli/paper_report.h"
 #include "hbird/cli/render_command.h"
@@ -20,6 +21,34 @@
 #include "hbird/cli/schema_command.h"
 #include "hbird/cli/sweep_commands.h"
 #include "hbird/laws/law_registry.h"
+
+namespace {
+
+// The option names of `command` as typed: "--render", "-q".
+std::vector<std::string> OptionWords(const CLI::App& command) {
+  std::vector<std::string> words;
+  for (const CLI::Option* option : command.get_options()) {
+    for (const std::string& name : option->get_lnames()) {
+      words.push_back("--" + name);
+    }
+    for (const std::string& name : option->get_snames()) {
+      words.push_back("-" + name);
+    }
+  }
+  return words;
+}
+
+// Every subcommand and option the parser knows, for the suggestions.
+hbird::CommandWords KnownWords(CLI::App& app) {
+  hbird::CommandWords words;
+  words.global_options = OptionWords(app);
+  for (const CLI::App* command : app.get_subcommands({})) {
+    words.commands[command->get_name()] = OptionWords(*command);
+  }
+  return words;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -244,14 +273,19 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   paper->add_flag("--quiet,-q", paper_options.quiet, "No per-trial progress");
 
+  const std::vector<std::string> command_line(argv, argv + argc);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     if (error.get_exit_code() == 0) return app.exit(error);  // help, version
-    hbird::PrintError(std::cerr,
-                      std::string(error.what()) + " (see hbird --help)");
+    // A misspelled command or option: the nearest known one.
+    const std::optional<std::string> misspelled = hbird::MisspelledWord(
+        KnownWords(app), {command_line.begin() + 1, command_line.end()});
+    hbird::PrintError(std::cerr, misspelled.value_or(error.what()) +
+                                     " (see hbird --help)");
     return hbird::kExitBadInput;
   }
+  sweep_options.resume_command = hbird::ResumeCommand(command_line);
 
   // The one registry of this run: built-in laws and --plugin files.
   std::optional<hbird::LawRegistry> registry =

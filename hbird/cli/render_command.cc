@@ -285,7 +285,7 @@ int RenderCommand(const RenderOptions& options, std::ostream& out,
             : std::max(
                   1, static_cast<int>(std::thread::hardware_concurrency()) / 2);
     ProgressBar progress(err, TotalFrames(requests, settings.fps), "frames",
-                         StderrIsTerminal(), ProgressBar::OffTerminal::kSilent,
+                         IsTerminal(err), ProgressBar::OffTerminal::kSilent,
                          options.quiet);
     const std::vector<VideoStats> stats =
         RenderVideos(model.get(), settings, labels, requests, jobs, &progress);

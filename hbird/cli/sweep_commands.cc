@@ -2,10 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <ostream>
 
 #include "hbird/base/atomic_file.h"
+#include "hbird/base/interrupt_watch.h"
+#include "hbird/base/shell_quote.h"
 #include "hbird/cli/command_errors.h"
 #include "hbird/cli/commands.h"
 #include "hbird/plant/plant.h"
@@ -15,7 +18,8 @@
 namespace hbird {
 namespace {
 
-int Report(const SweepOutcome& outcome, std::ostream& out, std::ostream& err) {
+int Report(const SweepOutcome& outcome, const std::string& resume_command,
+           std::ostream& out, std::ostream& err) {
   for (const std::string& warning : outcome.warnings) {
     err << "hbird: warning: " << warning << "\n";
   }
@@ -24,16 +28,36 @@ int Report(const SweepOutcome& outcome, std::ostream& out, std::ostream& err) {
           .lexically_normal()
           .string();
   out << "results: " << table << "\n";
+  const std::string resume =
+      resume_command.empty() ? "" : "; resume with: " + resume_command;
+  if (outcome.interrupted_by != 0) {
+    PrintError(err, fmt::format("sweep interrupted by {} after {} of {} "
+                                "case(s) to run{}",
+                                SignalName(outcome.interrupted_by),
+                                outcome.cases_run,
+                                outcome.cases_total - outcome.cases_skipped,
+                                resume));
+    return kExitRuntimeFailure;
+  }
   if (outcome.cases_failed > 0) {
     PrintError(err,
-               fmt::format("{} case(s) failed to run (see the error column)",
-                           outcome.cases_failed));
+               fmt::format("{} case(s) failed to run (see the error column){}",
+                           outcome.cases_failed,
+                           resume.empty() ? "" : resume + " (reruns them)"));
     return kExitRuntimeFailure;
   }
   return kExitOk;
 }
 
 }  // namespace
+
+std::string ResumeCommand(const std::vector<std::string>& command_line) {
+  std::vector<std::string> words = command_line;
+  if (std::find(words.begin(), words.end(), "--resume") == words.end()) {
+    words.push_back("--resume");
+  }
+  return ShellCommand(words);
+}
 
 int SweepCommand(SweepOptions options, const std::string& shard_text,
                  LawRegistry& registry, std::ostream& out, std::ostream& err,
@@ -45,7 +69,7 @@ int SweepCommand(SweepOptions options, const std::string& shard_text,
                                       options.workers));
     }
     const SweepOutcome outcome = RunSweep(options, registry, err);
-    const int code = Report(outcome, out, err);
+    const int code = Report(outcome, options.resume_command, out, err);
     const int report_code = WriteReportsAfterRun(
         {outcome.directory, write_mat, {options.file, options.overrides}}, err);
     return code != kExitOk ? code : report_code;
@@ -57,7 +81,7 @@ int MergeCommand(const std::vector<std::string>& directories,
                  std::ostream& err, bool write_mat) {
   return RunReportingErrors(err, kExitRuntimeFailure, [&] {
     const SweepOutcome outcome = MergeSweepDirectories(directories, output);
-    const int code = Report(outcome, out, err);
+    const int code = Report(outcome, "", out, err);
     const int report_code =
         WriteReportsAfterRun({outcome.directory, write_mat, {}}, err);
     return code != kExitOk ? code : report_code;

@@ -11,6 +11,11 @@
 
 namespace hbird {
 
+// The command line that resumes a sweep started by `command_line` (argv as
+// typed): the same words, shell-quoted, with --resume added if missing. The
+// output directory is the same one (the same --out, or the same default).
+std::string ResumeCommand(const std::vector<std::string>& command_line);
+
 // `shard_text` is --shard's "i/N" (empty: the whole sweep). Both write
 // report.html into the sweep directory, and sweep.mat if `write_mat`.
 int SweepCommand(SweepOptions options, const std::string& shard_text,

@@ -73,18 +73,6 @@ std::string Base64(std::string_view bytes) {
   return out;
 }
 
-std::string ShellQuote(std::string_view word) {
-  const bool safe =
-      !word.empty() && word.find_first_not_of(
-                           "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuv"
-                           "wxyz0123456789-_./=:,+@%") == std::string::npos;
-  if (safe) return std::string(word);
-  std::string out = "'";
-  for (char c : word)
-    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 std::string FormatNumber(double value) {
   if (std::isnan(value)) return "nan";
   return fmt::format("{:.4g}", value);

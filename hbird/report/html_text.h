@@ -8,6 +8,8 @@
 #include <string>
 #include <string_view>
 
+#include "hbird/base/shell_quote.h"  // ShellQuote, for the re-run commands
+
 namespace hbird {
 
 // Escapes & < > " ' so the text is inert in element content and in quoted
@@ -20,9 +22,6 @@ std::string UrlPathEscape(std::string_view path);
 
 // Standard base64 (RFC 4648, with padding).
 std::string Base64(std::string_view bytes);
-
-// One shell word: single-quoted unless it is made of safe characters only.
-std::string ShellQuote(std::string_view word);
 
 // A number as a table shows it (4 significant digits; NaN as "nan").
 std::string FormatNumber(double value);

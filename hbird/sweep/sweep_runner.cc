@@ -18,6 +18,7 @@
 #include "hbird/base/atomic_file.h"
 #include "hbird/base/csv_cell.h"
 #include "hbird/base/directory_lock.h"
+#include "hbird/base/interrupt_watch.h"
 #include "hbird/base/json_number.h"
 #include "hbird/base/progress_bar.h"
 #include "hbird/base/sha256.h"
@@ -348,18 +349,34 @@ SweepOutcome RunSweep(const SweepOptions& options, LawRegistry& registry,
   }
   const auto start = Clock::now();
   ProgressBar progress(err, static_cast<int>(pending.size()), "cases",
-                       StderrIsTerminal(),
-                       ProgressBar::OffTerminal::kLinePerStep, options.quiet);
+                       IsTerminal(err), ProgressBar::OffTerminal::kLinePerStep,
+                       options.quiet);
   std::atomic<std::size_t> next{0};
   std::atomic<int> failed{0};
   std::mutex first_error_mutex;
   std::string first_output_error;
+  const std::string resume_hint =
+      options.resume_command.empty()
+          ? std::string()
+          : "; resume with: " + options.resume_command;
+  // Before the workers start, so that only the watcher takes the signals.
+  const InterruptWatch interrupt([&](int signal, bool second) {
+    err << (second ? fmt::format("\nhbird: {} again: stopping now; the "
+                                 "finished cases are kept{}\n",
+                                 SignalName(signal), resume_hint)
+                   : fmt::format("\nhbird: {}: no new case starts; waiting "
+                                 "for the cases in progress (again to stop "
+                                 "now)\n",
+                                 SignalName(signal)))
+        << std::flush;
+  });
   {
     std::vector<std::jthread> pool;
     for (int w = 0; w < workers; ++w) {
       pool.emplace_back([&] {
         // Each case makes its own plants and mjData inside RunCampaign.
-        for (std::size_t i = next++; i < pending.size(); i = next++) {
+        for (std::size_t i = next++;
+             i < pending.size() && !interrupt.interrupted(); i = next++) {
           const Pending& job = pending[i];
           const Json result =
               RunSweepCase(spec, *job.sweep_case, job.scenario, registry);
@@ -380,8 +397,15 @@ SweepOutcome RunSweep(const SweepOptions& options, LawRegistry& registry,
       });
     }
   }  // joins
-  if (!first_output_error.empty()) throw OutputError(first_output_error);
-  outcome.cases_run = static_cast<int>(pending.size());
+  if (!first_output_error.empty()) {
+    if (!resume_hint.empty()) {
+      err << "hbird: note: the finished cases are kept" << resume_hint << "\n";
+    }
+    throw OutputError(first_output_error);
+  }
+  outcome.interrupted_by = interrupt.signal();
+  outcome.cases_run =
+      std::min(static_cast<int>(pending.size()), progress.done());
   outcome.cases_failed = failed;
   const double elapsed_s =
       std::chrono::duration<double>(Clock::now() - start).count();

@@ -36,6 +36,9 @@ struct SweepOptions {
   Shard shard;
   bool resume = false;
   bool quiet = false;  // no progress bar
+  // The command line that resumes this sweep (`... --resume`), printed when
+  // it is interrupted or fails part-way; empty: none is printed.
+  std::string resume_command;
 };
 
 // One case: its campaign and its prediction, as the case file's JSON.
@@ -59,8 +62,13 @@ struct SweepOutcome {
   int cases_failed = 0;   // with an "error"
   std::string directory;
   std::vector<std::string> warnings;
+  int interrupted_by = 0;  // SIGINT / SIGTERM that stopped it, or 0
 };
 
+// On SIGINT or SIGTERM (interrupt_watch.h) no new case starts; the cases in
+// progress finish and are written, then the table of every finished case,
+// and the outcome says which signal stopped it. A second signal ends the
+// process at once (finished cases are kept; --resume skips them).
 // Throws ScenarioError (bad input) or OutputError (unwritable directory).
 // `registry` gains the plugins the sweep file lists (read before any case
 // runs; the workers only read it).

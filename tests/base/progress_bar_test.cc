@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iostream>
 #include <sstream>
 
 namespace hbird {
@@ -32,9 +33,21 @@ TEST(ProgressBarTest, OffATerminalALineBarWritesALinePerStep) {
   const std::string text = err.str();
   EXPECT_EQ(Count(text, '\n'), 4);
   EXPECT_EQ(Count(text, '\r'), 0);
-  EXPECT_NE(text.find("] 2/4 cases   50%"), std::string::npos) << text;
-  EXPECT_NE(text.find("4/4 cases  100%"), std::string::npos) << text;
+  // Plain lines: no bar drawn into a log.
+  EXPECT_EQ(Count(text, '#'), 0) << text;
+  EXPECT_EQ(Count(text, '['), 0) << text;
+  EXPECT_EQ(text.rfind("1/4 cases (25%), elapsed ", 0), 0u) << text;
+  EXPECT_NE(text.find("\n2/4 cases (50%), elapsed "), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\n4/4 cases (100%), elapsed "), std::string::npos)
+      << text;
   EXPECT_NE(text.find("(case 7 failed)\n"), std::string::npos) << text;
+}
+
+TEST(ProgressBarTest, OnlyTheProcessStreamsCanBeTerminals) {
+  std::ostringstream text;
+  EXPECT_FALSE(IsTerminal(text));
+  EXPECT_EQ(IsTerminal(std::cerr), StderrIsTerminal());
 }
 
 TEST(ProgressBarTest, OnATerminalOneLineIsRedrawnAndEndedOnce) {

@@ -76,6 +76,35 @@ TEST_F(HbirdCliTest, UsageErrorsExitOneOnOneLine) {
       << bad_option.output;
 }
 
+TEST_F(HbirdCliTest, MisspelledCommandsAndOptionsGetTheNearestKnownOne) {
+  const Result command = RunHbird("rnu x.yaml");
+  EXPECT_EQ(command.exit_code, 1);
+  EXPECT_EQ(command.output,
+            "hbird: error: unknown command 'rnu'; did you mean 'run'? (see "
+            "hbird --help)\n");
+  const Result option = RunHbird("run x.yaml --rendr");
+  EXPECT_EQ(option.exit_code, 1);
+  EXPECT_NE(option.output.find("run: unknown option '--rendr'; did you mean "
+                               "'--render'?"),
+            std::string::npos)
+      << option.output;
+  // An option of another subcommand is unknown here: sweep has --resume,
+  // run does not; the nearest of run's own is offered only if close.
+  const Result other = RunHbird("sweep x.yaml --resme");
+  EXPECT_NE(other.output.find("did you mean '--resume'?"), std::string::npos)
+      << other.output;
+  // Nothing close: the known words are listed instead of a wild guess.
+  const Result far = RunHbird("frobnicate");
+  EXPECT_NE(far.output.find("unknown command 'frobnicate' (expected one of "),
+            std::string::npos)
+      << far.output;
+  // Values are not options: a negative number after --set is fine, and a
+  // known command with a bad value keeps the parser's own message.
+  const Result value = RunHbird("render x --still -1 --jobs=abc");
+  EXPECT_EQ(value.output.find("unknown option"), std::string::npos)
+      << value.output;
+}
+
 TEST_F(HbirdCliTest, VersionPrintsBuildVersion) {
   const Result result = RunHbird("--version");
   EXPECT_EQ(result.exit_code, 0);
