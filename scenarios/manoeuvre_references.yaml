@@ -42,7 +42,7 @@ law:
   settings:
     q: [1.0, 1.0, 1.0]           # 1/rad^2
     r: [1.0e-4, 1.0e-4, 1.0e-4]  # 1/(N m)^2
-    solver: 1                    # O(N) Riccati
+    solver: riccati              # O(N)
 
 output:
   directory: runs/manoeuvre_references

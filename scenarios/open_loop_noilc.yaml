@@ -42,9 +42,9 @@ law:
   settings:
     q: [1.0, 1.0, 1.0]        # 1/rad^2
     r: [300.0, 300.0, 300.0]  # 1/(N m)^2, see above
-    # 1: the O(N) Riccati solver, exact to round-off (tested against the
-    # dense one, solver 0) and about a thousand times faster to set up.
-    solver: 1
+    # riccati: the O(N) Riccati solver, exact to round-off (tested against
+    # the dense one) and about a thousand times faster to set up.
+    solver: riccati
 
 output:
   directory: runs/open_loop_noilc

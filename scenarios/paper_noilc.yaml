@@ -53,9 +53,9 @@ law:
   settings:
     q: [1.0, 1.0, 1.0]        # 1/rad^2
     r: [1.0e-4, 1.0e-4, 1.0e-4]  # 1/(N m)^2
-    # 1: the O(N) Riccati solver, exact to round-off (tested against the
-    # dense one, solver 0) and about a thousand times faster to set up.
-    solver: 1
+    # riccati: the O(N) Riccati solver, exact to round-off (tested against
+    # the dense one) and about a thousand times faster to set up.
+    solver: riccati
 
 output:
   directory: runs/paper_noilc

@@ -115,6 +115,7 @@ hbird_part_tests(cli SOURCES
   cli/report_command_test.cc
   cli/rig_commands_test.cc
   cli/shipped_scenarios_test.cc
+  cli/sweep_interrupt_test.cc
   cli/render_progress_test.cc
   LIBS hbird_commands)
 target_compile_definitions(hbird_cli_tests PRIVATE ${HBIRD_TEST_PLUGIN_DEFINITIONS})

@@ -43,14 +43,30 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 
 void PrintLaws(const LawRegistry& registry, std::ostream& out) {
   for (const LawInfo& law : registry.laws()) {
+    std::string aliases;
+    for (const std::string& alias : law.aliases) {
+      aliases += (aliases.empty() ? "" : ", ") + alias;
+    }
     out << law.name << ": " << law.summary
+        << (aliases.empty() ? "" : "  (also: " + aliases + ")")
         << (law.origin == "built-in" ? "" : "  [plugin " + law.origin + "]")
         << "\n";
     if (law.settings.empty()) out << "    (no settings)\n";
     for (const SettingSpec& spec : law.settings) {
-      out << fmt::format("    {:<20} default {:<10} {}{}\n", spec.key,
-                         FormatValues(spec.default_value), spec.description,
-                         spec.per_channel ? " (per channel)" : "");
+      // A choice shows its default word and every word it takes.
+      std::string default_text = FormatValues(spec.default_value);
+      std::string words;
+      for (std::size_t i = 0; i < spec.choices.size(); ++i) {
+        words += (i ? " | " : "") + spec.choices[i];
+        if (spec.default_value.size() == 1 &&
+            spec.default_value[0] == static_cast<double>(i)) {
+          default_text = spec.choices[i];
+        }
+      }
+      out << fmt::format("    {:<20} default {:<10} {}{}{}\n", spec.key,
+                         default_text, spec.description,
+                         spec.per_channel ? " (per channel)" : "",
+                         words.empty() ? "" : " (one of " + words + ")");
     }
   }
 }
@@ -92,6 +108,12 @@ std::vector<std::string> CheckRunnable(const Scenario& scenario,
 
 }  // namespace
 
+void PrintNotes(const Scenario& scenario, std::ostream& err) {
+  for (const std::string& note : scenario.notes.lines) {
+    err << "hbird: note: " << note << "\n";
+  }
+}
+
 int ValidateCommand(const std::vector<std::string>& files,
                     const std::vector<std::string>& overrides,
                     LawRegistry& registry, std::ostream& out,
@@ -100,6 +122,7 @@ int ValidateCommand(const std::vector<std::string>& files,
   for (const std::string& file : files) {
     try {
       const Scenario scenario = LoadScenarioFile(file, registry, overrides);
+      PrintNotes(scenario, err);
       // A sweep file: every case expanded and parsed (LoadSweepSpec).
       std::string cases;
       if (IsSweepFile(file)) {
@@ -131,6 +154,7 @@ int RunCommand(const RunOptions& options, LawRegistry& registry,
   const int loaded = RunReportingErrors(err, kExitBadInput, [&] {
     scenario = LoadScenarioFile(options.scenario_file, registry,
                                 options.overrides);
+    PrintNotes(scenario, err);
     if (IsSweepFile(options.scenario_file)) {
       throw ScenarioError(fmt::format(
           "{}: sweep: this is a sweep file; run it with `hbird sweep {}` "

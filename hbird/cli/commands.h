@@ -20,6 +20,10 @@ namespace hbird {
 // Every law with its summary and settings (key, default, description).
 void PrintLaws(const LawRegistry& registry, std::ostream& out);
 
+// What reading the scenario noted (Scenario::notes), one "hbird: note:"
+// line each.
+void PrintNotes(const Scenario& scenario, std::ostream& err);
+
 // Checks each file (with the same overrides) as deeply as `run` or `sweep`
 // would before flying: the scenario and its size limits, a sweep file's
 // every case, the MJCF compiled, the render camera, the law reset on the

@@ -11,6 +11,7 @@
 #include "hbird/base/atomic_file.h"
 #include "hbird/base/exit_code.h"
 #include "hbird/base/sha256.h"
+#include "hbird/cli/commands.h"
 #include "hbird/cli/command_errors.h"
 #include "hbird/disturbances/disturbance_set.h"
 #include "hbird/laws/law_registry.h"
@@ -83,6 +84,7 @@ int Learn(const LearnOptions& options, LawRegistry& registry, std::ostream& out,
   }
   const Scenario scenario =
       LoadScenarioFile(options.scenario_file, registry, options.overrides);
+  PrintNotes(scenario, err);
   RefuseExisting(options.input_file, "--out");
   const std::string sha = Sha256Hex(EmitResolved(scenario, false));
   const CampaignSetup setup = PrepareCampaign(scenario);

@@ -22,7 +22,8 @@ LawDescription GradientOptimalLaw::Info() {
             "regularisation of the optimal gain, rad^6 / (N m)^4",
             {1e-8},
             0.0,
-            false}}};
+            false}},
+          {"G-ILC"}};  // the paper's name for it
 }
 
 std::unique_ptr<LearningLaw> GradientOptimalLaw::FrozenAtLastGain() const {

@@ -54,6 +54,19 @@ void CheckValues(const SettingSpec& spec, const std::vector<double>& values,
     throw ConfigError(name + ": expected 1 value, got " +
                       std::to_string(count));
   }
+  if (!spec.choices.empty()) {
+    const double value = values[0];
+    if (value >= 0 && value < static_cast<double>(spec.choices.size()) &&
+        value == std::floor(value)) {
+      return;
+    }
+    std::string words;
+    for (std::size_t i = 0; i < spec.choices.size(); ++i) {
+      words += (i ? ", " : "") + spec.choices[i];
+    }
+    throw ConfigError(name + ": expected one of " + words + ", got " +
+                      FormatNumber(value));
+  }
   for (int i = 0; i < count; ++i) {
     const double value = values[i];
     if (std::isfinite(value) && value > spec.min_exclusive) continue;

@@ -26,6 +26,10 @@ struct SettingSpec {
   std::vector<double> default_value;
   double min_exclusive = -1e300;  // values must be > this
   bool per_channel = false;       // true: 1 value or one per channel
+  // A choice: the words a scenario writes (e.g. dense, riccati); the law
+  // reads the index of the word chosen (0, 1, ...) as the number. Empty:
+  // a number.
+  std::vector<std::string> choices = {};
 };
 
 class LawConfig {

@@ -15,6 +15,9 @@ struct LawDescription {
   std::string name;     // as written in scenarios, e.g. "norm-optimal"
   std::string summary;  // one line, with the paper's equation number
   std::vector<SettingSpec> settings;
+  // Other names a scenario may use for it (the paper's, e.g. "G-ILC"); the
+  // resolved scenario writes `name`.
+  std::vector<std::string> aliases = {};
 };
 
 }  // namespace hbird

@@ -29,10 +29,14 @@ void LawRegistry::Register(LawInfo info) {
     throw std::invalid_argument(
         "law registry: a law needs a name and a factory");
   }
-  if (const LawInfo* taken = Find(info.name)) {
-    throw std::invalid_argument("law registry: a law named '" + info.name +
-                                "' is already registered (" + taken->origin +
-                                ")");
+  std::vector<std::string> names = info.aliases;
+  names.insert(names.begin(), info.name);
+  for (const std::string& name : names) {
+    if (const LawInfo* taken = Find(name)) {
+      throw std::invalid_argument("law registry: a law named '" + name +
+                                  "' is already registered (" +
+                                  taken->origin + ")");
+    }
   }
   laws_.push_back(std::move(info));
 }
@@ -72,6 +76,9 @@ const PluginRecord* LawRegistry::FindPlugin(
 const LawInfo* LawRegistry::Find(const std::string& name) const {
   for (const LawInfo& info : laws_) {
     if (info.name == name) return &info;
+    for (const std::string& alias : info.aliases) {
+      if (alias == name) return &info;
+    }
   }
   return nullptr;
 }

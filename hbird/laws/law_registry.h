@@ -51,7 +51,7 @@ class LawRegistry {
   // Registers a plugin's laws all or none: throws ConfigError if any name is
   // taken or repeated.
   void RegisterPlugin(PluginRecord record, std::vector<LawInfo> laws);
-  // nullptr if unknown.
+  // By name or alias (LawDescription::aliases); nullptr if unknown.
   const LawInfo* Find(const std::string& name) const;
   // nullptr if no plugin was loaded from `absolute_path`.
   const PluginRecord* FindPlugin(const std::string& absolute_path) const;

@@ -7,14 +7,11 @@
 namespace hbird {
 namespace {
 
+// The solver setting is a choice (LawConfig checked it is 0 or 1): the
+// index of its word in Info()'s list.
 NormOptimalSolver ParseSolver(const LawConfig& config) {
-  const double value = config.Number("solver");
-  if (value == 0.0) return NormOptimalSolver::kDenseCholesky;
-  if (value == 1.0) return NormOptimalSolver::kRiccati;
-  std::ostringstream message;
-  message << config.prefix()
-          << ".solver: expected 0 (dense) or 1 (riccati), got " << value;
-  throw ConfigError(message.str());
+  return config.Number("solver") == 1.0 ? NormOptimalSolver::kRiccati
+                                        : NormOptimalSolver::kDenseCholesky;
 }
 
 // Each channel's weight repeated over the samples (stacked sample by sample).
@@ -92,11 +89,13 @@ LawDescription NormOptimalLaw::Info() {
         0.0,
         true},
        {"solver",
-        "0: dense Cholesky (any model); 1: Riccati / LQ tracking, O(N), needs "
-        "a state-space lifted model",
+        "dense: Cholesky of the 3N x 3N system (any model); riccati: LQ "
+        "tracking, O(N), needs a state-space lifted model",
         {0.0},
         -1.0,
-        false}}};
+        false,
+        {"dense", "riccati"}}},
+      {"NO-ILC"}};  // the paper's name for it
 }
 
 std::vector<std::string> NormOptimalLaw::Reset(const LiftedModel& model) {
@@ -118,7 +117,7 @@ std::vector<std::string> NormOptimalLaw::Reset(const LiftedModel& model) {
         dynamic_cast<const StateSpaceLiftedModel*>(&model);
     if (state_space == nullptr) {
       throw std::invalid_argument(
-          "norm-optimal: solver 1 (riccati) needs a state-space lifted model");
+          "norm-optimal: solver riccati needs a state-space lifted model");
     }
     riccati_ = std::make_unique<NormOptimalRiccatiSolver>(
         state_space->model(), num_samples, model.relative_degrees(), q_, r_);

@@ -6,6 +6,7 @@
 #ifndef HBIRD_SCENARIO_FIELD_RULES_H_
 #define HBIRD_SCENARIO_FIELD_RULES_H_
 
+#include <map>
 #include <numbers>
 #include <span>
 #include <string>
@@ -102,9 +103,13 @@ struct TrialListRule {};
 // into the registry as they are read.
 struct PluginListRule {};
 
-// The law's own settings: a map of name -> number or list of numbers,
-// checked by the law registry (not by the schema).
-struct LawSettingsRule {};
+// The law's own settings: a map of name -> number or list of numbers (or a
+// word, for a choice setting), checked by the law registry (not by the
+// schema). `words`: the choice settings' words (LawSettings::choices), so
+// the emitter writes the word.
+struct LawSettingsRule {
+  const std::map<std::string, std::vector<std::string>>* words = nullptr;
+};
 
 template <typename T, typename Rule>
 struct FieldSpec {

@@ -86,8 +86,11 @@ struct PerturbationSettings {
 };
 
 struct LawSettings {
-  std::string name = "norm-optimal";
+  std::string name = "norm-optimal";  // canonical (an alias is resolved)
   std::map<std::string, std::vector<double>> settings;
+  // The words of the law's choice settings (SettingSpec::choices), filled by
+  // the reader: settings holds the index, the resolved YAML the word.
+  std::map<std::string, std::vector<std::string>> choices;
 
   bool operator==(const LawSettings&) const = default;
 };
@@ -176,6 +179,15 @@ struct OutputSettings {
   bool operator==(const OutputSettings&) const = default;
 };
 
+// What reading the scenario had to tell the user without failing (a law
+// changed by --set dropping the old law's settings, an old spelling). Not a
+// setting: two scenarios compare equal whatever their notes say.
+struct ReadNotes {
+  std::vector<std::string> lines;
+
+  bool operator==(const ReadNotes&) const { return true; }
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -199,6 +211,7 @@ struct Scenario {
   MeasurementSettings measurement;
   RenderSettings render;
   OutputSettings output;
+  ReadNotes notes;  // for the command to print as "hbird: note: ..."
 
   bool operator==(const Scenario&) const = default;
 };

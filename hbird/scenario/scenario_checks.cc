@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "hbird/laws/law_config.h"
+#include "hbird/scenario/scenario_emitter.h"
 #include "hbird/scenario/scenario_reader.h"
 #include "hbird/scenario/scenario_schema.h"
 #include "hbird/scenario/yaml_scalars.h"
@@ -76,7 +77,10 @@ void CheckTiming(Scenario* scenario, const Checker& checker) {
 }
 
 void CheckLawName(LawSettings* law, const Checker& checker) {
-  if (checker.registry().Find(law->name) != nullptr) return;
+  if (const LawInfo* info = checker.registry().Find(law->name)) {
+    law->name = info->name;  // an alias (the paper's G-ILC) written canonical
+    return;
+  }
   std::vector<std::string> names;
   for (const LawInfo& known : checker.registry().laws()) {
     names.push_back(known.name);
@@ -92,10 +96,58 @@ void CheckLawName(LawSettings* law, const Checker& checker) {
                         OneLine(law->name), NearestKey(law->name, names)));
 }
 
+namespace {
+
+// A choice setting's word as its index; the old number (the index itself)
+// is accepted with a note. A word for a setting that takes numbers fails.
+void ResolveChoiceWords(LawSettings* law, const Checker& checker) {
+  const LawInfo& info = *checker.registry().Find(law->name);
+  for (auto& [key, values] : law->settings) {
+    const NodeRef entry = checker.Ref(JoinPath("law.settings", key));
+    const auto spec = std::find_if(
+        info.settings.begin(), info.settings.end(),
+        [&key](const SettingSpec& s) { return s.key == key; });
+    const bool word = values.size() == 1 && std::isnan(values[0]) &&
+                      entry.present && entry.node.IsScalar();
+    if (spec == info.settings.end() || spec->choices.empty()) {
+      if (word) {
+        checker.Fail(entry, "expected a number or a list of numbers, got " +
+                                Describe(entry.node));
+      }
+      continue;  // unknown keys: LawConfig names the nearest
+    }
+    const std::vector<std::string>& choices = spec->choices;
+    if (word) {
+      const auto found =
+          std::find(choices.begin(), choices.end(), entry.node.Scalar());
+      if (found == choices.end()) {
+        checker.Fail(entry, fmt::format("expected one of {}, got {} (did you "
+                                        "mean '{}'?)",
+                                        JoinNames(choices), Describe(entry.node),
+                                        NearestKey(entry.node.Scalar(), choices)));
+      }
+      values = {static_cast<double>(found - choices.begin())};
+    } else if (values.size() == 1 && values[0] >= 0 &&
+               values[0] < static_cast<double>(choices.size()) &&
+               values[0] == std::floor(values[0])) {
+      checker.Note(fmt::format(
+          "law.settings.{}: {} is the old spelling of '{}' (write the word)",
+          key, NumberText(values[0]),
+          choices[static_cast<std::size_t>(values[0])]));
+    }
+  }
+  for (const SettingSpec& spec : info.settings) {
+    if (!spec.choices.empty()) law->choices[spec.key] = spec.choices;
+  }
+}
+
+}  // namespace
+
 void CheckLawSettings(LawSettings* law, const Checker& checker) {
   const NodeRef section = checker.Ref("law");
   const NodeRef settings = checker.Ref("law.settings");
   const int num_channels = static_cast<int>(kChannelNames.size());
+  ResolveChoiceWords(law, checker);
   try {
     // Create, not just LawConfig: a law may check settings in combination.
     checker.registry().Create(law->name, law->settings, num_channels);

@@ -191,7 +191,7 @@ void WriteValue(YAML::Emitter* out, TrialListRule,
   *out << YAML::EndSeq;
 }
 
-void WriteValue(YAML::Emitter* out, LawSettingsRule,
+void WriteValue(YAML::Emitter* out, LawSettingsRule rule,
                 const std::map<std::string, std::vector<double>>& value) {
   if (value.empty()) {
     *out << YAML::Flow << YAML::BeginMap << YAML::EndMap;
@@ -200,6 +200,17 @@ void WriteValue(YAML::Emitter* out, LawSettingsRule,
   *out << YAML::BeginMap;
   for (const auto& [key, numbers] : value) {
     *out << YAML::Key << key << YAML::Value;
+    // A choice setting as its word.
+    const std::vector<std::string>* words = nullptr;
+    if (rule.words != nullptr) {
+      const auto found = rule.words->find(key);
+      if (found != rule.words->end()) words = &found->second;
+    }
+    if (words != nullptr && numbers.size() == 1 && numbers[0] >= 0 &&
+        numbers[0] < static_cast<double>(words->size())) {
+      *out << (*words)[static_cast<std::size_t>(numbers[0])];
+      continue;
+    }
     if (numbers.size() == 1) {
       *out << NumberText(numbers[0]);
     } else {

@@ -92,13 +92,17 @@ Scenario ParseScenario(const std::string& yaml_text,
         mark.is_null() ? 1 : mark.column + 1,
         root.IsNull() ? std::string("an empty document") : Describe(root)));
   }
+  const std::vector<std::string> notes =
+      ApplyOverrides(root, overrides, registry);
   std::vector<OverrideOrigin> origins;
   for (const std::string& assignment : overrides) {
-    ApplyOverride(root, assignment);
     origins.push_back({OverridePath(assignment), assignment});
   }
-  return ReadScenario(ErrorContext(source_name, std::move(origins)), root,
-                      source_name, registry);
+  Scenario scenario = ReadScenario(ErrorContext(source_name, std::move(origins)),
+                                   root, source_name, registry);
+  scenario.notes.lines.insert(scenario.notes.lines.begin(), notes.begin(),
+                              notes.end());
+  return scenario;
 }
 
 Scenario LoadScenarioFile(const std::string& path, LawRegistry& registry,

@@ -19,7 +19,8 @@ TypeAndRule TypeOf(const NumberRule& rule, const double*) {
   return {"number", rule.expected};
 }
 TypeAndRule TypeOf(const NumberRule& rule, const Vec3*) {
-  return {"list of 3 numbers", rule.expected};
+  return {"list of 3 numbers",
+          std::string(rule.expected) + "; one number sets all three"};
 }
 TypeAndRule TypeOf(const NumberRule& rule, const std::vector<double>*) {
   return {"list of numbers", rule.expected};

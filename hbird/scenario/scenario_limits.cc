@@ -23,7 +23,7 @@ std::string Gigabytes(double bytes) {
 bool UsesDenseSolver(const LawSettings& law) {
   if (law.name != "norm-optimal") return false;
   const auto solver = law.settings.find("solver");
-  // Default solver 0 is the dense one (norm_optimal_law.cc).
+  // The default, index 0, is the dense one (norm_optimal_law.cc).
   return solver == law.settings.end() || solver->second.empty() ||
          solver->second[0] == 0.0;
 }
@@ -79,10 +79,10 @@ void CheckScenarioLimits(const Scenario& scenario) {
     const double bytes = DenseSolverBytes(samples);
     if (bytes > static_cast<double>(kMaxDenseBytes)) {
       Refuse(scenario, "law.settings.solver",
-             fmt::format("the dense norm-optimal solver (solver 0) at N = {} "
+             fmt::format("the dense norm-optimal solver (solver: dense) at N = {} "
                          "samples x 3 channels needs about {} ({} matrices "
                          "of {:.0f} x {:.0f} doubles), expected at most {}: "
-                         "set law.settings.solver: 1 (the O(N) Riccati "
+                         "set law.settings.solver: riccati (the O(N) Riccati "
                          "solver) or use fewer samples",
                          samples, Gigabytes(bytes), kDenseMatrices, 3 * samples,
                          3 * samples,

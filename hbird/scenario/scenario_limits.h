@@ -19,7 +19,7 @@ inline constexpr std::int64_t kMaxStepsPerSample = 1'000'000;
 // per step).
 inline constexpr std::int64_t kMaxStepsPerTrial = 100'000'000;
 inline constexpr std::int64_t kMaxStepsPerCampaign = 10'000'000'000;
-// Memory of the dense norm-optimal solver (solver 0): about four 3N x 3N
+// Memory of the dense norm-optimal solver (solver: dense): about four 3N x 3N
 // matrices of doubles (G, Q^1/2 G, R + G^T Q G, its Cholesky factor).
 inline constexpr std::int64_t kMaxDenseBytes = std::int64_t{4} << 30;
 inline constexpr int kDenseMatrices = 4;

@@ -45,11 +45,19 @@ void Read(const Checker& c, const NodeRef& ref, const NumberRule& rule,
   if (ref.present) *value = ReadNumber(c.context(), ref, rule);
 }
 
+// Three numbers, or one for all three (every 3-vector key alike, in a file,
+// in --set and in a sweep's values).
 void Read(const Checker& c, const NodeRef& ref, const NumberRule& rule,
           Vec3* value) {
   if (!ref.present) return;
+  if (ref.node.IsScalar()) {
+    const double number = ReadNumber(c.context(), ref, rule);
+    *value = {number, number, number};
+    return;
+  }
   if (!ref.node.IsSequence() || ref.node.size() != 3) {
-    c.Fail(ref, fmt::format("expected a list of 3 numbers ({}), got {}",
+    c.Fail(ref, fmt::format("expected a list of 3 numbers ({}) or one number "
+                            "for all three, got {}",
                             rule.expected, Describe(ref.node)));
   }
   for (std::size_t i = 0; i < 3; ++i) {
@@ -260,6 +268,11 @@ void Read(Checker& c, const NodeRef& ref, LawSettingsRule,
             NodeRef{true, entry.node[i], key, fmt::format("{}[{}]", path, i)},
             kSettingValue));
       }
+    } else if (entry.node.IsScalar() && !ParseDouble(entry.node) &&
+               !entry.node.Scalar().empty()) {
+      // A word, for a choice setting: CheckLawSettings maps it to its index
+      // (or refuses it); NaN holds its place.
+      numbers.push_back(std::numeric_limits<double>::quiet_NaN());
     } else if (entry.node.IsScalar()) {
       numbers.push_back(ReadNumber(c.context(), entry, kSettingValue));
     } else {
@@ -493,6 +506,7 @@ Scenario ReadScenario(const ErrorContext& context, const YAML::Node& root,
   scenario.name = source_path.stem().string();
   ReadArchive archive(&checker, &map, &scenario);
   Serialize(&archive, &scenario);
+  scenario.notes.lines = checker.notes();
   CheckScenarioLimits(scenario);  // sizes, before anything is allocated
   return scenario;
 }

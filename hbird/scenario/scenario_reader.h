@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "hbird/laws/law_registry.h"
 #include "hbird/scenario/scenario.h"
@@ -35,6 +36,9 @@ class Checker {
   [[noreturn]] void Fail(const NodeRef& ref, const std::string& message) const {
     context_.Fail(ref, message);
   }
+  // Something to tell the user that is no error (Scenario::notes).
+  void Note(std::string line) const { notes_.push_back(std::move(line)); }
+  const std::vector<std::string>& notes() const { return notes_; }
 
   const ErrorContext& context() const { return context_; }
   // Mutable: reading `plugins:` loads laws into it.
@@ -46,6 +50,7 @@ class Checker {
   LawRegistry& registry_;
   std::filesystem::path scenario_dir_;
   std::map<std::string, NodeRef> refs_;
+  mutable std::vector<std::string> notes_;  // checks are const; notes are not
 };
 
 // `root` must be a map. `source_name` names the file in messages; its

@@ -197,7 +197,7 @@ void Serialize(Archive* a, LawSettings* s) {
   a->Visit(Field("name", &s->name, TextRule{}, "",
                  "learning law (see `hbird laws`)"));
   a->Check(s, &CheckLawName);
-  a->Visit(Field("settings", &s->settings, LawSettingsRule{}, "",
+  a->Visit(Field("settings", &s->settings, LawSettingsRule{&s->choices}, "",
                  "the law's settings (see `hbird laws`), defaults filled in"));
   a->Check(s, &CheckLawSettings);
 }

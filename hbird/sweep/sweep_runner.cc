@@ -347,6 +347,9 @@ SweepOutcome RunSweep(const SweepOptions& options, LawRegistry& registry,
         spec.name, spec.cases.size(), options.shard.index, options.shard.count,
         pending.size(), outcome.cases_skipped, workers);
   }
+  for (const std::string& note : spec.notes) {
+    err << "hbird: note: " << note << "\n";
+  }
   const auto start = Clock::now();
   ProgressBar progress(err, static_cast<int>(pending.size()), "cases",
                        IsTerminal(err), ProgressBar::OffTerminal::kLinePerStep,

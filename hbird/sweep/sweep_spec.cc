@@ -303,6 +303,7 @@ SweepSpec LoadSweepSpec(const std::string& path,
   const Scenario base =
       ParseScenario(spec.text, path, registry, overrides);  // validates
   spec.name = base.name;
+  spec.notes = base.notes.lines;
   std::string identity = spec.text;
   for (const std::string& o : overrides) identity += "\n--set " + o;
   spec.id = Sha256Hex(identity);

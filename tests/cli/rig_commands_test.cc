@@ -43,7 +43,7 @@ class RigCommandsTest : public ::testing::Test {
            "0.065, 0.085]}\n"
            "controller_model: {source: analytic}\n"
            "law: {name: norm-optimal, settings: {q: [1, "
-           "1, 1], r: [1e-4, 1e-4, 1e-4], solver: 1}}\n";
+           "1, 1], r: [1e-4, 1e-4, 1e-4], solver: riccati}}\n";
   }
   std::string Path(const std::string& name) const {
     return (dir_.path() / name).string();

@@ -148,7 +148,7 @@ TEST(LawConfigTest, RegistryValidatesEachLawsSettings) {
   EXPECT_EQ(ErrorOf([&] {
               registry.Create("norm-optimal", {{"solver", {0.5}}}, 3);
             }),
-            "law.settings.solver: expected 0 (dense) or 1 (riccati), got 0.5");
+            "law.settings.solver: expected one of dense, riccati, got 0.5");
   EXPECT_EQ(ErrorOf([&] {
               registry.Create("p-type", {{"kp", {-3}}}, 3);
             }),

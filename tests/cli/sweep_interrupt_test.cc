@@ -1,0 +1,103 @@
+// An interrupted sweep (SIGINT, as Ctrl-C sends it) stops between cases,
+// keeps what it finished, and prints the exact command that resumes it;
+// that command then runs only the rest. Its stderr goes to a file, as a
+// log would capture it: no progress bar is drawn there.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <stdlib.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include "hbird/base/shell_quote.h"
+#include "tests/support/hbird_process.h"
+
+namespace hbird {
+namespace {
+
+namespace fs = std::filesystem;
+
+class SweepInterruptTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern =
+        (fs::temp_directory_path() / "hbird_interrupt_XXXXXX").string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    root_ = pattern;
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  fs::path root_;
+};
+
+int CaseFiles(const fs::path& directory) {
+  if (!fs::is_directory(directory)) return 0;
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(directory)) {
+    count += entry.path().extension() == ".json";
+  }
+  return count;
+}
+
+TEST_F(SweepInterruptTest, SigintStopsBetweenCasesAndTheResumeLineFinishes) {
+  const fs::path file = root_ / "sweep.yaml";
+  std::ofstream(file) << "name: interrupt\ntrials: 2\nplant: {model_file: "
+                      << HBIRD_SOURCE_DIR
+                      << "/models/hummingbird_stand.xml}\n"
+                         "timing: {trial_length_s: 2}\n"
+                         "sweep:\n  grid:\n    perturbation.mass_scale: "
+                         "{linspace: [0.8, 1.2, 40]}\n";
+  const fs::path out = root_ / "out";
+  const std::vector<std::string> arguments = {
+      "sweep", file.string(), "-j", "1", "--out", out.string()};
+  testing::HbirdProcess sweep(arguments);
+  ASSERT_GT(sweep.pid(), 0);
+  // Interrupt once the first case is written.
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (CaseFiles(out / "cases") == 0 &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_EQ(kill(sweep.pid(), SIGINT), 0);
+  const testing::ProcessResult result = sweep.Wait();
+  const int finished = CaseFiles(out / "cases");
+  if (finished == 40) GTEST_SKIP() << "the sweep finished before SIGINT";
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("hbird: SIGINT: no new case starts"),
+            std::string::npos)
+      << result.output;
+  std::vector<std::string> resume = {HBIRD_TEST_BINARY};
+  resume.insert(resume.end(), arguments.begin(), arguments.end());
+  resume.push_back("--resume");
+  EXPECT_NE(result.output.find(fmt::format(
+                "hbird: error: sweep interrupted by SIGINT after {} of 40 "
+                "case(s) to run; resume with: {}\n",
+                finished, ShellCommand(resume))),
+            std::string::npos)
+      << result.output;
+  // The table of the finished cases is written.
+  EXPECT_TRUE(fs::exists(out / "sweep.csv"));
+  // A log gets plain progress lines, never a bar or a carriage return.
+  EXPECT_NE(result.output.find(" cases ("), std::string::npos)
+      << result.output;
+  EXPECT_EQ(result.output.find('\r'), std::string::npos);
+  EXPECT_EQ(result.output.find("[#"), std::string::npos) << result.output;
+
+  // The printed command (without the program) resumes: only the rest run.
+  const testing::ProcessResult resumed = testing::RunHbirdArgs(
+      std::vector<std::string>(resume.begin() + 1, resume.end()));
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find(fmt::format("{} to run, {} already done",
+                                            40 - finished, finished)),
+            std::string::npos)
+      << resumed.output;
+  EXPECT_EQ(CaseFiles(out / "cases"), 40);
+}
+
+}  // namespace
+}  // namespace hbird
