@@ -73,6 +73,17 @@ class RunCommandTest : public ::testing::Test {
   std::ostringstream err_;
 };
 
+TEST(PrintLawsTest, ShowsAliasesAndTheWordsOfAChoice) {
+  std::ostringstream out;
+  PrintLaws(testing::BuiltinLaws(), out);
+  const std::string text = out.str();
+  EXPECT_NE(text.find("monotone  (also: G-ILC)\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("(also: NO-ILC)"), std::string::npos) << text;
+  EXPECT_NE(text.find("solver               default dense "), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("(one of dense | riccati)"), std::string::npos) << text;
+}
+
 TEST_F(RunCommandTest, SuccessfulRunPrintsProgressAndResultsPath) {
   EXPECT_EQ(
       RunCommand(options_, testing::BuiltinLaws(), out_, err_, Fake(4, false)),

@@ -174,3 +174,32 @@ TEST(LawConfigTest, EverySettingHasADescriptionWithUnitsAndAValidDefault) {
 
 }  // namespace
 }  // namespace hbird
+
+namespace hbird {
+namespace {
+
+TEST(LawRegistryTest, ThePapersNamesFindTheirLaws) {
+  const LawRegistry registry = LawRegistry::Builtin();
+  ASSERT_NE(registry.Find("G-ILC"), nullptr);
+  EXPECT_EQ(registry.Find("G-ILC"), registry.Find("gradient-optimal"));
+  EXPECT_EQ(registry.Find("NO-ILC"), registry.Find("norm-optimal"));
+  EXPECT_EQ(registry.Find("no-ilc"), nullptr);  // names are exact
+  // An alias is taken like a name: no law may register it.
+  LawRegistry clash = LawRegistry::Builtin();
+  LawInfo info = *registry.Find("p-type");
+  info.name = "NO-ILC";
+  info.aliases.clear();
+  EXPECT_THROW(clash.Register(info), std::invalid_argument);
+}
+
+TEST(LawConfigTest, AChoiceTakesTheIndexOfOneOfItsWords) {
+  const std::vector<SettingSpec> specs = {
+      {"mode", "how", {0.0}, -1.0, false, {"a", "b", "c"}}};
+  EXPECT_EQ(LawConfig(specs, {{"mode", {2}}}, 3).Number("mode"), 2.0);
+  for (double bad : {3.0, -1.0, 1.5}) {
+    EXPECT_THROW(LawConfig(specs, {{"mode", {bad}}}, 3), ConfigError) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace hbird

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hbird/laws/law_registry.h"
+#include "hbird/scenario/scenario_emitter.h"
 #include "tests/support/test_support.h"
 
 namespace hbird {
@@ -385,6 +386,153 @@ TEST(ScenarioDocumentsTest, LoneCommaIsASyntaxErrorNotAHang) {
             "from here");
   EXPECT_EQ(TextErrorOf("trials: 2\n---\ntrials: 3\n---\ntrials: 4\n"),
             "/tmp/s.yaml:2:1: expected one YAML document, got 3");
+}
+
+// --- Overrides of list items, 3-vectors, law changes, choices, aliases ----
+
+constexpr const char* kTwoGusts =
+    "name: s\n"
+    "disturbances:\n"
+    "  - {type: rectangular_gust, force_n: [0, 0, 0], start_s: 1, "
+    "duration_s: 1}\n"
+    "  - {type: rectangular_gust, force_n: [0, 2, 0], start_s: 3, "
+    "duration_s: 1}\n"
+    "reference:\n"
+    "  roll:\n"
+    "    - {type: step, amplitude_rad: 0.1}\n"
+    "    - {type: sine, amplitude_rad: 0.05, period_s: 2}\n";
+
+TEST_F(ScenarioFileTest, SetAddressesListItemsAtAnyDepth) {
+  const std::string path = Write("scenarios/s.yaml", kTwoGusts);
+  const Scenario s = LoadScenarioFile(
+      path, testing::BuiltinLaws(),
+      {"disturbances[1].force_n=[1, 0, 0]", "disturbances[0].start_s=0.5",
+       "reference.roll[1].amplitude_rad=0.2"});
+  ASSERT_EQ(s.disturbances.size(), 2u);
+  EXPECT_EQ(s.disturbances[1].force_n, (Vec3{1, 0, 0}));
+  EXPECT_EQ(s.disturbances[0].start_s, 0.5);
+  EXPECT_EQ(s.disturbances[0].force_n, (Vec3{0, 0, 0}));  // untouched
+  ASSERT_EQ(s.reference.channels[0].terms.size(), 2u);
+  EXPECT_EQ(s.reference.channels[0].terms[1].amplitude_rad, 0.2);
+  EXPECT_EQ(s.reference.channels[0].terms[0].amplitude_rad, 0.1);
+  // A whole item replaced.
+  const Scenario whole = LoadScenarioFile(
+      path, testing::BuiltinLaws(),
+      {"disturbances[0]={type: rectangular_gust, force_n: [0, 0, 3], "
+       "start_s: 2, duration_s: 1}"});
+  EXPECT_EQ(whole.disturbances[0].force_n, (Vec3{0, 0, 3}));
+  // An error inside an item names the override and the item's path.
+  EXPECT_EQ(ErrorOf(path, {"disturbances[1].force_n=[1, 0]"}),
+            "--set disturbances[1].force_n=[1, 0]: expected a list of 3 "
+            "numbers (a number) or one number for all three, got a list of "
+            "2");
+}
+
+TEST_F(ScenarioFileTest, SetIndexPastTheEndOrOfANonListIsOneError) {
+  const std::string path = Write("scenarios/s.yaml", kTwoGusts);
+  EXPECT_EQ(ErrorOf(path, {"disturbances[2].force_n=[1, 0, 0]"}),
+            "--set disturbances[2].force_n=[1, 0, 0]: disturbances: index 2 "
+            "is past the end (the list has 2 items, [0] to [1])");
+  EXPECT_EQ(ErrorOf(path, {"trials[0]=3"}),
+            "--set trials[0]=3: trials: expected a list to take item [0] of, "
+            "got nothing");
+  EXPECT_EQ(ErrorOf(path, {"disturbances[x].start_s=1"}),
+            "--set disturbances[x].start_s=1: expected key.path=value (list "
+            "items as name[0]), got 'disturbances[x]' (an index is a whole "
+            "number in [])");
+  EXPECT_EQ(ErrorOf(path, {"disturbances[0]x.start_s=1"}),
+            "--set disturbances[0]x.start_s=1: expected key.path=value (list "
+            "items as name[0]), got 'x' after ']'");
+}
+
+TEST_F(ScenarioFileTest, OneNumberSetsEveryThreeVectorKeyAlike) {
+  const std::string path = Write(
+      "scenarios/s.yaml",
+      "name: s\nperturbation: {inertia_scale: 2}\nmeasurement: "
+      "{noise_std_rad: 0.001}\n");
+  const Scenario s = LoadScenarioFile(
+      path, testing::BuiltinLaws(),
+      {"feedback.kp_nm_per_rad=0.5", "plant.com_offset_m=-0.001"});
+  EXPECT_EQ(s.perturbation.inertia_scale, (Vec3{2, 2, 2}));
+  EXPECT_EQ(s.measurement.noise_std_rad, (Vec3{0.001, 0.001, 0.001}));
+  EXPECT_EQ(s.feedback.kp_nm_per_rad, (Vec3{0.5, 0.5, 0.5}));
+  EXPECT_EQ(s.plant.com_offset_m, (Vec3{-0.001, -0.001, -0.001}));
+  // The one number is checked by the key's rule, like each of three.
+  EXPECT_EQ(ErrorOf(path, {"perturbation.inertia_scale=-1"}),
+            "--set perturbation.inertia_scale=-1: expected a scale factor > "
+            "0, got -1");
+  // The resolved scenario writes the three.
+  EXPECT_NE(EmitResolved(s, false).find("inertia_scale: [2, 2, 2]"),
+            std::string::npos);
+}
+
+TEST_F(ScenarioFileTest, ANewLawOnTheCommandLineDropsTheOldLawsSettings) {
+  const std::string path = Write(
+      "scenarios/s.yaml",
+      "name: s\nlaw: {name: norm-optimal, settings: {r: 0.01, solver: "
+      "riccati}}\n");
+  // Without the drop, p-type would refuse r and solver.
+  const Scenario s = LoadScenarioFile(path, testing::BuiltinLaws(),
+                                      {"law.settings.kp=2", "law.name=p-type"});
+  EXPECT_EQ(s.law.name, "p-type");
+  EXPECT_EQ(s.law.settings.count("r"), 0u);
+  EXPECT_EQ(s.law.settings.at("kp"), std::vector<double>{2});  // kept
+  ASSERT_EQ(s.notes.lines.size(), 1u);
+  EXPECT_EQ(s.notes.lines[0],
+            "--set law.name=p-type: the scenario's law.settings (r, solver) "
+            "belong to norm-optimal and are dropped; p-type starts from its "
+            "defaults");
+  // The same law under its paper name keeps them, and is written canonical.
+  const Scenario same =
+      LoadScenarioFile(path, testing::BuiltinLaws(), {"law.name=NO-ILC"});
+  EXPECT_EQ(same.law.name, "norm-optimal");
+  EXPECT_EQ(same.law.settings.at("r"), std::vector<double>{0.01});
+  EXPECT_TRUE(same.notes.lines.empty());
+  EXPECT_NE(EmitResolved(same, false).find("name: \"norm-optimal\""),
+            std::string::npos)
+      << EmitResolved(same, false);
+}
+
+TEST_F(ScenarioFileTest, ChoiceSettingsAreWordsAndOldNumbersReadWithANote) {
+  const std::string words = Write(
+      "scenarios/w.yaml", "name: w\nlaw: {name: NO-ILC, settings: {solver: "
+                          "riccati}}\n");
+  const Scenario s = LoadScenarioFile(words, testing::BuiltinLaws());
+  EXPECT_EQ(s.law.name, "norm-optimal");
+  EXPECT_EQ(s.law.settings.at("solver"), std::vector<double>{1});
+  EXPECT_TRUE(s.notes.lines.empty());
+  const std::string yaml = EmitResolved(s, false);
+  EXPECT_NE(yaml.find("solver: riccati"), std::string::npos) << yaml;
+  // The resolved YAML reads back to the same scenario.
+  EXPECT_EQ(ParseScenario(yaml, words, testing::BuiltinLaws()), s);
+
+  const std::string old = Write(
+      "scenarios/o.yaml", "name: o\nlaw: {settings: {solver: 1}}\n");
+  const Scenario from_number = LoadScenarioFile(old, testing::BuiltinLaws());
+  EXPECT_EQ(from_number.law.settings.at("solver"), std::vector<double>{1});
+  ASSERT_EQ(from_number.notes.lines.size(), 1u);
+  EXPECT_EQ(from_number.notes.lines[0],
+            "law.settings.solver: 1 is the old spelling of 'riccati' (write "
+            "the word)");
+
+  EXPECT_EQ(ErrorOf(words, {"law.settings.solver=ricatti"}),
+            "--set law.settings.solver=ricatti: expected one of dense, "
+            "riccati, got ricatti (did you mean 'riccati'?)");
+  EXPECT_EQ(ErrorOf(words, {"law.settings.solver=2"}),
+            "--set law.settings.solver=2: expected one of dense, riccati, "
+            "got 2");
+  // A word where the law takes a number.
+  EXPECT_EQ(ErrorOf(words, {"law.settings.r=small"}),
+            "--set law.settings.r=small: expected a number or a list of "
+            "numbers, got small");
+}
+
+TEST_F(ScenarioFileTest, ThePapersLawNamesAreAliases) {
+  const std::string path =
+      Write("scenarios/s.yaml", "name: s\nlaw: {name: G-ILC}\n");
+  const Scenario s = LoadScenarioFile(path, testing::BuiltinLaws());
+  EXPECT_EQ(s.law.name, "gradient-optimal");
+  EXPECT_EQ(s.law.settings.count("zeta"), 1u);  // its defaults filled in
 }
 
 }  // namespace
