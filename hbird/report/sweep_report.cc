@@ -183,9 +183,14 @@ std::string SweepReportHtml(const std::string& directory,
 
   std::vector<std::string> headings = {"case"};
   headings.insert(headings.end(), keys.begin(), keys.end());
+  // A swept law already has its column (as in sweep.csv).
+  const bool law_column =
+      std::find(keys.begin(), keys.end(), "law") == keys.end() &&
+      std::find(keys.begin(), keys.end(), "law.name") == keys.end();
+  if (law_column) headings.push_back("law");
   headings.insert(
       headings.end(),
-      {"law", "diverged", "monotone", "final ratio", "rate", "last ratio",
+      {"diverged", "monotone", "final ratio", "rate", "last ratio",
        "trials to 10%", "trials to 1%", "predicted final ratio",
        "predicted rate", "predicted rho(E)", "predicted ||E||", "agree",
        "error", "re-run and render"});
@@ -205,7 +210,7 @@ std::string SweepReportHtml(const std::string& directory,
       if (!std::isnan(value)) cell.sort_value = value;
       row.push_back(cell);
     }
-    row.push_back(TextCell(TextOf(c, "law")));
+    if (law_column) row.push_back(TextCell(TextOf(c, "law")));
     TableCell diverged = TextCell(YesNo(m, "diverged"));
     if (m.value("diverged", false)) diverged.css_class = "text bad";
     row.push_back(diverged);
