@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -39,10 +40,11 @@ std::vector<std::string> OptionWords(const CLI::App& command) {
 }
 
 // Every subcommand and option the parser knows, for the suggestions.
-hbird::CommandWords KnownWords(CLI::App& app) {
+hbird::CommandWords KnownWords(const CLI::App& app) {
   hbird::CommandWords words;
   words.global_options = OptionWords(app);
-  for (const CLI::App* command : app.get_subcommands({})) {
+  const std::function<bool(const CLI::App*)> every;  // empty: no filter
+  for (const CLI::App* command : app.get_subcommands(every)) {
     words.commands[command->get_name()] = OptionWords(*command);
   }
   return words;

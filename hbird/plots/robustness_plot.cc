@@ -33,7 +33,10 @@ double Capped(const Json& value, double cap) {
 
 const Json& Measured(const Json& c) {
   static const Json none;
-  return c.contains("measured") ? c["measured"]["final_ratio"] : none;
+  return c.contains("measured") && c["measured"].is_object() &&
+                 c["measured"].contains("final_ratio")
+             ? c["measured"]["final_ratio"]
+             : none;
 }
 const Json& Predicted(const Json& c) {
   static const Json none;

@@ -109,12 +109,13 @@ void ResolveChoiceWords(LawSettings* law, const Checker& checker) {
         [&key](const SettingSpec& s) { return s.key == key; });
     const bool word = values.size() == 1 && std::isnan(values[0]) &&
                       entry.present && entry.node.IsScalar();
-    if (spec == info.settings.end() || spec->choices.empty()) {
+    if (spec == info.settings.end()) continue;  // LawConfig names the nearest
+    if (spec->choices.empty()) {
       if (word) {
         checker.Fail(entry, "expected a number or a list of numbers, got " +
                                 Describe(entry.node));
       }
-      continue;  // unknown keys: LawConfig names the nearest
+      continue;
     }
     const std::vector<std::string>& choices = spec->choices;
     if (word) {
