@@ -95,7 +95,7 @@ BENCHMARK_CAPTURE(BM_Campaign, gradient_fixed, "paper_gilc",
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_Campaign, norm_optimal_dense, "paper_noilc",
-                  std::vector<std::string>{"law.settings.solver=0"})
+                  std::vector<std::string>{"law.settings.solver=dense"})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_Campaign, norm_optimal_riccati, "paper_noilc",

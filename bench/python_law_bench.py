@@ -48,7 +48,7 @@ def main():
                         help="process CPU time instead of wall time")
     args = parser.parse_args()
     path = os.path.join(HERE, "..", "scenarios", "paper_noilc.yaml")
-    scenario = hbird.load_scenario(path, ["law.settings.solver=0"])
+    scenario = hbird.load_scenario(path, ["law.settings.solver=dense"])
     settings = scenario.law_settings
     q = np.broadcast_to(settings["q"], 3)
     r = np.broadcast_to(settings["r"], 3)
