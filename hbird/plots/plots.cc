@@ -149,9 +149,12 @@ std::string RunPlotScript(const RunDirectory& run, bool time_series) {
         rows +=
             fmt::format("{} {}\n", paper->trials[i], paper->paper_values[c][i]);
       }
+      // The paper's two columns are often equal (Table 3): the second
+      // circle is larger, so both show.
       curves.push_back(fmt::format(
-          "{} with points pt 6 ps 2.2 lw 2 lc rgb '{}' title {}",
-          data.Add(rows), kChannelStyles[channel - kChannelNames.begin()].colour,
+          "{} with points pt 6 ps {} lw 2 lc rgb '{}' title {}",
+          data.Add(rows), 2.2 + 1.0 * c,
+          kChannelStyles[channel - kChannelNames.begin()].colour,
           Label(fmt::format("paper, {} ({})", paper->law_label,
                             paper->channel_labels[c]))));
     }

@@ -223,6 +223,8 @@ RobustnessScript RobustnessPlotScript(const Json& table) {
       int index = 0;
       for (const auto& [group, rows_text] : groups) {
         const int colour = index + 1;
+        // One group (nothing else swept): no group name in the key.
+        const std::string prefix = groups.size() == 1 ? "" : group + ": ";
         plot += fmt::format(
             "{} index {} using {}:{} with {} pt 7 ps 1 lw 2 lc {} "
             "title {}, \\\n"
@@ -230,9 +232,9 @@ RobustnessScript RobustnessPlotScript(const Json& table) {
             "lc {} title {}, \\\n  ",
             data_path, index, axis + 1, measured_column,
             grid ? "linespoints" : "points", colour,
-            Quoted(group + ": measured"), index, axis + 1, predicted_column,
+            Quoted(prefix + "measured"), index, axis + 1, predicted_column,
             grid ? "linespoints" : "points", colour,
-            Quoted(group + ": predicted"));
+            Quoted(prefix + "predicted"));
         ++index;
       }
       script += plot +

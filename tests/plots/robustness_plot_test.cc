@@ -51,7 +51,7 @@ TEST(RobustnessPlotTest, GridCurvePlotsPredictedBesideMeasuredWithItsTicks) {
       << plot.data;
   EXPECT_TRUE(Contains(plot.script, "using 1:2 with linespoints"));
   EXPECT_TRUE(Contains(plot.script, "using 1:5 with linespoints"));
-  EXPECT_TRUE(Contains(plot.script, "'all: predicted'"));
+  EXPECT_TRUE(Contains(plot.script, "title 'predicted'"));
   // 0.25 to 4 spans more than a decade: log x, ticks at the grid's values.
   EXPECT_TRUE(Contains(plot.script, "set logscale x\n"));
   EXPECT_TRUE(Contains(plot.script, "set xtics ('0.25' 0.25, '1' 1, '4' 4)"));
