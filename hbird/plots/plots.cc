@@ -103,6 +103,24 @@ std::string RunPlotScript(const RunDirectory& run, bool time_series) {
   plots +=
       "set logscale y\nset format y '10^{%L}'\nset grid\nset key top "
       "right\nset xlabel 'trial'\nset ylabel 'error 2-norm (rad)'\n";
+  // Events: a dotted line where each starts (and ends), between trials.
+  int tag = 100;  // label numbers of their own, cleared with the others
+  for (const EventSettings& event : run.scenario.events) {
+    std::vector<double> edges = {event.from_trial - 0.5};
+    if (event.to_trial != 0) edges.push_back(event.to_trial + 0.5);
+    for (double x : edges) {
+      plots += fmt::format(
+          "set arrow {} from first {}, graph 0 to first {}, graph 1 nohead "
+          "dt 3 lw 1.5 lc rgb 'gray30'\n",
+          tag, x, x);
+      plots += fmt::format(
+          "set label {} {} at first {}, graph 0.02 rotate by 90 left "
+          "offset -0.8,0 font ',9' tc rgb 'gray30'\n",
+          tag++, Label(x == edges.front() ? event.name
+                                          : event.name + " (ends)"),
+          x);
+    }
+  }
   std::vector<std::string> curves;
   // Channels often coincide (roll and pitch of the paper's reference): each
   // has its own colour, point type and dash, drawn from the smallest filled

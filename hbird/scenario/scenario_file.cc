@@ -8,6 +8,7 @@
 
 #include "hbird/base/text_file.h"
 #include "hbird/laws/law_registry.h"
+#include "hbird/scenario/scenario_events.h"
 #include "hbird/scenario/scenario_reader.h"
 #include "hbird/scenario/yaml_context.h"
 #include "hbird/scenario/yaml_scalars.h"
@@ -98,10 +99,12 @@ Scenario ParseScenario(const std::string& yaml_text,
   for (const std::string& assignment : overrides) {
     origins.push_back({OverridePath(assignment), assignment});
   }
-  Scenario scenario = ReadScenario(ErrorContext(source_name, std::move(origins)),
-                                   root, source_name, registry);
+  Scenario scenario =
+      ReadScenario(ErrorContext(source_name, std::move(origins)), root,
+                   source_name, registry, &registry);
   scenario.notes.lines.insert(scenario.notes.lines.begin(), notes.begin(),
                               notes.end());
+  CheckEvents(scenario, registry);
   return scenario;
 }
 
