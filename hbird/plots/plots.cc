@@ -140,17 +140,19 @@ std::string RunPlotScript(const RunDirectory& run, bool time_series) {
         data.Add(rows), style.dash_type, style.point_type, style.point_size,
         style.colour, kChannelNames[c]));
   }
-  // A diverged trial has no norms (NaN): a vertical line marks where the
-  // campaign stopped. Only numbers reach the script here.
+  // A diverged trial has no norms (NaN): a solid dark red vertical line
+  // (events are dotted grey, between trials) marks where the campaign
+  // stopped. Only numbers reach the script here.
   std::string diverged_marks;
   for (const TrialMetrics& m : run.trials) {
     if (!m.diverged) continue;
     diverged_marks += fmt::format(
-        "set arrow from {0}, graph 0 to {0}, graph 1 nohead lw 2 dt 3 "
-        "lc rgb 'black'\n",
+        "set arrow from {0}, graph 0 to {0}, graph 1 nohead lw 2.5 dt 1 "
+        "lc rgb '#8b0000'\n",
         m.trial);
     curves.push_back(fmt::format(
-        "1/0 with lines lw 2 dt 3 lc rgb 'black' title 'trial {} diverged'",
+        "1/0 with lines lw 2.5 dt 1 lc rgb '#8b0000' title 'trial {} "
+        "diverged'",
         m.trial));
   }
   plots += diverged_marks;
