@@ -16,6 +16,7 @@
 # scenarios/open_loop_noilc.yaml and the README for the measured numbers).
 name: paper_noilc
 description: Norm-optimal ILC, Table 3 setting (no disturbance), PD-stabilised stand
+paper_table: 3  # its values beside this run's (plots, report.html)
 seed: 0
 trials: 16
 
@@ -56,9 +57,9 @@ law:
   settings:
     q: [1.0, 1.0, 1.0]        # 1/rad^2
     r: [1.0e-4, 1.0e-4, 1.0e-4]  # 1/(N m)^2
-    # 1: the O(N) Riccati solver, exact to round-off (tested against the
-    # dense one, solver 0) and about a thousand times faster to set up.
-    solver: 1
+    # riccati: the O(N) Riccati solver, exact to round-off (tested against
+    # the dense one) and about a thousand times faster to set up.
+    solver: riccati
 
 output:
   directory: runs/paper_noilc

@@ -95,6 +95,8 @@ hbird_part_tests(output SOURCES
   LIBS hbird_output)
 hbird_part_tests(plots SOURCES
   plots/gnuplot_test.cc
+  plots/robustness_plot_test.cc
+  plots/run_plots_test.cc
   LIBS hbird_plots)
 hbird_part_tests(report SOURCES
   report/report_test.cc
@@ -119,6 +121,7 @@ hbird_part_tests(cli SOURCES
   cli/report_command_test.cc
   cli/rig_commands_test.cc
   cli/shipped_scenarios_test.cc
+  cli/sweep_interrupt_test.cc
   cli/render_progress_test.cc
   LIBS hbird_commands)
 target_compile_definitions(hbird_cli_tests PRIVATE ${HBIRD_TEST_PLUGIN_DEFINITIONS})

@@ -124,8 +124,11 @@ struct PerturbationSettings {
 };
 
 struct LawSettings {
-  std::string name = "norm-optimal";
+  std::string name = "norm-optimal";  // canonical (an alias is resolved)
   std::map<std::string, std::vector<double>> settings;
+  // The words of the law's choice settings (SettingSpec::choices), filled by
+  // the reader: settings holds the index, the resolved YAML the word.
+  std::map<std::string, std::vector<std::string>> choices;
 
   bool operator==(const LawSettings&) const = default;
 };
@@ -248,9 +251,21 @@ struct EventSettings {
   bool operator==(const EventSettings&) const = default;
 };
 
+// What reading the scenario had to tell the user without failing (a law
+// changed by --set dropping the old law's settings, an old spelling). Not a
+// setting: two scenarios compare equal whatever their notes say.
+struct ReadNotes {
+  std::vector<std::string> lines;
+
+  bool operator==(const ReadNotes&) const { return true; }
+};
+
 struct Scenario {
   std::string name;
   std::string description;
+  // The table of Foudeh et al. (2020) this scenario reproduces (3 or 4), or
+  // 0: none. Decides the paper markers on the plots and report.html.
+  int paper_table = 0;
   std::string source_file;  // path the scenario was read from
   std::uint64_t seed = 0;
   int trials = 16;
@@ -269,6 +284,7 @@ struct Scenario {
   MeasurementSettings measurement;
   RenderSettings render;
   OutputSettings output;
+  ReadNotes notes;  // for the command to print as "hbird: note: ..."
   std::vector<EventSettings> events;
 
   bool operator==(const Scenario&) const = default;

@@ -93,14 +93,17 @@ Scenario ParseScenario(const std::string& yaml_text,
         mark.is_null() ? 1 : mark.column + 1,
         root.IsNull() ? std::string("an empty document") : Describe(root)));
   }
+  const std::vector<std::string> notes =
+      ApplyOverrides(root, overrides, registry);
   std::vector<OverrideOrigin> origins;
   for (const std::string& assignment : overrides) {
-    ApplyOverride(root, assignment);
     origins.push_back({OverridePath(assignment), assignment});
   }
   Scenario scenario =
       ReadScenario(ErrorContext(source_name, std::move(origins)), root,
                    source_name, registry, &registry);
+  scenario.notes.lines.insert(scenario.notes.lines.begin(), notes.begin(),
+                              notes.end());
   CheckEvents(scenario, registry);
   return scenario;
 }

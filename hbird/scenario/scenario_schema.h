@@ -44,6 +44,10 @@ inline constexpr std::array<Choice<FrictionModel>, 2> kFrictionModelChoices = {
      {"constraint", FrictionModel::kConstraint}}};
 inline constexpr std::array<Choice<StandPreset>, 2> kStandPresetChoices = {
     {{"ideal", StandPreset::kIdeal}, {"realistic", StandPreset::kRealistic}}};
+// Foudeh et al. (2020) print their results in Table 3 (no disturbance) and
+// Table 4 (the wind gust); 0 is written `none`.
+inline constexpr std::array<Choice<int>, 3> kPaperTableChoices = {
+    {{"none", 0}, {"3", 3}, {"4", 4}}};
 inline constexpr std::array<Choice<TorqueFrame>, 2> kTorqueFrameChoices = {
     {{"body", TorqueFrame::kBody}, {"world", TorqueFrame::kWorld}}};
 
@@ -230,7 +234,7 @@ void Serialize(Archive* a, LawSettings* s) {
   a->Visit(Field("name", &s->name, TextRule{}, "",
                  "learning law (see `hbird laws`)"));
   a->Check(s, &CheckLawName);
-  a->Visit(Field("settings", &s->settings, LawSettingsRule{}, "",
+  a->Visit(Field("settings", &s->settings, LawSettingsRule{&s->choices}, "",
                  "the law's settings (see `hbird laws`), defaults filled in"));
   a->Check(s, &CheckLawSettings);
 }
@@ -374,6 +378,10 @@ void Serialize(Archive* a, Scenario* s) {
                  "scenario name, also the default run directory"));
   a->Check(s, &CheckScenarioName);
   a->Visit(Field("description", &s->description, TextRule{}, "", "free text"));
+  a->Visit(Field("paper_table", &s->paper_table,
+                 ChoiceRule<int>{kPaperTableChoices}, "",
+                 "the paper table this reproduces: its values beside the "
+                 "run's on the plots and report.html"));
   a->Visit(
       Field("seed", &s->seed, SeedRule{}, "", "seed of every random source"));
   a->Visit(Field("trials", &s->trials, IntegerRule{1, kMaxTrials}, "",

@@ -16,7 +16,9 @@
 #include <thread>
 
 #include "hbird/base/atomic_file.h"
+#include "hbird/base/csv_cell.h"
 #include "hbird/base/directory_lock.h"
+#include "hbird/base/interrupt_watch.h"
 #include "hbird/base/json_number.h"
 #include "hbird/base/progress_bar.h"
 #include "hbird/base/sha256.h"
@@ -106,21 +108,26 @@ std::string ScenarioKey(const Scenario& scenario) {
   return Sha256Hex(EmitResolved(scenario, /*include_output_directory=*/false));
 }
 
+// null (no value: a diverged case's ratios, a prediction that failed) is an
+// empty cell (base/csv_cell.h).
 std::string Csv(const Json& value) {
-  if (value.is_null()) return "nan";
+  if (value.is_null()) return "";
   if (value.is_boolean()) return value.get<bool>() ? "1" : "0";
   if (value.is_number_integer())
     return fmt::format("{}", value.get<long long>());
-  if (value.is_number()) return fmt::format("{}", value.get<double>());
-  std::string text =
-      value.is_string() ? value.get<std::string>() : value.dump();
-  if (text.find_first_of(",\"\n") != std::string::npos) {
-    std::string quoted = "\"";
-    for (char c : text)
-      quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return quoted + "\"";
-  }
-  return text;
+  if (value.is_number()) return CsvNumber(value.get<double>());
+  return CsvText(value.is_string() ? value.get<std::string>() : value.dump());
+}
+
+// "Never reached": null in the case files (-1 in those written before).
+Json TrialsTo(int trials) { return trials < 0 ? Json() : Json(trials); }
+
+// Whether a swept key already names the law (`law`, `law.name`), so the
+// law column would repeat it.
+bool LawIsSwept(const std::vector<std::string>& keys) {
+  return std::any_of(keys.begin(), keys.end(), [](const std::string& key) {
+    return key == "law" || key == "law.name";
+  });
 }
 
 }  // namespace
@@ -177,8 +184,8 @@ Json RunSweepCase(const SweepSpec& spec, const SweepCase& sweep_case,
         {"last_ratio",
          JsonNumber<Json>(complete ? m.last_ratio : std::nan(""))},
         {"monotone", m.monotone && !result.diverged},
-        {"trials_to_10_percent", m.trials_to_10_percent},
-        {"trials_to_1_percent", m.trials_to_1_percent}};
+        {"trials_to_10_percent", TrialsTo(m.trials_to_10_percent)},
+        {"trials_to_1_percent", TrialsTo(m.trials_to_1_percent)}};
     const int num_samples = static_cast<int>(std::lround(
         scenario.timing.trial_length_s / scenario.timing.sample_period_s));
     out["predicted"] =
@@ -199,10 +206,12 @@ Json RunSweepCase(const SweepSpec& spec, const SweepCase& sweep_case,
 std::string SweepTableCsv(const Json& table) {
   const std::vector<std::string> keys =
       table["keys"].get<std::vector<std::string>>();
+  const bool law_column = !LawIsSwept(keys);
   std::string csv = "case";
-  for (const std::string& key : keys) csv += "," + Csv(Json(key));
+  for (const std::string& key : keys) csv += "," + CsvText(key);
+  if (law_column) csv += ",law_name";
   csv +=
-      ",law_name,diverged,monotone,final_ratio,rate,last_ratio,"
+      ",diverged,monotone,final_ratio,rate,last_ratio,"
       "trials_to_10_percent,trials_to_1_percent,"
       "predicted_final_ratio,predicted_rate,predicted_spectral_radius,"
       "predicted_norm_2,predicted_monotone,agree,error\n";
@@ -213,16 +222,22 @@ std::string SweepTableCsv(const Json& table) {
     const Json& m = c.contains("measured") ? c["measured"] : empty;
     const Json& p = c.contains("predicted") ? c["predicted"] : empty;
     const auto field = [](const Json& object, const char* key) {
-      return object.contains(key) ? Csv(object[key]) : std::string("nan");
+      return object.contains(key) ? Csv(object[key]) : std::string();
     };
-    csv += "," + Csv(c["law"]) + "," + field(m, "diverged") + "," +
-           field(m, "monotone") + "," + field(m, "final_ratio") + "," +
-           field(m, "rate") + "," + field(m, "last_ratio") + "," +
-           field(m, "trials_to_10_percent") + "," +
-           field(m, "trials_to_1_percent") + "," + field(p, "final_ratio") +
-           "," + field(p, "rate") + "," + field(p, "spectral_radius") + "," +
-           field(p, "norm_2") + "," + field(p, "monotone") + "," +
-           field(c, "agree") + "," + Csv(c["error"]) + "\n";
+    const auto trials_to = [&](const char* key) {
+      const bool never = m.contains(key) && m[key].is_number_integer() &&
+                         m[key].get<long long>() < 0;
+      return never ? std::string() : field(m, key);
+    };
+    if (law_column) csv += "," + Csv(c["law"]);
+    csv += "," + field(m, "diverged") + "," + field(m, "monotone") + "," +
+           field(m, "final_ratio") + "," + field(m, "rate") + "," +
+           field(m, "last_ratio") + "," + trials_to("trials_to_10_percent") +
+           "," + trials_to("trials_to_1_percent") + "," +
+           field(p, "final_ratio") + "," + field(p, "rate") + "," +
+           field(p, "spectral_radius") + "," + field(p, "norm_2") + "," +
+           field(p, "monotone") + "," + field(c, "agree") + "," +
+           Csv(c["error"]) + "\n";
   }
   return csv;
 }
@@ -325,20 +340,39 @@ SweepOutcome RunSweep(const SweepOptions& options, LawRegistry& registry,
         spec.name, spec.cases.size(), options.shard.index, options.shard.count,
         pending.size(), outcome.cases_skipped, workers);
   }
+  for (const std::string& note : spec.notes) {
+    err << "hbird: note: " << note << "\n";
+  }
   const auto start = Clock::now();
   ProgressBar progress(err, static_cast<int>(pending.size()), "cases",
-                       StderrIsTerminal(),
-                       ProgressBar::OffTerminal::kLinePerStep, options.quiet);
+                       IsTerminal(err), ProgressBar::OffTerminal::kLinePerStep,
+                       options.quiet);
   std::atomic<std::size_t> next{0};
   std::atomic<int> failed{0};
   std::mutex first_error_mutex;
   std::string first_output_error;
+  const std::string resume_hint =
+      options.resume_command.empty()
+          ? std::string()
+          : "; resume with: " + options.resume_command;
+  // Before the workers start, so that only the watcher takes the signals.
+  const InterruptWatch interrupt([&](int signal, bool second) {
+    err << (second ? fmt::format("\nhbird: {} again: stopping now; the "
+                                 "finished cases are kept{}\n",
+                                 SignalName(signal), resume_hint)
+                   : fmt::format("\nhbird: {}: no new case starts; waiting "
+                                 "for the cases in progress (again to stop "
+                                 "now)\n",
+                                 SignalName(signal)))
+        << std::flush;
+  });
   {
     std::vector<std::jthread> pool;
     for (int w = 0; w < workers; ++w) {
       pool.emplace_back([&] {
         // Each case makes its own plants and mjData inside RunCampaign.
-        for (std::size_t i = next++; i < pending.size(); i = next++) {
+        for (std::size_t i = next++;
+             i < pending.size() && !interrupt.interrupted(); i = next++) {
           const Pending& job = pending[i];
           const Json result =
               RunSweepCase(spec, *job.sweep_case, job.scenario, registry);
@@ -359,8 +393,15 @@ SweepOutcome RunSweep(const SweepOptions& options, LawRegistry& registry,
       });
     }
   }  // joins
-  if (!first_output_error.empty()) throw OutputError(first_output_error);
-  outcome.cases_run = static_cast<int>(pending.size());
+  if (!first_output_error.empty()) {
+    if (!resume_hint.empty()) {
+      err << "hbird: note: the finished cases are kept" << resume_hint << "\n";
+    }
+    throw OutputError(first_output_error);
+  }
+  outcome.interrupted_by = interrupt.signal();
+  outcome.cases_run =
+      std::min(static_cast<int>(pending.size()), progress.done());
   outcome.cases_failed = failed;
   const double elapsed_s =
       std::chrono::duration<double>(Clock::now() - start).count();

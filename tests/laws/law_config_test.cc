@@ -148,7 +148,7 @@ TEST(LawConfigTest, RegistryValidatesEachLawsSettings) {
   EXPECT_EQ(ErrorOf([&] {
               registry.Create("norm-optimal", {{"solver", {0.5}}}, 3);
             }),
-            "law.settings.solver: expected 0 (dense) or 1 (riccati), got 0.5");
+            "law.settings.solver: expected one of dense, riccati, got 0.5");
   EXPECT_EQ(ErrorOf([&] {
               registry.Create("p-type", {{"kp", {-3}}}, 3);
             }),
@@ -169,6 +169,35 @@ TEST(LawConfigTest, EverySettingHasADescriptionWithUnitsAndAValidDefault) {
     // Defaults alone must make a usable law.
     EXPECT_NE(info.create(LawConfig(info.settings, {}, 3)), nullptr)
         << info.name;
+  }
+}
+
+}  // namespace
+}  // namespace hbird
+
+namespace hbird {
+namespace {
+
+TEST(LawRegistryTest, ThePapersNamesFindTheirLaws) {
+  const LawRegistry registry = LawRegistry::Builtin();
+  ASSERT_NE(registry.Find("G-ILC"), nullptr);
+  EXPECT_EQ(registry.Find("G-ILC"), registry.Find("gradient-optimal"));
+  EXPECT_EQ(registry.Find("NO-ILC"), registry.Find("norm-optimal"));
+  EXPECT_EQ(registry.Find("no-ilc"), nullptr);  // names are exact
+  // An alias is taken like a name: no law may register it.
+  LawRegistry clash = LawRegistry::Builtin();
+  LawInfo info = *registry.Find("p-type");
+  info.name = "NO-ILC";
+  info.aliases.clear();
+  EXPECT_THROW(clash.Register(info), std::invalid_argument);
+}
+
+TEST(LawConfigTest, AChoiceTakesTheIndexOfOneOfItsWords) {
+  const std::vector<SettingSpec> specs = {
+      {"mode", "how", {0.0}, -1.0, false, {"a", "b", "c"}}};
+  EXPECT_EQ(LawConfig(specs, {{"mode", {2}}}, 3).Number("mode"), 2.0);
+  for (double bad : {3.0, -1.0, 1.5}) {
+    EXPECT_THROW(LawConfig(specs, {{"mode", {bad}}}, 3), ConfigError) << bad;
   }
 }
 
