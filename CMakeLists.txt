@@ -50,6 +50,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(Threads REQUIRED)
+find_package(NLopt REQUIRED)  # libnlopt-cxx-dev: hbird fit's optimisers
 
 # The version string recorded in every output (git describe when available).
 find_package(Git QUIET)

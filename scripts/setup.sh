@@ -17,6 +17,7 @@ packages=(
   libopenblas0-pthread  # numpy's BLAS: the reference one makes Python laws slow
   libmatio-dev  # run.mat / sweep.mat (hbird/matfile)
   libpng-dev    # the browser test reads its screenshot
+  libnlopt-cxx-dev  # hbird fit: derivative-free optimisers (BOBYQA, Nelder-Mead)
   chromium      # the browser test of report.html (headless, no network)
   # scripts/fuzz.sh: clang 14 and its runtime libraries (libFuzzer, ASan, UBSan)
   clang libclang-rt-14-dev

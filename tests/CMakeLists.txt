@@ -99,6 +99,10 @@ hbird_part_tests(matfile SOURCES
 hbird_part_tests(sweep SOURCES
   sweep/sweep_test.cc
   LIBS hbird_sweep)
+
+hbird_part_tests(fit SOURCES
+  fit/fit_test.cc
+  LIBS hbird_fit)
 hbird_part_tests(render SOURCES
   render/render_test.cc
   LIBS hbird_render)

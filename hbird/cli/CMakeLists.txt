@@ -3,6 +3,7 @@
 add_library(hbird_commands STATIC
   command_errors.cc
   commands.cc
+  fit_command.cc
   paper_report.cc
   render_command.cc
   report_command.cc
@@ -10,7 +11,7 @@ add_library(hbird_commands STATIC
   schema_command.cc
   sweep_commands.cc
 )
-target_link_libraries(hbird_commands PUBLIC hbird_sweep hbird_plots hbird_output
+target_link_libraries(hbird_commands PUBLIC hbird_sweep hbird_fit hbird_plots hbird_output
                       hbird_report hbird_matfile hbird_rig hbird_render)
 target_compile_options(hbird_commands PRIVATE ${HBIRD_WARNINGS})
 
@@ -24,6 +25,7 @@ target_compile_options(hbird_cli PRIVATE ${HBIRD_WARNINGS})
 hbird_install_part(commands DIRECTORY cli HEADERS
   command_errors.h
   commands.h
+  fit_command.h
   paper_report.h
   render_command.h
   report_command.h

@@ -13,6 +13,7 @@
 #include "hbird/base/version.h"
 #include "hbird/cli/command_errors.h"
 #include "hbird/cli/commands.h"
+#include "hbird/cli/fit_command.h"
 #include "hbird/cli/paper_report.h"
 #include "hbird/cli/render_command.h"
 #include "hbird/cli/report_command.h"
@@ -193,6 +194,22 @@ int main(int argc, char** argv) {
   sweep->add_flag("--mat", sweep_mat,
                   "Also write sweep.mat (MATLAB/Octave) into the directory");
 
+  CLI::App* fit = app.add_subcommand(
+      "fit",
+      "Fit scenario parameters (a fit: section) to a measured convergence "
+      "curve");
+  hbird::FitOptions fit_options;
+  fit->add_option("FILE", fit_options.file, "Fit YAML file (a scenario with "
+                                            "a fit: section)")
+      ->required();
+  fit->add_option("--out", fit_options.output_directory,
+                  "Output directory (default: <output.directory>_fit)");
+  fit->add_option("--set", fit_options.overrides, kSetHelp)
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  fit->add_flag("--quiet,-q", fit_options.quiet, "No progress bar");
+  add_plugin_option(fit);
+
   CLI::App* merge = app.add_subcommand(
       "merge", "Combine the outputs of a sweep's shards into one table");
   std::vector<std::string> merge_directories;
@@ -286,6 +303,10 @@ int main(int argc, char** argv) {
         if (sweep->parsed()) {
           return hbird::SweepCommand(sweep_options, sweep_shard, *registry,
                                      std::cout, std::cerr, sweep_mat);
+        }
+        if (fit->parsed()) {
+          return hbird::FitCommand(fit_options, *registry, std::cout,
+                                   std::cerr);
         }
         if (merge->parsed()) {
           return hbird::MergeCommand(merge_directories, merge_output, std::cout,

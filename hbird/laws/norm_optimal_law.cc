@@ -1,5 +1,7 @@
 #include "hbird/laws/norm_optimal_law.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -72,12 +74,28 @@ Eigen::MatrixXd ToeplitzGramian(const Eigen::MatrixXd& weighted_g, int p,
   return gramian;
 }
 
+// Whole number of updates: rejects 2.5 (counts, not durations).
+int ParseGrowthTrials(const LawConfig& config) {
+  const double value = config.Number("q_growth_trials");
+  if (value != std::floor(value) || value > 1e6) {
+    std::ostringstream message;
+    message << config.prefix()
+            << ".q_growth_trials: expected a whole number of trials 0..1e6, "
+               "got "
+            << value;
+    throw ConfigError(message.str());
+  }
+  return static_cast<int>(value);
+}
+
 }  // namespace
 
 NormOptimalLaw::NormOptimalLaw(const LawConfig& config)
     : q_(config.PerChannel("q")),
       r_(config.PerChannel("r")),
-      solver_(ParseSolver(config)) {}
+      solver_(ParseSolver(config)),
+      q_growth_(config.Number("q_growth")),
+      q_growth_trials_(ParseGrowthTrials(config)) {}
 
 LawDescription NormOptimalLaw::Info() {
   // Default r: a mode of G with gain sigma contracts by r / (r + q sigma^2)
@@ -96,7 +114,35 @@ LawDescription NormOptimalLaw::Info() {
         "a state-space lifted model",
         {0.0},
         -1.0,
+        false},
+       {"q_growth",
+        "iteration-varying weight (paper's assumption IV): Q_k = Q * "
+        "q_growth^min(k-1, q_growth_trials) at update k; 1 = fixed Q",
+        {1.0},
+        0.0,
+        false},
+       {"q_growth_trials",
+        "updates over which Q_k grows, then holds (whole number)",
+        {1000.0},
+        -0.5,
         false}}};
+}
+
+double NormOptimalLaw::last_gain() const {
+  return q_growth_ == 1.0 ? 0.0 / 0.0 : last_scale_;
+}
+
+std::unique_ptr<LearningLaw> NormOptimalLaw::FrozenAtLastGain() const {
+  std::vector<double> q(q_.data(), q_.data() + q_.size());
+  for (double& weight : q) weight *= last_scale_;
+  const std::vector<double> r(r_.data(), r_.data() + r_.size());
+  const LawConfig config(
+      Info().settings,
+      {{"q", q},
+       {"r", r},
+       {"solver", {static_cast<double>(static_cast<int>(solver_))}}},
+      static_cast<int>(q_.size()));
+  return std::make_unique<NormOptimalLaw>(config);
 }
 
 std::vector<std::string> NormOptimalLaw::Reset(const LiftedModel& model) {
@@ -113,37 +159,62 @@ std::vector<std::string> NormOptimalLaw::Reset(const LiftedModel& model) {
   q_lifted_ = Lift(q_, num_samples);
   riccati_.reset();
   dense_factor_.reset();
+  gramian_.resize(0, 0);
+  updates_ = 0;
+  last_scale_ = 1.0;
+  if (solver_ == NormOptimalSolver::kRiccati &&
+      dynamic_cast<const StateSpaceLiftedModel*>(&model) == nullptr) {
+    throw std::invalid_argument(
+        "norm-optimal: solver 1 (riccati) needs a state-space lifted model");
+  }
+  model_ = &model;
+  try {
+    Factorise(1.0);
+  } catch (...) {
+    model_ = nullptr;
+    throw;
+  }
+  return {};
+}
+
+void NormOptimalLaw::Factorise(double scale) {
+  const LiftedModel& model = *model_;
+  const int p = model.num_outputs();
+  const int m = model.num_inputs();
+  const int num_samples = model.num_samples();
+  factored_scale_ = scale;
   if (solver_ == NormOptimalSolver::kRiccati) {
-    const auto* state_space =
-        dynamic_cast<const StateSpaceLiftedModel*>(&model);
-    if (state_space == nullptr) {
-      throw std::invalid_argument(
-          "norm-optimal: solver 1 (riccati) needs a state-space lifted model");
-    }
+    const auto& state_space = dynamic_cast<const StateSpaceLiftedModel&>(model);
     riccati_ = std::make_unique<NormOptimalRiccatiSolver>(
-        state_space->model(), num_samples, model.relative_degrees(), q_, r_);
-    model_ = &model;
-    return {};
+        state_space.model(), num_samples, model.relative_degrees(),
+        q_ * scale, r_);
+    return;
   }
-  // R + (Q^1/2 G)^T (Q^1/2 G), lower triangle.
-  const Eigen::MatrixXd weighted_g =
-      q_lifted_.cwiseSqrt().asDiagonal() * model.ToDense();
   Eigen::MatrixXd normal;
-  if (IsBlockToeplitz(weighted_g, p, m)) {
-    normal = ToeplitzGramian(weighted_g, p, m);
+  if (gramian_.size() == 0) {
+    // (Q^1/2 G)^T (Q^1/2 G), lower triangle.
+    const Eigen::MatrixXd weighted_g =
+        q_lifted_.cwiseSqrt().asDiagonal() * model.ToDense();
+    if (IsBlockToeplitz(weighted_g, p, m)) {
+      normal = ToeplitzGramian(weighted_g, p, m);
+    } else {
+      normal = Eigen::MatrixXd::Zero(weighted_g.cols(), weighted_g.cols());
+      normal.selfadjointView<Eigen::Lower>().rankUpdate(
+          weighted_g.transpose());
+    }
+    if (q_growth_ != 1.0) gramian_ = normal;  // refactorised at each Q_k
   } else {
-    normal = Eigen::MatrixXd::Zero(weighted_g.cols(), weighted_g.cols());
-    normal.selfadjointView<Eigen::Lower>().rankUpdate(weighted_g.transpose());
+    normal = gramian_;
   }
+  if (scale != 1.0) normal *= scale;
   normal.diagonal() += Lift(r_, num_samples);
+  dense_factor_.reset();
   dense_factor_.emplace(normal);  // reads the lower triangle only
   if (dense_factor_->info() != Eigen::Success) {
     dense_factor_.reset();
     throw std::runtime_error(
         "norm-optimal: R + G^T Q G is not positive definite (round-off?)");
   }
-  model_ = &model;
-  return {};
 }
 
 Eigen::VectorXd NormOptimalLaw::Update(const Eigen::VectorXd& input,
@@ -158,9 +229,19 @@ Eigen::VectorXd NormOptimalLaw::Update(const Eigen::VectorXd& input,
         std::to_string(model_->input_size()) + " and " +
         std::to_string(model_->output_size()));
   }
+  const int held = std::min(updates_, q_growth_trials_);
+  const double scale = q_growth_ == 1.0 ? 1.0 : std::pow(q_growth_, held);
+  if (!std::isfinite(scale)) {
+    throw std::runtime_error("norm-optimal: Q_k = Q * q_growth^" +
+                             std::to_string(held) +
+                             " overflows; lower q_growth or q_growth_trials");
+  }
+  if (scale != factored_scale_) Factorise(scale);
+  ++updates_;
+  last_scale_ = scale;
   if (riccati_ != nullptr) return input + riccati_->Solve(error);
-  return input +
-         dense_factor_->solve(model_->Adjoint(q_lifted_.cwiseProduct(error)));
+  return input + dense_factor_->solve(
+                     model_->Adjoint((scale * q_lifted_).cwiseProduct(error)));
 }
 
 }  // namespace hbird

@@ -4,6 +4,12 @@
 // samples). The error map is e_{k+1} = (I + G R^{-1} G^T Q)^{-1} e_k (eq. 48);
 // the paper's eqs. 15/16 write (I - G G*)^{-1}, a sign typo. The Q-norm of
 // the error never grows, since du = 0 is always a candidate.
+//
+// Iteration-varying weight (the paper's assumption IV, Q_k): update k
+// (k = 1, 2, ...) uses Q_k = Q * q_growth^min(k - 1, q_growth_trials). With a
+// fixed weight the error map is one symmetric contraction and ||e_k|| is
+// log-convex (the per-trial ratio never falls); a growing Q_k makes later
+// trials contract faster, as Table 3's NO-ILC curve does over trials 1-6.
 #ifndef HBIRD_LAWS_NORM_OPTIMAL_LAW_H_
 #define HBIRD_LAWS_NORM_OPTIMAL_LAW_H_
 
@@ -39,12 +45,29 @@ class NormOptimalLaw final : public LearningLaw {
 
   NormOptimalSolver solver() const { return solver_; }
 
+  // Q_k / Q of the last Update (NaN for a fixed weight, as for laws without
+  // a gain).
+  double last_gain() const override;
+  bool gain_varies_per_trial() const override { return q_growth_ != 1.0; }
+  // The fixed-weight law with Q = Q_k of the last Update.
+  std::unique_ptr<LearningLaw> FrozenAtLastGain() const override;
+
  private:
   Eigen::VectorXd q_;  // per output channel
   Eigen::VectorXd r_;  // per input channel
   NormOptimalSolver solver_;
+  double q_growth_ = 1.0;   // Q_{k+1} / Q_k while it grows
+  int q_growth_trials_ = 0;  // updates over which Q_k grows
+  // Factorises R + scale G^T Q G (dense: from the kept gramian_).
+  void Factorise(double scale);
+
   const LiftedModel* model_ = nullptr;
+  int updates_ = 0;             // since Reset
+  double factored_scale_ = 1.0;  // the Q_k / Q the factor holds
+  double last_scale_ = 1.0;      // the Q_k / Q of the last Update
   Eigen::VectorXd q_lifted_;
+  // G^T Q G (lower triangle), kept only when Q_k varies.
+  Eigen::MatrixXd gramian_;
   // Built in place by Reset: a default-constructed LLT leaves its info enum
   // uninitialised, and copying one reads it (UBSan).
   std::optional<Eigen::LLT<Eigen::MatrixXd>> dense_factor_;

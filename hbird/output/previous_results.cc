@@ -48,6 +48,13 @@ const std::regex& SweepResultNames() {
   return names;
 }
 
+const std::regex& FitResultNames() {
+  static const std::regex names(
+      R"((fitted\.yaml|fit\.json|residuals\.csv))"
+      R"((\.tmp(\.[0-9]+\.[0-9a-f]+)?)?)");
+  return names;
+}
+
 std::optional<std::string> MovePreviousResultsAside(
     const std::string& directory, const std::regex& names) {
   std::error_code error;

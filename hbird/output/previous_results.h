@@ -20,6 +20,9 @@ const std::regex& RunResultNames();
 // What `hbird sweep` and `hbird merge` write: cases/, the tables, the plot.
 const std::regex& SweepResultNames();
 
+// What `hbird fit` writes: fitted.yaml, fit.json, residuals.csv.
+const std::regex& FitResultNames();
+
 // Moves every entry of `directory` whose name matches `names` into a new
 // DIR.prev-<timestamp> and returns that path, or nothing if there was none.
 // Throws OutputError naming the entry that could not be moved (then nothing

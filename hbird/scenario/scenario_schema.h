@@ -346,6 +346,7 @@ void Serialize(Archive* a, Scenario* s) {
   a->Visit(Section("output", &s->output, "what a run writes"));
   a->Check(s, &DefaultOutputDirectory);
   a->Visit(Ignored("sweep", "sweep section of sweep files (sweep_spec.h)"));
+  a->Visit(Ignored("fit", "fit section of fit files (fit/fit_spec.h)"));
   a->Check(s, &CheckModelFileExists);  // last: it is about the machine
 }
 

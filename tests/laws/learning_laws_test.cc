@@ -222,6 +222,89 @@ TEST(NormOptimalRiccatiTest, MatchesDenseSolveOnStand) {
   EXPECT_LT((riccati->Update(u, e) - dense_u).norm(), 1e-10 * dense_u.norm());
 }
 
+// Q_k = Q * growth^(k-1) (the paper's assumption IV): each update is eq. 48
+// with that trial's weight, by an LU solve of the unsymmetric form, and the
+// Riccati and dense solvers agree at every trial.
+TEST(NormOptimalVaryingWeightTest, EachUpdateIsEq48WithQkOnBothSolvers) {
+  const int samples = 80;
+  const StateSpaceLiftedModel plant(ClosedLoopStand(), samples, {1, 1, 1});
+  const Eigen::Vector3d q(1.0, 2.0, 0.5);
+  const Eigen::Vector3d r(1e-2, 2e-2, 5e-3);
+  const double growth = 3.0;
+  std::map<std::string, std::vector<double>> settings = {
+      {"q", {q(0), q(1), q(2)}}, {"r", {r(0), r(1), r(2)}},
+      {"q_growth", {growth}}, {"q_growth_trials", {2}}};
+  auto dense = MakeLaw("norm-optimal", settings, 3);
+  settings["solver"] = {1};
+  auto riccati = MakeLaw("norm-optimal", settings, 3);
+  dense->Reset(plant);
+  riccati->Reset(plant);
+  EXPECT_TRUE(dense->gain_varies_per_trial());
+  const Eigen::MatrixXd g = plant.ToDense();
+  const Eigen::VectorXd reference = SineReference(samples, 3);
+  const Eigen::VectorXd r_inverse = r.cwiseInverse().replicate(samples, 1);
+  Eigen::VectorXd u_dense = Eigen::VectorXd::Zero(plant.input_size());
+  Eigen::VectorXd u_riccati = u_dense;
+  const std::vector<double> expected_scale = {1.0, 3.0, 9.0, 9.0};
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::VectorXd e = reference - g * u_dense;
+    u_dense = dense->Update(u_dense, e);
+    u_riccati = riccati->Update(u_riccati, reference - g * u_riccati);
+    EXPECT_DOUBLE_EQ(dense->last_gain(), expected_scale[k]);
+    EXPECT_LT((u_riccati - u_dense).norm(), 1e-9 * u_dense.norm())
+        << "update " << k + 1;
+    const Eigen::VectorXd q_k =
+        (expected_scale[k] * q).replicate(samples, 1);
+    const Eigen::MatrixXd error_map =
+        Eigen::MatrixXd::Identity(g.rows(), g.rows()) +
+        g * r_inverse.asDiagonal() * g.transpose() * q_k.asDiagonal();
+    const Eigen::VectorXd expected = error_map.partialPivLu().solve(e);
+    const Eigen::VectorXd next = reference - g * u_dense;
+    EXPECT_LT((next - expected).norm(), 1e-9 * expected.norm())
+        << "update " << k + 1;
+  }
+  // Frozen at the last weight: the same step as one more update at Q * 9.
+  auto frozen = dense->FrozenAtLastGain();
+  frozen->Reset(plant);
+  const Eigen::VectorXd e = reference - g * u_dense;
+  EXPECT_LT((frozen->Update(u_dense, e) - dense->Update(u_dense, e)).norm(),
+            1e-9 * u_dense.norm());
+}
+
+// log ||e_k|| is convex for a fixed weight (the per-trial ratio never falls:
+// a fixed symmetric contraction), and a growing Q_k breaks that: the ratio
+// of trial 3 to 2 is below that of trial 2 to 1.
+TEST_F(LawsOnStandTest, GrowingWeightBreaksLogConvexity) {
+  auto fixed = MakeLaw("norm-optimal", {{"r", {1.0}}}, 3);
+  auto growing =
+      MakeLaw("norm-optimal", {{"r", {1.0}}, {"q_growth", {4.0}}}, 3);
+  fixed->Reset(plant_);
+  growing->Reset(plant_);
+  const std::vector<double> fixed_norms =
+      ErrorNorms(fixed.get(), plant_, reference_, 6);
+  const std::vector<double> growing_norms =
+      ErrorNorms(growing.get(), plant_, reference_, 6);
+  for (int k = 1; k + 1 < static_cast<int>(fixed_norms.size()); ++k) {
+    const double before = fixed_norms[k] / fixed_norms[k - 1];
+    const double after = fixed_norms[k + 1] / fixed_norms[k];
+    EXPECT_GE(after, before * (1 - 1e-12)) << "fixed weight, trial " << k;
+  }
+  ASSERT_LT(fixed_norms[1], 0.99 * fixed_norms[0]);  // it learns at all
+  const double first = growing_norms[1] / growing_norms[0];
+  const double second = growing_norms[2] / growing_norms[1];
+  EXPECT_LT(second, 0.9 * first);
+}
+
+TEST(NormOptimalVaryingWeightTest, RejectsAFractionalTrialCount) {
+  try {
+    MakeLaw("norm-optimal", {{"q_growth_trials", {2.5}}}, 3);
+    FAIL() << "accepted 2.5 trials";
+  } catch (const ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("q_growth_trials"),
+              std::string::npos);
+  }
+}
+
 // x0 <- x1 <- x2 chain plus a direct input: outputs of degrees 1, 2, 3.
 DiscreteLinearModel MixedDegreeModel() {
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(4, 4);

@@ -1,0 +1,28 @@
+// `hbird fit FILE`: fits the scenario parameters a fit file names to its
+// target curve (hbird/fit/fit_runner.h), prints the fitted values, which of
+// them the data does not pin down and the residual per trial, and writes
+// the fitted scenario. Never throws (see commands.h for the exit codes).
+#ifndef HBIRD_CLI_FIT_COMMAND_H_
+#define HBIRD_CLI_FIT_COMMAND_H_
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "hbird/laws/law_registry.h"
+
+namespace hbird {
+
+struct FitOptions {
+  std::string file;
+  std::vector<std::string> overrides;  // --set, before every candidate's
+  std::string output_directory;        // empty: <output.directory>_fit
+  bool quiet = false;                  // no progress bar
+};
+
+int FitCommand(const FitOptions& options, LawRegistry& registry,
+               std::ostream& out, std::ostream& err);
+
+}  // namespace hbird
+
+#endif  // HBIRD_CLI_FIT_COMMAND_H_

@@ -1,0 +1,19 @@
+# fit: scenario parameters fitted to a measured convergence curve (the
+# paper's tables or a rig's trials) with NLopt's derivative-free optimisers.
+add_library(hbird_fit STATIC
+  fit_objective.cc
+  fit_runner.cc
+  fit_spec.cc
+  fit_target.cc
+)
+target_link_libraries(hbird_fit PUBLIC hbird_trial hbird_output
+                      PRIVATE NLopt::nlopt_cxx)
+target_compile_options(hbird_fit PRIVATE ${HBIRD_WARNINGS})
+
+# Installed as hbird::fit (hbirdConfig.cmake), headers under include/hbird/fit.
+hbird_install_part(fit HEADERS
+  fit_objective.h
+  fit_runner.h
+  fit_spec.h
+  fit_target.h
+)

@@ -1,0 +1,331 @@
+#include "hbird/fit/fit_spec.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+
+#include "hbird/base/numeric_csv.h"
+#include "hbird/base/text_file.h"
+#include "hbird/fit/fit_target.h"
+#include "hbird/scenario/scenario_file.h"
+#include "hbird/scenario/yaml_scalars.h"
+
+namespace hbird {
+namespace fs = std::filesystem;
+namespace {
+
+// Bounds that keep one fit a few minutes, not a night.
+constexpr int kMaxParameters = 16;
+constexpr int kMaxEvaluations = 100000;
+constexpr int kMaxStarts = 100;
+
+class FitReader {
+ public:
+  explicit FitReader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& path,
+                         const std::string& message) const {
+    std::string where = file_;
+    if (node.IsDefined() && !node.Mark().is_null()) {
+      where +=
+          fmt::format(":{}:{}", node.Mark().line + 1, node.Mark().column + 1);
+    }
+    throw ScenarioError(fmt::format("{}: {}: {}", where, path, message));
+  }
+
+  double Number(const YAML::Node& node, const std::string& path) const {
+    const std::optional<double> value = ParseDouble(node);
+    if (value && std::isfinite(*value)) return *value;
+    Fail(node, path, "expected a finite number");
+  }
+
+  int Integer(const YAML::Node& node, const std::string& path, long long low,
+              long long high) const {
+    const auto value = ParseInteger<long long>(node);
+    if (!value || *value < low || *value > high) {
+      Fail(node, path,
+           fmt::format("expected a whole number in {}..{}", low, high));
+    }
+    return static_cast<int>(*value);
+  }
+
+  void CheckKeys(const YAML::Node& map, const std::string& path,
+                 const std::vector<std::string>& keys) const {
+    if (!map.IsMap()) Fail(map, path, "expected a map");
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+      std::string known;
+      for (const std::string& k : keys) known += (known.empty() ? "" : ", ") + k;
+      Fail(it->first, path + "." + key,
+           fmt::format("unknown key '{}' (expected one of {})", key, known));
+    }
+  }
+
+ private:
+  std::string file_;
+};
+
+FitParameter ReadParameter(const FitReader& reader, const std::string& key,
+                           const YAML::Node& node) {
+  const std::string path = "fit.parameters." + key;
+  reader.CheckKeys(node, path, {"range", "log", "start", "format"});
+  const YAML::Node range = node["range"];
+  if (!range || !range.IsSequence() || range.size() != 2) {
+    reader.Fail(node, path + ".range", "expected [low, high]");
+  }
+  FitParameter p;
+  p.key = key;
+  p.low = reader.Number(range[0], path + ".range[0]");
+  p.high = reader.Number(range[1], path + ".range[1]");
+  if (!(p.low < p.high)) {
+    reader.Fail(range, path + ".range", "expected low < high");
+  }
+  if (const YAML::Node log = node["log"]) {
+    const std::optional<bool> flag = ParseBool(log);
+    if (!flag) reader.Fail(log, path + ".log", "expected true or false");
+    p.log = *flag;
+  }
+  if (p.log && !(p.low > 0.0)) {
+    reader.Fail(range, path + ".range", "expected low > 0 for a log range");
+  }
+  p.start = p.ValueAt(0.5);
+  if (const YAML::Node start = node["start"]) {
+    p.start = reader.Number(start, path + ".start");
+    if (p.start < p.low || p.start > p.high) {
+      reader.Fail(start, path + ".start", "expected a value inside range");
+    }
+  }
+  if (const YAML::Node format = node["format"]) {
+    if (!format.IsScalar() ||
+        format.Scalar().find("{}") == std::string::npos) {
+      reader.Fail(format, path + ".format",
+                  "expected a string containing {} (where the number goes)");
+    }
+    p.format = format.Scalar();
+  }
+  return p;
+}
+
+FitTarget ReadTarget(const FitReader& reader, const YAML::Node& node,
+                     const std::string& file) {
+  reader.CheckKeys(node, "fit.target", {"table", "csv", "channel", "trials"});
+  const YAML::Node channel_node = node["channel"];
+  std::string channel = "pitch";
+  if (channel_node) {
+    channel = channel_node.IsScalar() ? channel_node.Scalar() : "";
+    if (channel != "roll" && channel != "pitch" && channel != "yaw") {
+      reader.Fail(channel_node, "fit.target.channel",
+                  "expected roll, pitch or yaw");
+    }
+  }
+  FitTarget target;
+  if (node["table"] && node["csv"]) {
+    reader.Fail(node, "fit.target", "expected one of table or csv, not both");
+  }
+  if (const YAML::Node table = node["table"]) {
+    const std::string id = table.IsScalar() ? table.Scalar() : "";
+    std::optional<FitTarget> built_in = PaperTarget(id, channel);
+    if (!built_in) {
+      reader.Fail(table, "fit.target.table",
+                  fmt::format("expected one of {} (with a channel the table "
+                              "reports), got '{}'",
+                              PaperTargetNames(), id));
+    }
+    target = *built_in;
+  } else if (const YAML::Node csv = node["csv"]) {
+    if (!csv.IsScalar() || csv.Scalar().empty()) {
+      reader.Fail(csv, "fit.target.csv", "expected a file name");
+    }
+    const fs::path relative(csv.Scalar());
+    const std::string path =
+        relative.is_absolute()
+            ? relative.string()
+            : (fs::path(file).parent_path() / relative).string();
+    try {
+      target = CsvTarget(ReadNumericCsv(path), channel);
+    } catch (const std::exception& error) {
+      reader.Fail(csv, "fit.target.csv", error.what());
+    }
+  } else {
+    reader.Fail(node, "fit.target", "expected table: NAME or csv: FILE");
+  }
+  if (const YAML::Node trials = node["trials"]) {
+    if (!trials.IsSequence() || trials.size() < 2) {
+      reader.Fail(trials, "fit.target.trials",
+                  "expected a list of at least 2 trials");
+    }
+    FitTarget subset = target;
+    subset.trials.clear();
+    subset.error_2norm_rad.clear();
+    for (std::size_t i = 0; i < trials.size(); ++i) {
+      const std::string path = fmt::format("fit.target.trials[{}]", i);
+      const int trial = reader.Integer(trials[i], path, 1, 1000000);
+      const auto at =
+          std::find(target.trials.begin(), target.trials.end(), trial);
+      if (at == target.trials.end()) {
+        reader.Fail(trials[i], path,
+                    fmt::format("trial {} is not in the target", trial));
+      }
+      if (!subset.trials.empty() && trial <= subset.trials.back()) {
+        reader.Fail(trials[i], path, "expected ascending trials");
+      }
+      subset.trials.push_back(trial);
+      subset.error_2norm_rad.push_back(
+          target.error_2norm_rad[at - target.trials.begin()]);
+    }
+    target = subset;
+  }
+  return target;
+}
+
+}  // namespace
+
+double FitParameter::ValueAt(double t) const {
+  t = std::clamp(t, 0.0, 1.0);
+  const double value =
+      log ? low * std::pow(high / low, t) : low + (high - low) * t;
+  return std::clamp(value, low, high);
+}
+
+double FitParameter::CoordinateOf(double value) const {
+  const double t = log ? std::log(value / low) / std::log(high / low)
+                       : (value - low) / (high - low);
+  return std::clamp(t, 0.0, 1.0);
+}
+
+std::string FitParameter::Override(double value) const {
+  const std::string number = fmt::format("{}", value);
+  if (format.empty()) return key + "=" + number;
+  std::string text = format;
+  for (std::size_t at = text.find("{}"); at != std::string::npos;
+       at = text.find("{}", at + number.size())) {
+    text.replace(at, 2, number);
+  }
+  return key + "=" + text;
+}
+
+bool IsFitFile(const std::string& path) {
+  try {
+    const YAML::Node root =
+        YAML::Load(ReadTextFile(path, kMaxScenarioFileBytes, "fit file"));
+    return root.IsMap() && root["fit"] && !root["fit"].IsNull();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+Scenario FitScenario(const FitSpec& spec, const std::vector<double>& values,
+                     LawRegistry& registry) {
+  std::vector<std::string> all = spec.overrides;
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+    all.push_back(spec.parameters[i].Override(values[i]));
+  }
+  return ParseScenario(spec.text, spec.file, registry, all);
+}
+
+FitSpec LoadFitSpec(const std::string& path,
+                    const std::vector<std::string>& overrides,
+                    LawRegistry& registry) {
+  FitSpec spec;
+  spec.file = path;
+  spec.overrides = overrides;
+  spec.text = ReadTextFile(path, kMaxScenarioFileBytes, "fit file");
+  const Scenario base = ParseScenario(spec.text, path, registry, overrides);
+  spec.scenario_trials = base.trials;
+  YAML::Node root = YAML::Load(spec.text);
+  for (const std::string& o : overrides) ApplyOverride(root, o);  // fit.* too
+  const FitReader reader(path);
+  const YAML::Node fit = root["fit"];
+  if (!fit || fit.IsNull()) {
+    reader.Fail(root, "fit", "expected a fit: section (see hbird fit --help)");
+  }
+  reader.CheckKeys(fit, "fit",
+                   {"parameters", "target", "optimiser",
+                    "identifiability_threshold"});
+  const YAML::Node parameters = fit["parameters"];
+  if (!parameters || !parameters.IsMap() || parameters.size() == 0) {
+    reader.Fail(parameters ? parameters : fit, "fit.parameters",
+                "expected a map of scenario keys to {range: [low, high]}");
+  }
+  if (parameters.size() > kMaxParameters) {
+    reader.Fail(parameters, "fit.parameters",
+                fmt::format("expected at most {} parameters", kMaxParameters));
+  }
+  for (auto it = parameters.begin(); it != parameters.end(); ++it) {
+    spec.parameters.push_back(
+        ReadParameter(reader, it->first.Scalar(), it->second));
+  }
+  if (!fit["target"]) reader.Fail(fit, "fit.target", "expected a target");
+  spec.target = ReadTarget(reader, fit["target"], path);
+  if (spec.target.trials.back() > base.trials) {
+    reader.Fail(fit["target"], "fit.target",
+                fmt::format("the target reaches trial {} but the scenario "
+                            "runs {} trials",
+                            spec.target.trials.back(), base.trials));
+  }
+  if (const YAML::Node optimiser = fit["optimiser"]) {
+    reader.CheckKeys(optimiser, "fit.optimiser",
+                     {"algorithm", "max_evaluations", "seed", "starts",
+                      "tolerance"});
+    if (const YAML::Node algorithm = optimiser["algorithm"]) {
+      spec.algorithm = algorithm.IsScalar() ? algorithm.Scalar() : "";
+      if (spec.algorithm != "bobyqa" && spec.algorithm != "cobyla" &&
+          spec.algorithm != "neldermead" && spec.algorithm != "sbplx") {
+        reader.Fail(algorithm, "fit.optimiser.algorithm",
+                    "expected bobyqa, cobyla, neldermead or sbplx");
+      }
+    }
+    if (const YAML::Node n = optimiser["max_evaluations"]) {
+      spec.max_evaluations = reader.Integer(n, "fit.optimiser.max_evaluations",
+                                            1, kMaxEvaluations);
+    }
+    if (const YAML::Node seed = optimiser["seed"]) {
+      spec.seed = static_cast<std::uint64_t>(
+          reader.Integer(seed, "fit.optimiser.seed", 0, 2147483647));
+    }
+    if (const YAML::Node starts = optimiser["starts"]) {
+      spec.starts =
+          reader.Integer(starts, "fit.optimiser.starts", 1, kMaxStarts);
+    }
+    if (const YAML::Node tolerance = optimiser["tolerance"]) {
+      spec.tolerance = reader.Number(tolerance, "fit.optimiser.tolerance");
+      if (!(spec.tolerance > 0.0)) {
+        reader.Fail(tolerance, "fit.optimiser.tolerance", "expected > 0");
+      }
+    }
+  }
+  if (const YAML::Node threshold = fit["identifiability_threshold"]) {
+    spec.identifiability_threshold =
+        reader.Number(threshold, "fit.identifiability_threshold");
+    if (!(spec.identifiability_threshold > 0.0)) {
+      reader.Fail(threshold, "fit.identifiability_threshold",
+                  "expected a number > 0");
+    }
+  }
+  // Every range end must make a valid scenario (a wrong key or format fails
+  // here, naming the parameter, before the first campaign).
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+    for (const double t : {0.0, 1.0}) {
+      std::vector<double> values;
+      for (const FitParameter& p : spec.parameters) values.push_back(p.start);
+      values[i] = spec.parameters[i].ValueAt(t);
+      try {
+        FitScenario(spec, values, registry);
+      } catch (const ScenarioError& error) {
+        reader.Fail(parameters[spec.parameters[i].key],
+                    "fit.parameters." + spec.parameters[i].key,
+                    fmt::format("{} gives a bad scenario: {}",
+                                spec.parameters[i].Override(values[i]),
+                                error.what()));
+      }
+    }
+  }
+  return spec;
+}
+
+}  // namespace hbird
