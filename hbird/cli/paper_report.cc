@@ -31,6 +31,31 @@ std::vector<double> TrialNorms(const Json& summary,
 
 std::string Cell(double value) { return fmt::format("{:.4g}", value); }
 
+// Runs scenarios/<scenario>.yaml into output_directory/<scenario> and reads
+// its summary; an error code if it is missing or fails.
+int RunPaperScenario(const PaperOptions& options, const std::string& scenario,
+                     LawRegistry& registry, std::ostream& err, Json* summary) {
+  RunOptions run;
+  run.scenario_file =
+      (fs::path(options.scenario_directory) / (scenario + ".yaml")).string();
+  if (!fs::exists(run.scenario_file)) {
+    err << "hbird: error: " << run.scenario_file
+        << ": paper scenario not found (run from the repository root or "
+           "pass --scenarios DIR)\n";
+    return kExitBadInput;
+  }
+  run.output_directory =
+      (fs::path(options.output_directory) / scenario).string();
+  run.quiet = options.quiet;
+  std::ostringstream run_out;
+  const int status = RunCommand(run, registry, run_out, err);
+  if (status != kExitOk) return status;
+  *summary = Json::parse(ReadTextFile(
+      (fs::path(run.output_directory) / "summary.json").string(),
+      kMaxRunFileBytes, "summary"));
+  return kExitOk;
+}
+
 }  // namespace
 
 int PaperCommand(const PaperOptions& options, LawRegistry& registry,
@@ -39,64 +64,69 @@ int PaperCommand(const PaperOptions& options, LawRegistry& registry,
   std::string markdown;
   for (const PaperTable& table : tables) {
     std::string csv =
-        "law,scenario,trial,channel,paper,measured,paper_over_trial1,"
-        "measured_over_trial1\n";
+        "law,scenario,faithful_scenario,trial,channel,paper,faithful,fast,"
+        "paper_over_trial1,faithful_over_trial1,fast_over_trial1\n";
     markdown += fmt::format("\n### {}\n\n", table.title);
     for (const PaperTableEntry& entry : table.entries) {
-      RunOptions run;
-      run.scenario_file =
-          (fs::path(options.scenario_directory) / (entry.scenario + ".yaml"))
-              .string();
-      if (!fs::exists(run.scenario_file)) {
-        err << "hbird: error: " << run.scenario_file
-            << ": paper scenario not found (run from the repository root or "
-               "pass --scenarios DIR)\n";
-        return kExitBadInput;
+      Json fast_summary, faithful_summary;
+      if (const int status = RunPaperScenario(options, entry.scenario,
+                                              registry, err, &fast_summary);
+          status != kExitOk) {
+        return status;
       }
-      run.output_directory =
-          (fs::path(options.output_directory) / entry.scenario).string();
-      run.quiet = options.quiet;
-      std::ostringstream run_out;
-      const int status = RunCommand(run, registry, run_out, err);
-      if (status != kExitOk) return status;
-      const Json summary = Json::parse(ReadTextFile(
-          (fs::path(run.output_directory) / "summary.json").string(),
-          kMaxRunFileBytes, "summary"));
-
-      markdown += fmt::format("**{}** (`scenarios/{}.yaml`)\n\n",
-                              entry.law_label, entry.scenario);
+      if (const int status =
+              RunPaperScenario(options, entry.faithful_scenario, registry, err,
+                               &faithful_summary);
+          status != kExitOk) {
+        return status;
+      }
+      markdown += fmt::format(
+          "**{}**: e_k / e_1 of the paper, of hbird with the paper's settings "
+          "(`scenarios/{}.yaml`) and of hbird tuned for speed "
+          "(`scenarios/{}.yaml`)\n\n",
+          entry.law_label, entry.faithful_scenario, entry.scenario);
       markdown += "| trial |";
       for (int c = 0; c < 2; ++c) {
-        markdown += fmt::format(
-            " {} paper | hbird ({}) | paper / trial 1 | hbird / trial 1 |",
-            entry.channel_labels[c], entry.channels[c]);
+        markdown += fmt::format(" {0} paper | {0} faithful | {0} fast |",
+                                entry.channel_labels[c]);
       }
       markdown += "\n|---|";
-      for (int c = 0; c < 8; ++c) markdown += "---|";
+      for (int c = 0; c < 6; ++c) markdown += "---|";
       markdown += "\n";
-      std::array<std::vector<double>, 2> measured = {
-          TrialNorms(summary, entry.channels[0]),
-          TrialNorms(summary, entry.channels[1])};
+      const std::array<std::vector<double>, 2> fast = {
+          TrialNorms(fast_summary, entry.channels[0]),
+          TrialNorms(fast_summary, entry.channels[1])};
+      const std::array<std::vector<double>, 2> faithful = {
+          TrialNorms(faithful_summary, entry.channels[0]),
+          TrialNorms(faithful_summary, entry.channels[1])};
+      auto at = [](const std::vector<double>& norms, int trial) {
+        return trial <= static_cast<int>(norms.size()) ? norms[trial - 1]
+                                                       : std::nan("");
+      };
       for (std::size_t i = 0; i < entry.trials.size(); ++i) {
         const int trial = entry.trials[i];
         markdown += fmt::format("| {} |", trial);
         for (int c = 0; c < 2; ++c) {
           const double paper = entry.paper_values[c][i];
           const double paper_ratio = paper / entry.paper_values[c][0];
-          const bool have = trial <= static_cast<int>(measured[c].size());
-          const double hbird = have ? measured[c][trial - 1] : std::nan("");
-          const double hbird_ratio =
-              have ? hbird / measured[c][0] : std::nan("");
-          markdown +=
-              fmt::format(" {} | {} | {} | {} |", Cell(paper), Cell(hbird),
-                          Cell(paper_ratio), Cell(hbird_ratio));
-          csv += fmt::format("\"{}\",{},{},{},{},{},{},{}\n", entry.law_label,
-                             entry.scenario, trial, entry.channels[c], paper,
-                             hbird, paper_ratio, hbird_ratio);
+          const double faithful_norm = at(faithful[c], trial);
+          const double faithful_ratio = faithful_norm / at(faithful[c], 1);
+          const double fast_norm = at(fast[c], trial);
+          const double fast_ratio = fast_norm / at(fast[c], 1);
+          markdown += fmt::format(" {} | {} | {} |", Cell(paper_ratio),
+                                  Cell(faithful_ratio), Cell(fast_ratio));
+          csv += fmt::format("\"{}\",{},{},{},{},{},{},{},{},{},{}\n",
+                             entry.law_label, entry.scenario,
+                             entry.faithful_scenario, trial, entry.channels[c],
+                             paper, faithful_norm, fast_norm, paper_ratio,
+                             faithful_ratio, fast_ratio);
         }
         markdown += "\n";
       }
-      markdown += "\n";
+      markdown += fmt::format(
+          "\nTrial 1 ({}): paper {}, faithful {}, fast {}.\n\n",
+          entry.channel_labels[0], Cell(entry.paper_values[0][0]),
+          Cell(at(faithful[0], 1)), Cell(at(fast[0], 1)));
     }
     WriteFileAtomically(
         (fs::path(options.output_directory) / (table.file_stem + ".csv"))
@@ -107,9 +137,10 @@ int PaperCommand(const PaperOptions& options, LawRegistry& registry,
       "Absolute norms depend on the reference amplitude and sample rate, "
       "which the paper does not give (hbird's amplitude makes trial 1 of "
       "Table 3 equal the paper's 1.92); the ratios to trial 1 compare "
-      "directly. Table 4 is the paper's experiment on the real stand; "
-      "hbird's yaw reference is zero, so its psi error stays small where the "
-      "paper's does not.\n";
+      "directly. Table 4 is the paper's experiment on the real stand; its "
+      "faithful scenarios are the output of `hbird fit` against it. hbird's "
+      "yaw reference is zero, so its psi error stays small where the paper's "
+      "does not.\n";
   out << markdown;
   return kExitOk;
 }

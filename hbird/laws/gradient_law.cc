@@ -8,6 +8,13 @@ namespace hbird {
 
 GradientLaw::GradientLaw(const LawConfig& config) {
   if (config.Has("beta")) configured_beta_ = config.Number("beta");
+  if (config.Has("beta_relative")) {
+    beta_relative_ = config.Number("beta_relative");
+  }
+  if (configured_beta_ && beta_relative_) {
+    throw ConfigError(config.prefix() +
+                      ".beta_relative: give beta or beta_relative, not both");
+  }
 }
 
 LawDescription GradientLaw::Info() {
@@ -17,6 +24,12 @@ LawDescription GradientLaw::Info() {
           {{"beta",
             "step size, (N m / rad)^2; default 1 / sigma_max(G)^2, half the "
             "monotone-convergence bound",
+            {},
+            0.0,
+            false},
+           {"beta_relative",
+            "step in units where sigma_max(G) = 1 (dimensionless): beta = "
+            "beta_relative / sigma_max(G)^2; monotone below 2",
             {},
             0.0,
             false}}};
@@ -29,7 +42,8 @@ std::vector<std::string> GradientLaw::Reset(const LiftedModel& model) {
     throw std::invalid_argument("gradient: the lifted model G is zero");
   }
   bound_ = 2.0 / (sigma * sigma);
-  beta_ = configured_beta_.value_or(1.0 / (sigma * sigma));
+  beta_ = configured_beta_.value_or(beta_relative_.value_or(1.0) /
+                                    (sigma * sigma));
   std::vector<std::string> warnings;
   if (beta_ >= bound_) {
     std::ostringstream message;

@@ -1,6 +1,13 @@
 // "gradient": u_{k+1} = u_k + beta G^T e_k (paper eqs. 7/28). For a fixed
 // beta the error norm falls every trial iff 0 < beta < 2 / sigma_max(G)^2
 // (eq. 10; the paper's text after eq. 27 drops the square).
+//
+// beta has units (input / output)^2, (N m / rad)^2 here, and the paper never
+// states its own, so its beta = 0.1 is no number for hbird's G (at kp = 0.2
+// N m/rad, sigma_max(G) is the loop's DC gain, about 5 rad/(N m), and the
+// bound is 0.08). `beta_relative` reads a step in units where G is
+// normalised to sigma_max(G) = 1: beta = beta_relative / sigma_max(G)^2,
+// dimensionless, monotone for 0 < beta_relative < 2.
 #ifndef HBIRD_LAWS_GRADIENT_LAW_H_
 #define HBIRD_LAWS_GRADIENT_LAW_H_
 
@@ -36,6 +43,7 @@ class GradientLaw final : public LearningLaw {
 
  private:
   std::optional<double> configured_beta_;
+  std::optional<double> beta_relative_;
   double beta_ = std::numeric_limits<double>::quiet_NaN();
   double bound_ = std::numeric_limits<double>::quiet_NaN();
   const LiftedModel* model_ = nullptr;

@@ -8,6 +8,7 @@ const std::vector<PaperTable>& PaperTables() {
     table3.entries.push_back(
         {"G-ILC (without disturbance)",
          "paper_gilc",
+         "paper_table3_gilc",
          {1, 3, 6, 16},
          {"pitch", "roll"},
          {"theta error", "phi error"},
@@ -15,6 +16,7 @@ const std::vector<PaperTable>& PaperTables() {
     table3.entries.push_back(
         {"NO-ILC (without disturbance)",
          "paper_noilc",
+         "paper_table3_noilc",
          {1, 3, 6, 16},
          {"pitch", "roll"},
          {"theta error", "phi error"},
@@ -25,6 +27,7 @@ const std::vector<PaperTable>& PaperTables() {
     table4.entries.push_back(
         {"G-ILC + Disturbance Injection",
          "paper_gilc_gust",
+         "paper_table4_gilc",
          {1, 3, 7, 10},
          {"pitch", "yaw"},
          {"e_theta", "e_psi"},
@@ -32,6 +35,7 @@ const std::vector<PaperTable>& PaperTables() {
     table4.entries.push_back(
         {"NO-ILC + Disturbance Injection",
          "paper_noilc_gust",
+         "paper_table4_noilc",
          {1, 3, 7, 10},
          {"pitch", "yaw"},
          {"e_theta", "e_psi"},
@@ -43,14 +47,17 @@ const std::vector<PaperTable>& PaperTables() {
 
 const PaperTableEntry* FindPaperEntry(const std::string& scenario_name) {
   const PaperTableEntry* best = nullptr;
+  std::size_t best_length = 0;
   for (const PaperTable& table : PaperTables()) {
     for (const PaperTableEntry& entry : table.entries) {
-      const bool matches = scenario_name == entry.scenario ||
-                           scenario_name.starts_with(entry.scenario + "_");
-      // The longest match: paper_noilc_gust is not paper_noilc.
-      if (matches &&
-          (best == nullptr || entry.scenario.size() > best->scenario.size())) {
-        best = &entry;
+      for (const std::string* name : {&entry.scenario, &entry.faithful_scenario}) {
+        const bool matches = scenario_name == *name ||
+                             scenario_name.starts_with(*name + "_");
+        // The longest match: paper_noilc_gust is not paper_noilc.
+        if (matches && (best == nullptr || name->size() > best_length)) {
+          best = &entry;
+          best_length = name->size();
+        }
       }
     }
   }

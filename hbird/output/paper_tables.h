@@ -14,7 +14,10 @@ namespace hbird {
 // One row group of a paper table: a law's error norms at the trials given.
 struct PaperTableEntry {
   std::string law_label;                // as the paper prints it
-  std::string scenario;                 // the hbird scenario that reproduces it
+  std::string scenario;  // hbird tuned for speed in the paper's setting
+  // hbird with the paper's own law, units and weights (the loop bandwidth,
+  // which the paper does not give, calibrated): scenarios/<faithful>.yaml.
+  std::string faithful_scenario;
   std::vector<int> trials;              // the trials the paper reports
   std::array<std::string, 2> channels;  // hbird channel names, e.g. pitch
   std::array<std::string, 2> channel_labels;  // the paper's column headings
@@ -30,8 +33,9 @@ struct PaperTable {
 // Table 3 and Table 4, as printed.
 const std::vector<PaperTable>& PaperTables();
 
-// The entry whose scenario `scenario_name` reproduces (the name itself, or
-// the name with a suffix after '_', e.g. paper_noilc_fast), or nullptr.
+// The entry whose scenario or faithful scenario `scenario_name` reproduces
+// (the name itself, or the name with a suffix after '_', e.g.
+// paper_table4_noilc_fitted), or nullptr.
 const PaperTableEntry* FindPaperEntry(const std::string& scenario_name);
 
 }  // namespace hbird

@@ -89,7 +89,26 @@ AxisValue FromNumber(double value, const std::string& format) {
   return {text, number, value};
 }
 
+// {value: YAML, label: TEXT, number: X}: a value that is not a number (a
+// whole feedback map, say) shown and plotted as `label` at `number`.
+bool IsLabelledValue(const YAML::Node& node) {
+  if (!node.IsMap() || !node["value"] || !node["label"]) return false;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    if (key != "value" && key != "label" && key != "number") return false;
+  }
+  return true;
+}
+
 AxisValue FromNode(const YAML::Node& node) {
+  if (IsLabelledValue(node)) {
+    const YAML::Node label = node["label"];
+    AxisValue value{FlowYaml(node["value"]),
+                    label.IsScalar() ? label.Scalar() : FlowYaml(label),
+                    std::nullopt};
+    if (node["number"]) value.number = ParseDouble(node["number"]);
+    return value;
+  }
   AxisValue value{FlowYaml(node), "", std::nullopt};
   if (node.IsScalar()) {
     value.label = node.Scalar();
@@ -133,7 +152,13 @@ std::vector<AxisValue> GridAxis(const SpecReader& reader,
                                 const std::string& path) {
   std::vector<AxisValue> values;
   if (node.IsSequence()) {
-    for (const YAML::Node& element : node) values.push_back(FromNode(element));
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const YAML::Node element = node[i];
+      if (IsLabelledValue(element) && element["number"]) {
+        reader.Number(element["number"], fmt::format("{}[{}].number", path, i));
+      }
+      values.push_back(FromNode(element));
+    }
   } else if (node.IsMap()) {
     CheckKeys(reader, node, path, {"linspace", "logspace", "format"});
     const bool log = static_cast<bool>(node["logspace"]);

@@ -19,7 +19,10 @@
 // clang-format on
 //
 // Keys are dotted scenario paths (as for --set), values YAML. A grid axis is
-// a list of values, or {linspace|logspace: [lo, hi, n]}; `format` puts the
+// a list of values, or {linspace|logspace: [lo, hi, n]}. A list element
+// {value: YAML, label: TEXT, number: X} sets the key to `value` and is shown
+// as `label` and plotted at `number` (e.g. a whole `feedback` map at its
+// natural frequency); `format` puts the
 // number where each "{}" is (for vector settings). Monte Carlo draws:
 // uniform, log_uniform, normal [mean, sd], uniform_int [lo, hi], choice.
 // Numbers and integers follow the scenario's grammar (yaml_scalars.h).

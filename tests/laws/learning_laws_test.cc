@@ -117,6 +117,20 @@ TEST_F(LawsOnStandTest, GradientDefaultStepIsHalfTheBound) {
               1e-8 / (sigma * sigma));
 }
 
+// beta_relative is the step for G normalised to sigma_max = 1: against an
+// SVD of G, independent of the law's power iteration; 2.1 is past the bound.
+TEST_F(LawsOnStandTest, GradientRelativeStepIsScaledBySigmaMaxSquared) {
+  const double sigma = SigmaMax(plant_);
+  auto law = MakeLaw("gradient", {{"beta_relative", {0.1}}}, 3);
+  EXPECT_TRUE(law->Reset(plant_).empty());
+  EXPECT_NEAR(law->last_gain(), 0.1 / (sigma * sigma), 1e-9 / (sigma * sigma));
+  auto beyond = MakeLaw("gradient", {{"beta_relative", {2.1}}}, 3);
+  EXPECT_EQ(beyond->Reset(plant_).size(), 1u);
+  EXPECT_THROW(
+      MakeLaw("gradient", {{"beta_relative", {0.1}}, {"beta", {1.0}}}, 3),
+      ConfigError);
+}
+
 TEST_F(LawsOnStandTest, GradientOptimalSatisfiesEq43EveryTrial) {
   const Eigen::MatrixXd g = plant_.matrix();
   // zeta large enough that its term in eq. 43 is visible (~10% at trial 1).

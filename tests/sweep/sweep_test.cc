@@ -78,6 +78,28 @@ TEST_F(SweepTest, GridEnumeratesTheCartesianProductLastKeyFastest) {
                ScenarioError);
 }
 
+// A labelled list value: the key gets `value`, tables and plots `label` and
+// `number` (here a whole feedback map at its natural frequency).
+TEST_F(SweepTest, LabelledGridValueSetsTheKeyAndCarriesItsNumber) {
+  const std::string grid =
+      "sweep.grid={feedback: [{label: w1, number: 1.5, value: {enabled: true, "
+      "kp_nm_per_rad: [0.03, 0.03, 0.2], kd_nms_per_rad: [0.02, 0.02, "
+      "0.085]}}]}";
+  const SweepSpec spec = LoadSweepSpec(file_, {grid}, testing::BuiltinLaws());
+  ASSERT_EQ(spec.cases.size(), 1u);
+  EXPECT_EQ(spec.cases[0].parameters[0].label, "w1");
+  EXPECT_EQ(spec.cases[0].parameters[0].value, 1.5);
+  const Scenario scenario =
+      CaseScenario(spec, spec.cases[0], {}, testing::BuiltinLaws());
+  EXPECT_EQ(scenario.feedback.kp_nm_per_rad, (Vec3{0.03, 0.03, 0.2}));
+  EXPECT_THROW(
+      LoadSweepSpec(file_,
+                    {"sweep.grid={feedback: [{label: w, number: fast, value: "
+                     "{enabled: false}}]}"},
+                    testing::BuiltinLaws()),
+      ScenarioError);
+}
+
 TEST_F(SweepTest, MonteCarloDrawsDependOnlyOnSeedAndIndex) {
   const std::vector<std::string> mc = {
       "sweep.grid=",
