@@ -7,7 +7,7 @@ add_library(hbird_fit STATIC
   fit_target.cc
 )
 target_link_libraries(hbird_fit PUBLIC hbird_trial hbird_output
-                      PRIVATE NLopt::nlopt_cxx)
+                      PRIVATE NLopt::nlopt)  # nlopt.hpp wraps the C library
 target_compile_options(hbird_fit PRIVATE ${HBIRD_WARNINGS})
 
 # Installed as hbird::fit (hbirdConfig.cmake), headers under include/hbird/fit.

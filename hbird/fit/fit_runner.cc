@@ -122,7 +122,7 @@ FitResult RunFit(const FitSpec& spec, LawRegistry& registry, std::ostream& err,
                  bool quiet) {
   const int n = static_cast<int>(spec.parameters.size());
   ProgressBar progress(err, spec.max_evaluations + 2 * n, "campaigns",
-                       StderrIsTerminal(), ProgressBar::OffTerminal::kSilent,
+                       StderrIsTerminal(), ProgressBar::OffTerminal::kLinePerStep,
                        quiet);
   Evaluator evaluator(spec, registry, progress);
   FitResult result;

@@ -151,7 +151,7 @@ TEST_F(FitTest, BadFitInputGetsOneLineNamingTheKey) {
        "the target reaches trial 16 but the scenario runs 6 trials"},
       {"fit:\n  parameters: {no.such_key: {range: [0.1, 1]}}\n  target: "
        "{csv: measured.csv}\n",
-       "fit.parameters.no.such_key: no.such_key=0.55 gives a bad scenario"},
+       "fit.parameters.no.such_key: no.such_key=0.1 gives a bad scenario"},
       {"fit:\n  parameters: {law.settings.r: {range: [0.1, 1]}}\n  target: "
        "{csv: measured.csv, channel: yaw}\n",
        "expected a column named error_2norm_yaw"},

@@ -140,7 +140,7 @@ TEST(LawConfigTest, RegistryValidatesEachLawsSettings) {
               registry.Create("gradient", {{"bta", {1}}}, 3);
             }),
             "law.settings.bta: unknown setting (did you mean 'beta'?); valid: "
-            "beta");
+            "beta, beta_relative");
   EXPECT_EQ(ErrorOf([&] {
               registry.Create("norm-optimal", {{"r", {1, 2}}}, 3);
             }),

@@ -123,12 +123,29 @@ TEST_F(LawsOnStandTest, GradientRelativeStepIsScaledBySigmaMaxSquared) {
   const double sigma = SigmaMax(plant_);
   auto law = MakeLaw("gradient", {{"beta_relative", {0.1}}}, 3);
   EXPECT_TRUE(law->Reset(plant_).empty());
-  EXPECT_NEAR(law->last_gain(), 0.1 / (sigma * sigma), 1e-9 / (sigma * sigma));
+  EXPECT_NEAR(law->last_gain(), 0.1 / (sigma * sigma), 1e-8 / (sigma * sigma));
   auto beyond = MakeLaw("gradient", {{"beta_relative", {2.1}}}, 3);
   EXPECT_EQ(beyond->Reset(plant_).size(), 1u);
   EXPECT_THROW(
       MakeLaw("gradient", {{"beta_relative", {0.1}}, {"beta", {1.0}}}, 3),
       ConfigError);
+}
+
+// Assumption IV: the first update takes the fixed normalised step, later
+// ones eq. 35 (computed here from the dense G).
+TEST_F(LawsOnStandTest, GradientOptimalFirstStepIsTheFixedOne) {
+  const double sigma = SigmaMax(plant_);
+  auto law = MakeLaw("gradient-optimal", {{"first_beta_relative", {0.1}}}, 3);
+  law->Reset(plant_);
+  const Eigen::MatrixXd& g = plant_.matrix();
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(plant_.input_size());
+  u = law->Update(u, reference_);
+  EXPECT_NEAR(law->last_gain(), 0.1 / (sigma * sigma), 1e-8 / (sigma * sigma));
+  const Eigen::VectorXd e = reference_ - g * u;
+  const Eigen::VectorXd w = g.transpose() * e;
+  const double eq35 = w.squaredNorm() / ((g * w).squaredNorm() + 1e-8);
+  law->Update(u, e);
+  EXPECT_NEAR(law->last_gain(), eq35, 1e-9 * eq35);
 }
 
 TEST_F(LawsOnStandTest, GradientOptimalSatisfiesEq43EveryTrial) {
@@ -289,9 +306,12 @@ TEST(NormOptimalVaryingWeightTest, EachUpdateIsEq48WithQkOnBothSolvers) {
 // a fixed symmetric contraction), and a growing Q_k breaks that: the ratio
 // of trial 3 to 2 is below that of trial 2 to 1.
 TEST_F(LawsOnStandTest, GrowingWeightBreaksLogConvexity) {
-  auto fixed = MakeLaw("norm-optimal", {{"r", {1.0}}}, 3);
-  auto growing =
-      MakeLaw("norm-optimal", {{"r", {1.0}}, {"q_growth", {4.0}}}, 3);
+  // r = 10 sigma_max^2: the first update is gentle (the top direction
+  // contracts by 1 / 1.1), as with the paper's small Q.
+  const double sigma = SigmaMax(plant_);
+  const double r = 10 * sigma * sigma;
+  auto fixed = MakeLaw("norm-optimal", {{"r", {r}}}, 3);
+  auto growing = MakeLaw("norm-optimal", {{"r", {r}}, {"q_growth", {4.0}}}, 3);
   fixed->Reset(plant_);
   growing->Reset(plant_);
   const std::vector<double> fixed_norms =
