@@ -37,10 +37,14 @@ reference:
   pitch: {type: sine, amplitude_rad: 0.096, start_s: 1.0, period_s: 8.0}
   yaw:   {type: zero}
 
+# From `hbird fit scenarios/fit_table3_gilc.yaml` (40 campaigns): roll/pitch
+# natural frequency sqrt(kp / I) = 0.50 rad/s, damping ratio
+# kd / (2 sqrt(kp I)) = 0.23 - a soft, lightly damped attitude hold, a
+# tenth of the speed-tuned loop's 4.3 rad/s. Yaw keeps the shipped gains.
 feedback:
   enabled: true
-  kp_nm_per_rad: [KP, KP, 0.2]
-  kd_nms_per_rad: [KD, KD, 0.085]
+  kp_nm_per_rad: [0.00265557, 0.00265557, 0.2]
+  kd_nms_per_rad: [0.00241453, 0.00241453, 0.085]
 
 controller_model:
   source: analytic
@@ -49,7 +53,10 @@ controller_model:
 law:
   name: gradient-optimal
   settings:
-    zeta: 1.0e-8               # weight on beta_k^2 in eq. 30
+    # Weight on beta_k^2 in eq. 30. The fit found it not identifiable (the
+    # whole range 1e-4 .. 1e8 moves the objective by 1e-5): the paper's
+    # "small" value stands.
+    zeta: 1.0e-8
     first_beta_relative: 0.1   # the paper's beta, G normalised (assumption IV)
     first_trials: 1
 
