@@ -3,6 +3,8 @@
 # (eq. 35 after a fixed first step beta = 0.1, G normalised) reproduce
 # Table 3's ratios. The result is scenarios/paper_table3_gilc.yaml.
 #   build/hbird fit scenarios/fit_table3_gilc.yaml
+# The starts are the result of a first fit from mid-range (40 campaigns:
+# kp 2.66e-3, kd 2.41e-3, residuals -10%, +9%, -19.5%); this one refines it.
 name: fit_table3_gilc
 description: Calibrates the PD loop of paper_table3_gilc against Table 3 (G-ILC)
 seed: 0
@@ -38,13 +40,13 @@ law:
 fit:
   parameters:
     # N m/rad and N m s/rad; yaw keeps the shipped gains (its reference is 0).
-    feedback.kp_nm_per_rad: {range: [0.0005, 0.2], log: true, format: "[{}, {}, 0.2]"}
-    feedback.kd_nms_per_rad: {range: [0.001, 0.3], log: true, format: "[{}, {}, 0.085]"}
+    feedback.kp_nm_per_rad: {range: [0.0005, 0.2], log: true, start: 0.00265557, format: "[{}, {}, 0.2]"}
+    feedback.kd_nms_per_rad: {range: [0.001, 0.3], log: true, start: 0.00241453, format: "[{}, {}, 0.085]"}
     # eq. 35's zeta (the paper: "small", no value), rad^6 / (N m)^4: once
     # ||G G^T e||^2 falls to its size it shortens the steps.
     law.settings.zeta: {range: [1.0e-4, 1.0e8], log: true}
   target: {table: table3-gilc, channel: pitch}
-  optimiser: {algorithm: bobyqa, max_evaluations: 40, seed: 1}
+  optimiser: {algorithm: bobyqa, max_evaluations: 60, seed: 1}
 
 output:
   directory: runs/fit_table3_gilc

@@ -1,14 +1,11 @@
 # `hbird fit` against the paper's Table 4 (the experiment, with the gust),
-# NO-ILC with Q_k (Q = 0.1, R and the growth of Q_k from Table 3): fits the growth of Q_k (Q = 0.1 and R as calibrated on Table 3) and the strength of the part of the wind that does
-# not repeat from trial to trial - the stand's air is never the same twice,
-# which is what stops learning at Table 4's plateau. That strength is the
-# body's drag area CdA (aerodynamics.drag_area_m2: the README's estimate is
-# 0.01 m^2, order of magnitude) under moderate Dryden turbulence, a new
-# realisation each trial. The loop is the one calibrated on Table 3.
+# NO-ILC with Q = 0.1 (the paper's) and Q_k = Q q_growth^(k-1): fits R (the
+# paper gives none) and the growth of Q_k, on the stand as fitted for
+# Table 4's G-ILC (scenarios/paper_table4_gilc.yaml: loop and gust scale).
 # The result is scenarios/paper_table4_noilc.yaml.
 #   build/hbird fit scenarios/fit_table4_noilc.yaml
 name: fit_table4_noilc
-description: Calibrates paper_table4_noilc against Table 4 (NO-ILC, with disturbance)
+description: Calibrates paper_table4_noilc against Table 4 (NO-ILC, with disturbance), on the Table 4 G-ILC stand
 seed: 0
 trials: 10
 
@@ -26,12 +23,10 @@ reference:
   pitch: {type: sine, amplitude_rad: 0.096, start_s: 1.0, period_s: 8.0}
   yaw:   {type: zero}
 
-# Calibrated on Table 3 (scenarios/paper_table3_gilc.yaml): w_n 0.50 rad/s,
-# damping ratio 0.23.
 feedback:
   enabled: true
-  kp_nm_per_rad: [0.00265557, 0.00265557, 0.2]
-  kd_nms_per_rad: [0.00241453, 0.00241453, 0.085]
+  kp_nm_per_rad: [0.00350618, 0.00350618, 0.2]
+  kd_nms_per_rad: [0.000500383, 0.000500383, 0.085]
 
 controller_model:
   source: analytic
@@ -39,29 +34,20 @@ controller_model:
 
 law:
   name: norm-optimal
-  settings: {q: 0.1, r: 2.3e4, q_growth: 1.4, solver: 1}
+  settings: {q: 0.1, r: 2.5e4, q_growth: 1.1, solver: 1}
 
 disturbances:
-  # The paper's injected torque (repeating), as in paper_*_gust.yaml.
+  # The paper's injected torque, exp(-0.1 t) (sin t, cos t, 0) for 2..6 s,
+  # repeating; scale as fitted for Table 4's G-ILC.
   - type: paper_gust
-    scale_nm: 0.005
+    scale_nm: 1.71193e-4
     frame: body
     repeating: true
-  # The air of the lab: turbulence only (no mean wind), new every trial.
-  - type: dryden
-    severity: moderate
-    height_m: 6.096
-    airspeed_floor_mps: 1.0
-    wind_mps: [0.0, 0.0, 0.0]
-    repeating: false
-
-aerodynamics:
-  drag_area_m2: 0.003
 
 fit:
   parameters:
-    law.settings.q_growth: {range: [1.0, 3.0], start: 1.4}   # Q_{k+1} / Q_k
-    aerodynamics.drag_area_m2: {range: [1.0e-4, 0.05], log: true, start: 0.003}
+    law.settings.r: {range: [1.0e2, 1.0e7], log: true, start: 2.5e4}   # 1/(N m)^2
+    law.settings.q_growth: {range: [1.0, 3.0], start: 1.1}            # Q_{k+1} / Q_k
   target: {table: table4-noilc, channel: pitch}
   optimiser: {algorithm: bobyqa, max_evaluations: 25, seed: 1}
 

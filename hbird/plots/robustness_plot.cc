@@ -109,9 +109,12 @@ std::optional<std::string> WriteRobustnessPlot(const Json& table,
           fmt::format("{}: final error ratio ||e_K||/||e_1|| (diverged at top; "
                       "ratio 1 = convergence boundary)",
                       table["name"].get<std::string>())));
-  bool log_x = true;
+  bool log_x = true, log_y = heat_map;  // a positive axis spans decades
   for (const auto& [name, points] : groups) {
-    for (const Point& p : points) log_x = log_x && p.x > 0;
+    for (const Point& p : points) {
+      log_x = log_x && p.x > 0;
+      log_y = log_y && p.y > 0;
+    }
   }
   if (!heat_map) {
     script += fmt::format(
@@ -144,7 +147,9 @@ std::optional<std::string> WriteRobustnessPlot(const Json& table,
           "'' index {} using 1:($5 < 1 ? $2 : 1/0) with points pt 2 ps 1.5 "
           "lc rgb 'black' title 'not converging'\n",
           Quoted(name), Quoted(key(coordinates[0])),
-          Quoted(key(coordinates[1])), log_x ? "set logscale x\n" : "",
+          Quoted(key(coordinates[1])),
+          std::string(log_x ? "set logscale x\n" : "") +
+              (log_y ? "set logscale y\n" : ""),
           Quoted(data_path), index, index);
       ++index;
     }

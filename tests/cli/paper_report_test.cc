@@ -1,5 +1,6 @@
-// `hbird paper`: Tables 3 and 4 regenerated from the shipped scenarios, and
-// the targets for the gust scenarios (Table 4's setting).
+// `hbird paper`: Tables 3 and 4 regenerated from the shipped scenarios, the
+// issue's targets for the speed-tuned gust scenarios (Table 4's setting)
+// and for the paper-faithful ones.
 #include "hbird/cli/paper_report.h"
 
 #include <gtest/gtest.h>
@@ -85,7 +86,7 @@ TEST_F(PaperReportTest, GustScenariosMeetTheTargetsAndBeatThePaper) {
   EXPECT_LT(Ratio("paper_gilc_gust", "pitch", 10), 0.574 / 1.277);
 }
 
-TEST_F(PaperReportTest, CsvHoldsEveryPaperValueBesideTheMeasuredOne) {
+TEST_F(PaperReportTest, CsvHoldsThePaperFaithfulAndFastSideBySide) {
   ASSERT_EQ(status_, kExitOk);
   for (const PaperTable& table : PaperTables()) {
     const auto rows = ReadCsv(*out_dir_ / (table.file_stem + ".csv"));
@@ -95,20 +96,45 @@ TEST_F(PaperReportTest, CsvHoldsEveryPaperValueBesideTheMeasuredOne) {
       for (std::size_t i = 0; i < entry.trials.size(); ++i) {
         for (int c = 0; c < 2; ++c, ++row) {
           const auto& cells = rows[row];
+          ASSERT_EQ(cells.size(), 11u);
           EXPECT_EQ(cells[1], entry.scenario);
-          EXPECT_EQ(std::stoi(cells[2]), entry.trials[i]);
-          EXPECT_EQ(cells[3], entry.channels[c]);
-          EXPECT_DOUBLE_EQ(std::stod(cells[4]), entry.paper_values[c][i]);
-          EXPECT_NEAR(std::stod(cells[7]),
-                      Ratio(entry.scenario, entry.channels[c], entry.trials[i]),
+          EXPECT_EQ(cells[2], entry.faithful_scenario);
+          EXPECT_EQ(std::stoi(cells[3]), entry.trials[i]);
+          EXPECT_EQ(cells[4], entry.channels[c]);
+          EXPECT_DOUBLE_EQ(std::stod(cells[5]), entry.paper_values[c][i]);
+          const int trial = entry.trials[i];
+          EXPECT_NEAR(std::stod(cells[9]),
+                      Ratio(entry.faithful_scenario, entry.channels[c], trial),
                       1e-12);
+          EXPECT_NEAR(std::stod(cells[10]),
+                      Ratio(entry.scenario, entry.channels[c], trial), 1e-12);
         }
       }
     }
   }
-  // The paper's own trial-16 NO-ILC ratio is printed beside ours.
-  EXPECT_NE(markdown_->str().find("| 16 | 0.121 |"), std::string::npos)
+  EXPECT_NE(markdown_->str().find("| 16 | 0.0630"), std::string::npos)
       << markdown_->str();
+}
+
+// The targets for the paper-faithful scenarios: Table 3's pitch
+// ratios at trials 3, 6 and 16 within 20% for both laws; Table 4's at
+// trials 3, 7 and 10 within 25% (its scenarios are `hbird fit` output).
+TEST_F(PaperReportTest, FaithfulScenariosReproduceThePaperRatios) {
+  ASSERT_EQ(status_, kExitOk);
+  for (const PaperTable& table : PaperTables()) {
+    const double tolerance = table.file_stem == "table3" ? 0.20 : 0.25;
+    for (const PaperTableEntry& entry : table.entries) {
+      const std::vector<double>& paper = entry.paper_values[0];  // pitch
+      for (std::size_t i = 1; i < entry.trials.size(); ++i) {
+        const double expected = paper[i] / paper[0];
+        const double hbird =
+            Ratio(entry.faithful_scenario, "pitch", entry.trials[i]);
+        EXPECT_NEAR(hbird / expected, 1.0, tolerance)
+            << entry.faithful_scenario << " trial " << entry.trials[i]
+            << ": hbird " << hbird << ", paper " << expected;
+      }
+    }
+  }
 }
 
 }  // namespace
