@@ -24,8 +24,8 @@ reference:
 
 feedback:
   enabled: true
-  kp_nm_per_rad: [0.00265557, 0.00265557, 0.2]
-  kd_nms_per_rad: [0.00241453, 0.00241453, 0.085]
+  kp_nm_per_rad: [0.00263251, 0.00263251, 0.2]
+  kd_nms_per_rad: [0.001, 0.001, 0.085]
 
 controller_model:
   source: analytic

@@ -37,14 +37,16 @@ reference:
   pitch: {type: sine, amplitude_rad: 0.096, start_s: 1.0, period_s: 8.0}
   yaw:   {type: zero}
 
-# From `hbird fit scenarios/fit_table3_gilc.yaml` (40 campaigns): roll/pitch
-# natural frequency sqrt(kp / I) = 0.50 rad/s, damping ratio
-# kd / (2 sqrt(kp I)) = 0.23 - a soft, lightly damped attitude hold, a
-# tenth of the speed-tuned loop's 4.3 rad/s. Yaw keeps the shipped gains.
+# From `hbird fit scenarios/fit_table3_gilc.yaml` (40 campaigns from
+# mid-range, then 60 from there): roll/pitch natural frequency
+# sqrt(kp / I) = 0.50 rad/s, damping ratio kd / (2 sqrt(kp I)) = 0.094 - a
+# soft, lightly damped attitude hold, a ninth of the speed-tuned loop's
+# 4.3 rad/s; kd sits at the lower end of the range the fit allowed.
+# Yaw keeps the shipped gains.
 feedback:
   enabled: true
-  kp_nm_per_rad: [0.00265557, 0.00265557, 0.2]
-  kd_nms_per_rad: [0.00241453, 0.00241453, 0.085]
+  kp_nm_per_rad: [0.00263251, 0.00263251, 0.2]
+  kd_nms_per_rad: [0.001, 0.001, 0.085]
 
 controller_model:
   source: analytic
@@ -53,10 +55,10 @@ controller_model:
 law:
   name: gradient-optimal
   settings:
-    # Weight on beta_k^2 in eq. 30. The fit found it not identifiable (the
-    # whole range 1e-4 .. 1e8 moves the objective by 1e-5): the paper's
-    # "small" value stands.
-    zeta: 1.0e-8
+    # Weight on beta_k^2 in eq. 30 (rad^6 / (N m)^4; the paper: "small").
+    # Fitted, at the top of its range: 1e8 is 5e-4 of ||G G^T e_1||^2
+    # (about 2e11 here), so it only shortens the later, smaller steps.
+    zeta: 1.0e8
     first_beta_relative: 0.1   # the paper's beta, G normalised (assumption IV)
     first_trials: 1
 

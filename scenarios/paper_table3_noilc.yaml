@@ -6,7 +6,7 @@
 # paper's value, and its assumption IV, an iteration-varying weight Q_k:
 # here Q_k = 0.1 * q_growth^(k-1). The paper gives no R; R and the growth of
 # Q_k were calibrated against Table 3 with `hbird fit`
-# (scenarios/fit_table3_noilc.yaml, 25 campaigns). A fixed weight cannot
+# (scenarios/fit_table3_noilc.yaml, 25 campaigns: residuals -6.8%, +3.6%, -1.0%). A fixed weight cannot
 # give Table 3's curve: its error norms are log-convex (the per-trial ratio
 # never falls), while the paper's falls from 0.80 (trials 1-3) to 0.73
 # (3-6).
@@ -38,8 +38,8 @@ reference:
 # Calibrated with G-ILC (paper_table3_gilc.yaml).
 feedback:
   enabled: true
-  kp_nm_per_rad: [0.00265557, 0.00265557, 0.2]
-  kd_nms_per_rad: [0.00241453, 0.00241453, 0.085]
+  kp_nm_per_rad: [0.00263251, 0.00263251, 0.2]
+  kd_nms_per_rad: [0.001, 0.001, 0.085]
 
 controller_model:
   source: analytic
@@ -49,8 +49,8 @@ law:
   name: norm-optimal
   settings:
     q: 0.1             # 1/rad^2, the paper's Q
-    r: 20775.5         # 1/(N m)^2, fitted (the paper gives none)
-    q_growth: 1.38101  # Q_{k+1} / Q_k, fitted (assumption IV)
+    r: 25338.7         # 1/(N m)^2, fitted (the paper gives none)
+    q_growth: 1.40546  # Q_{k+1} / Q_k, fitted (assumption IV)
     solver: 1          # Riccati, O(N); the dense solver agrees (tested)
 
 output:
