@@ -19,6 +19,7 @@
 #include "hbird/plant/plant.h"
 #include "hbird/plots/plots.h"
 #include "hbird/scenario/scenario_file.h"
+#include "hbird/fit/fit_spec.h"
 #include "hbird/sweep/sweep_spec.h"
 
 namespace hbird {
@@ -106,6 +107,12 @@ int ValidateCommand(const std::vector<std::string>& files,
         const SweepSpec spec = LoadSweepSpec(file, overrides, registry);
         cases = fmt::format(", sweep of {} cases", spec.cases.size());
       }
+      // A fit file: its section read and every range end parsed.
+      if (IsFitFile(file)) {
+        const FitSpec spec = LoadFitSpec(file, overrides, registry);
+        cases = fmt::format(", fit of {} parameters to {} trials",
+                            spec.parameters.size(), spec.target.trials.size());
+      }
       const std::vector<std::string> warnings = CheckRunnable(scenario, registry);
       out << fmt::format(
           "{}: ok (law {}, {} trials of {} s, sample period {} s, physics "
@@ -135,6 +142,12 @@ int RunCommand(const RunOptions& options, LawRegistry& registry,
       throw ScenarioError(fmt::format(
           "{}: sweep: this is a sweep file; run it with `hbird sweep {}` "
           "(hbird run would ignore its sweep section)",
+          options.scenario_file, options.scenario_file));
+    }
+    if (IsFitFile(options.scenario_file)) {
+      throw ScenarioError(fmt::format(
+          "{}: fit: this is a fit file; run it with `hbird fit {}` (hbird run "
+          "would ignore its fit section)",
           options.scenario_file, options.scenario_file));
     }
     return kExitOk;
