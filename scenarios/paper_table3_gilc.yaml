@@ -56,8 +56,9 @@ law:
   name: gradient-optimal
   settings:
     # Weight on beta_k^2 in eq. 30 (rad^6 / (N m)^4; the paper: "small").
-    # Fitted, at the top of its range: 1e8 is 5e-4 of ||G G^T e_1||^2
-    # (about 2e11 here), so it only shortens the later, smaller steps.
+    # Fitted, at the top of its range; ||G G^T e_1||^2 is up to
+    # (sigma_max^2 ||e_1||)^2 = (559^2 * 1.92)^2 = 4e11, so zeta only
+    # shortens the later steps, once the error is small.
     zeta: 1.0e8
     first_beta_relative: 0.1   # the paper's beta, G normalised (assumption IV)
     first_trials: 1
