@@ -11,6 +11,7 @@ add_library(hbird_scenario STATIC
   scenario_limits.cc
   scenario_overrides.cc
   scenario_reader.cc
+  stand_preset.cc
   yaml_context.cc
   yaml_scalars.cc
 )
@@ -29,4 +30,5 @@ hbird_install_part(scenario HEADERS
   scenario_keys.h
   scenario_overrides.h
   scenario_schema.h
+  stand_preset.h
 )

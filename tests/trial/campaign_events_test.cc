@@ -138,8 +138,7 @@ std::vector<double> HandMadePitchNorms(const Scenario& base,
   for (int k = 1; k <= base.trials; ++k) {
     const CampaignSetup& flown = k < from ? before : after;
     const CampaignSetup& belief = model_follows ? flown : before;
-    TrialRunner runner(flown.plant(), {base.timing.sample_period_s,
-                                       belief.rows, base.feedback});
+    TrialRunner runner(flown.plant(), TrialSettingsOf(base, belief.rows));
     const TrialRecord record = runner.Run(
         k, TorqueRows(input, belief.num_samples, belief.rows, 0),
         belief.reference);
