@@ -17,6 +17,9 @@ struct PaperTableEntry {
   std::string law_label;                // as the paper prints it
   std::string law_name;                 // the hbird law (canonical name)
   std::string scenario;                 // the shipped scenario reproducing it
+  // hbird with the paper's own law, units and weights (the loop bandwidth,
+  // which the paper does not give, calibrated): scenarios/<faithful>.yaml.
+  std::string faithful_scenario;
   std::vector<int> trials;              // the trials the paper reports
   std::array<std::string, 2> channels;  // hbird channel names, e.g. pitch
   std::array<std::string, 2> channel_labels;  // the paper's column headings
@@ -40,6 +43,9 @@ const PaperTable* FindPaperTable(int table);
 // resolved scenario names it), or nullptr: no table, or the table has no
 // row for that law.
 const PaperTableEntry* FindPaperEntry(int table, const std::string& law_name);
+  // hbird with the paper's own law, units and weights (the loop bandwidth,
+  // which the paper does not give, calibrated): scenarios/<faithful>.yaml.
+  std::string faithful_scenario;
 
 }  // namespace hbird
 

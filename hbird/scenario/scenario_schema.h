@@ -414,6 +414,7 @@ void Serialize(Archive* a, Scenario* s) {
   a->Visit(SectionList("events", &s->events,
                        "changes between trials (scenario_events.h)"));
   a->Visit(Ignored("sweep", "sweep section of sweep files (sweep_spec.h)"));
+  a->Visit(Ignored("fit", "fit section of fit files (fit/fit_spec.h)"));
   a->Check(s, &CheckModelFileExists);  // last: it is about the machine
 }
 
