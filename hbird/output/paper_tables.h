@@ -43,9 +43,6 @@ const PaperTable* FindPaperTable(int table);
 // resolved scenario names it), or nullptr: no table, or the table has no
 // row for that law.
 const PaperTableEntry* FindPaperEntry(int table, const std::string& law_name);
-  // hbird with the paper's own law, units and weights (the loop bandwidth,
-  // which the paper does not give, calibrated): scenarios/<faithful>.yaml.
-  std::string faithful_scenario;
 
 }  // namespace hbird
 

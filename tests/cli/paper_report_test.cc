@@ -91,8 +91,9 @@ TEST_F(PaperReportTest, CsvHoldsThePaperFaithfulAndFastSideBySide) {
   for (const PaperTable& table : PaperTables()) {
     const auto rows = ReadCsv(*out_dir_ / (table.file_stem + ".csv"));
     ASSERT_EQ(rows.size(), 1u + 2 * 4 * 2) << table.file_stem;  // header + rows
-    EXPECT_EQ(rows[0][4], "paper_error_2norm_rad");
-    EXPECT_EQ(rows[0][5], "measured_error_2norm_rad");
+    EXPECT_EQ(rows[0][5], "paper_error_2norm_rad");
+    EXPECT_EQ(rows[0][6], "faithful_error_2norm_rad");
+    EXPECT_EQ(rows[0][7], "fast_error_2norm_rad");
     std::size_t row = 1;
     for (const PaperTableEntry& entry : table.entries) {
       for (std::size_t i = 0; i < entry.trials.size(); ++i) {
