@@ -1,3 +1,7 @@
+// The reader archive and one Read overload per field rule. Over 600 lines
+// because ReadArchive must see every rule's overload; the next rule to be
+// added should move the event assignments (AssignmentsRule) and the
+// reference terms into files of their own with a shared header.
 #include "hbird/scenario/scenario_reader.h"
 
 #include <fmt/format.h>
