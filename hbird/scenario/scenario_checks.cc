@@ -103,7 +103,11 @@ namespace {
 // is accepted with a note. A word for a setting that takes numbers fails.
 void ResolveChoiceWords(LawSettings* law, const Checker& checker) {
   const LawInfo& info = *checker.registry().Find(law->name);
-  for (auto& [key, values] : law->settings) {
+  for (auto& setting : law->settings) {
+    // Not a structured binding: clang 14 (the fuzz and sanitizer trees)
+    // cannot capture one in a lambda.
+    const std::string& key = setting.first;
+    std::vector<double>& values = setting.second;
     const NodeRef entry = checker.Ref(JoinPath("law.settings", key));
     const auto spec = std::find_if(
         info.settings.begin(), info.settings.end(),
