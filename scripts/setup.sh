@@ -18,6 +18,7 @@ packages=(
   libmatio-dev  # run.mat / sweep.mat (hbird/matfile)
   libpng-dev    # the browser test reads its screenshot
   libnlopt-cxx-dev  # hbird fit: derivative-free optimisers (BOBYQA, Nelder-Mead)
+  mkdocs  # scripts/docs.sh: the documentation site (strict build in CI)
   chromium      # the browser test of report.html (headless, no network)
   # scripts/fuzz.sh: clang 14 and its runtime libraries (libFuzzer, ASan, UBSan)
   clang libclang-rt-14-dev
