@@ -40,8 +40,8 @@ export COLUMNS=100  # help and schema text wrap to the terminal: fix its width
   "$hbird" --help
   echo '```'
   # The subcommands in the order --help lists them (the lines after
-  # "SUBCOMMANDS:", first word each).
-  "$hbird" --help | awk '/^SUBCOMMANDS:/{on=1; next} on && NF {print $1}' |
+  # "Subcommands:", first word each).
+  "$hbird" --help | awk '/^Subcommands:/{on=1; next} on && NF {print $1}' |
     while read -r command; do
       echo
       echo "## hbird $command"
