@@ -166,7 +166,12 @@ if(HBIRD_BUILD_PYTHON)
                    ${PROJECT_SOURCE_DIR}/examples/python/convergence.py
                    --set trials=4 --set timing.trial_length_s=2
                    --out ${CMAKE_CURRENT_BINARY_DIR}/convergence_python.png)
-  set_tests_properties(python_module python_example PROPERTIES
+  # The walkthrough (examples/python/walkthrough.py), short: 4 trials.
+  add_test(NAME python_walkthrough
+           COMMAND ${HBIRD_PYTHON_EXECUTABLE}
+                   ${PROJECT_SOURCE_DIR}/examples/python/walkthrough.py
+                   --trials 4 --out ${CMAKE_CURRENT_BINARY_DIR}/walkthrough)
+  set_tests_properties(python_module python_example python_walkthrough PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HBIRD_SOURCE_DIR=${PROJECT_SOURCE_DIR};HBIRD_BINARY=$<TARGET_FILE:hbird_cli>;MPLBACKEND=Agg"
     TIMEOUT 300)
 endif()

@@ -208,7 +208,8 @@ int main(int argc, char** argv) {
   sweep->add_option("FILE", sweep_options.file, "Sweep YAML file")->required();
   sweep->add_option("--out", sweep_options.output_directory,
                     "Output directory (default: <output.directory>_sweep)");
-  sweep->add_option("--workers,-j", sweep_options.workers,
+  // --jobs as render has it; --workers, the first name, stays an alias.
+  sweep->add_option("--jobs,-j,--workers", sweep_options.workers,
                     "Campaigns at once (default: every hardware thread)");
   sweep
       ->add_option("--shard", sweep_shard,

@@ -64,7 +64,7 @@ int SweepCommand(SweepOptions options, const std::string& shard_text,
   return RunReportingErrors(err, kExitRuntimeFailure, [&] {
     if (!shard_text.empty()) options.shard = ParseShard(shard_text);
     if (options.workers < 0) {
-      throw ScenarioError(fmt::format("--workers {}: expected an integer >= 1",
+      throw ScenarioError(fmt::format("--jobs {}: expected an integer >= 1",
                                       options.workers));
     }
     const SweepOutcome outcome = RunSweep(options, registry, err);
