@@ -61,7 +61,7 @@ def _wheel_tag():
     return f"{interpreter}-{interpreter}-{platform}"
 
 
-def _build_module(build_dir):
+def _build_module(build_dir, configured):
     configure = [
         "cmake", "-S", str(ROOT), "-B", str(build_dir),
         "-DCMAKE_BUILD_TYPE=Release",
@@ -69,7 +69,9 @@ def _build_module(build_dir):
     ]
     build = ["cmake", "--build", str(build_dir), "--target", "hbird_python",
              f"-j{os.cpu_count() or 1}"]
-    for command in (configure, build):
+    # A tree configured already (HBIRD_PIP_BUILD_DIR, e.g. the test suite's
+    # own build) is only brought up to date.
+    for command in ([build] if configured else [configure, build]):
         if subprocess.run(command).returncode != 0:
             raise BuildError(f"'{' '.join(command)}' failed (its output is above)")
     suffix = sysconfig.get_config_var("EXT_SUFFIX")
@@ -127,8 +129,9 @@ def prepare_metadata_for_build_wheel(metadata_directory, config_settings=None):
 
 def build_wheel(wheel_directory, config_settings=None, metadata_directory=None):
     _check_numpy()
-    build_dir = ROOT / "build" / f"pip-{_wheel_tag()}"
-    module = _build_module(build_dir)
+    given = os.environ.get("HBIRD_PIP_BUILD_DIR")
+    build_dir = pathlib.Path(given) if given else ROOT / "build" / f"pip-{_wheel_tag()}"
+    module = _build_module(build_dir, configured=bool(given))
     files = {module.name: module.read_bytes()}
     stubs = ROOT / "hbird" / "python" / "hbird.pyi"
     if stubs.is_file():

@@ -13,6 +13,7 @@ packages=(
   parallel  # GNU parallel: the sharded-sweep test and docs
   # The Python module, its tests and example (Debian's python3 has numpy).
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
+  python3-venv python3-pip  # pip install . (tests/python/pip_install_test.sh)
   python3-scipy  # examples/python: Cholesky factor and triangular solves
   libopenblas0-pthread  # numpy's BLAS: the reference one makes Python laws slow
   libmatio-dev  # run.mat / sweep.mat (hbird/matfile)

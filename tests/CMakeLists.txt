@@ -166,6 +166,12 @@ if(HBIRD_BUILD_PYTHON)
                    ${PROJECT_SOURCE_DIR}/examples/python/convergence.py
                    --set trials=4 --set timing.trial_length_s=2
                    --out ${CMAKE_CURRENT_BINARY_DIR}/convergence_python.png)
+  # pip install . into a fresh venv (the suite's build tree reused).
+  add_test(NAME python_pip_install
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install_test.sh
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                   ${HBIRD_PYTHON_EXECUTABLE})
+  set_tests_properties(python_pip_install PROPERTIES TIMEOUT 300 LABELS install)
   # The walkthrough (examples/python/walkthrough.py), short: 4 trials.
   add_test(NAME python_walkthrough
            COMMAND ${HBIRD_PYTHON_EXECUTABLE}

@@ -287,6 +287,7 @@ int RunCommand(const RunOptions& options, LawRegistry& registry,
              .lexically_normal()
              .string()
       << "\n";
+  if (report_code == kExitOk) PrintReportPath(writer->directory(), out);
   if (result.diverged || any_diverged) {
     PrintError(err, result.divergence_message.empty()
                         ? std::string("a trial diverged")

@@ -1,5 +1,6 @@
 #include "hbird/cli/report_command.h"
 
+#include <filesystem>
 #include <optional>
 #include <ostream>
 
@@ -72,6 +73,17 @@ int WriteReportsAfterRun(const ReportOptions& options, std::ostream& err) {
   } catch (const std::exception& error) {
     PrintError(err, error.what());
     return kExitRuntimeFailure;
+  }
+}
+
+void PrintReportPath(const std::string& directory, std::ostream& out) {
+  const std::filesystem::path page =
+      std::filesystem::absolute(std::filesystem::path(directory) /
+                                "report.html")
+          .lexically_normal();
+  std::error_code error;
+  if (std::filesystem::is_regular_file(page, error)) {
+    out << "report: " << page.string() << "\n";
   }
 }
 

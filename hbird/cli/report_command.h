@@ -34,6 +34,10 @@ int ReportCommand(const ReportOptions& options, std::ostream& out,
 // kExitRuntimeFailure for a .mat file that was asked for.
 int WriteReportsAfterRun(const ReportOptions& options, std::ostream& err);
 
+// "report: /abs/DIR/report.html" on `out` when the page is there, so a run
+// or sweep ends by saying which file to open.
+void PrintReportPath(const std::string& directory, std::ostream& out);
+
 }  // namespace hbird
 
 #endif  // HBIRD_CLI_REPORT_COMMAND_H_

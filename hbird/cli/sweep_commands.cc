@@ -64,13 +64,14 @@ int SweepCommand(SweepOptions options, const std::string& shard_text,
   return RunReportingErrors(err, kExitRuntimeFailure, [&] {
     if (!shard_text.empty()) options.shard = ParseShard(shard_text);
     if (options.workers < 0) {
-      throw ScenarioError(fmt::format("--jobs {}: expected an integer >= 1",
-                                      options.workers));
+      throw ScenarioError(
+          fmt::format("--jobs {}: expected an integer >= 1", options.workers));
     }
     const SweepOutcome outcome = RunSweep(options, registry, err);
     const int code = Report(outcome, options.resume_command, out, err);
     const int report_code = WriteReportsAfterRun(
         {outcome.directory, write_mat, {options.file, options.overrides}}, err);
+    PrintReportPath(outcome.directory, out);
     return code != kExitOk ? code : report_code;
   });
 }
@@ -83,6 +84,7 @@ int MergeCommand(const std::vector<std::string>& directories,
     const int code = Report(outcome, "", out, err);
     const int report_code =
         WriteReportsAfterRun({outcome.directory, write_mat, {}}, err);
+    PrintReportPath(outcome.directory, out);
     return code != kExitOk ? code : report_code;
   });
 }
