@@ -66,6 +66,7 @@ set(HBIRD_TEST_PLUGINS hbird_test_laws_plugin hbird_test_no_symbol_plugin
 target_compile_definitions(hbird_laws_tests PRIVATE ${HBIRD_TEST_PLUGIN_DEFINITIONS})
 add_dependencies(hbird_laws_tests ${HBIRD_TEST_PLUGINS})
 hbird_part_tests(scenario SOURCES
+  scenario/shipped_files_test.cc
   scenario/scenario_file_test.cc
   scenario/scenario_limits_test.cc
   scenario/scenario_schema_test.cc
@@ -118,6 +119,7 @@ hbird_part_tests(cli SOURCES
   cli/command_errors_test.cc
   cli/commands_test.cc
   cli/hbird_cli_test.cc
+  cli/new_command_test.cc
   cli/output_safety_test.cc
   cli/paper_report_test.cc
   cli/plugin_cli_test.cc

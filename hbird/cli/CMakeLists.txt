@@ -5,6 +5,7 @@ add_library(hbird_commands STATIC
   command_suggestions.cc
   commands.cc
   fit_command.cc
+  new_command.cc
   paper_report.cc
   render_command.cc
   report_command.cc

@@ -16,6 +16,7 @@
 #include "hbird/cli/command_suggestions.h"
 #include "hbird/cli/commands.h"
 #include "hbird/cli/fit_command.h"
+#include "hbird/cli/new_command.h"
 #include "hbird/cli/paper_report.h"
 #include "hbird/cli/render_command.h"
 #include "hbird/cli/report_command.h"
@@ -127,6 +128,17 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
 
   add_plugin_option(replay);
+
+  CLI::App* new_scenario = app.add_subcommand(
+      "new", "Start a scenario of your own from a shipped one (NAME.yaml)");
+  hbird::NewOptions new_options;
+  new_scenario->add_option("NAME", new_options.name, "The scenario's name")
+      ->required();
+  new_scenario->add_option(
+      "--from", new_options.from,
+      "A shipped scenario's name (default paper_noilc) or a scenario file");
+  new_scenario->add_option("--out", new_options.output_file,
+                           "The file to write (default NAME.yaml here)");
 
   CLI::App* schema = app.add_subcommand(
       "schema", "List every scenario key with its type, default and unit");
@@ -325,6 +337,10 @@ int main(int argc, char** argv) {
         if (replay->parsed()) {
           return hbird::ReplayCommand(replay_options, *registry, std::cout,
                                       std::cerr);
+        }
+        if (new_scenario->parsed()) {
+          return hbird::NewCommand(new_options, *registry, std::cout,
+                                   std::cerr);
         }
         if (schema->parsed()) {
           hbird::PrintSchema(std::cout, schema_markdown);

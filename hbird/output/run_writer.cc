@@ -14,6 +14,7 @@
 #include "hbird/base/csv_cell.h"
 #include "hbird/base/json_number.h"
 #include "hbird/base/sha256.h"
+#include "hbird/base/text_file.h"
 #include "hbird/base/version.h"
 #include "hbird/output/previous_results.h"
 #include "hbird/output/trial_csv_columns.h"
@@ -153,6 +154,17 @@ void CreateDirectory(const std::string& directory) {
   }
 }
 
+// The plant read this file a moment ago; a writer built without a flyable
+// model (a test's record) has no model to hash, and says so by "".
+std::string ModelSha256(const std::string& model_file) {
+  try {
+    return Sha256Hex(
+        ReadTextFile(model_file, kMaxScenarioFileBytes, "model file"));
+  } catch (const TextFileError&) {
+    return "";
+  }
+}
+
 }  // namespace
 
 RunWriter::RunWriter(const Scenario& scenario, std::string directory,
@@ -177,6 +189,7 @@ RunWriter::RunWriter(const Scenario& scenario, std::string directory,
       EmitResolved(scenario, /*include_output_directory=*/false);
   provenance_ = Provenance{kVersion, mj_versionString(), Sha256Hex(resolved),
                            scenario.seed, std::move(plugins)};
+  provenance_.model_sha256 = ModelSha256(scenario.plant.model_file);
   WriteFileAtomically(PathOf(kScenarioFile), resolved);
   WriteTrialsCsv();
   WriteTiming();
@@ -231,6 +244,7 @@ void RunWriter::WriteSummary() const {
       {"hbird_version", provenance_.hbird_version},
       {"mujoco_version", provenance_.mujoco_version},
       {"scenario_sha256", provenance_.scenario_sha256},
+      {"model_sha256", provenance_.model_sha256},
       {"seed", provenance_.seed},
   };
   // Only when there are any: runs without plugins read as before.

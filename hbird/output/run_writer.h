@@ -31,6 +31,9 @@ struct Provenance {
   std::string scenario_sha256;  // of scenario.yaml as written
   std::uint64_t seed = 0;
   std::vector<PluginRecord> plugins;  // law plugins loaded (path, SHA-256)
+  // Of the MJCF file (plant.model_file), which the resolved scenario may
+  // name only by its bare name (scenario/shipped_files.h).
+  std::string model_sha256;
 };
 
 class RunWriter {

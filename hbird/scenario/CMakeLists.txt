@@ -3,6 +3,7 @@
 add_library(hbird_scenario STATIC
   disturbance_types.cc
   event_assignments_reader.cc
+  shipped_files.cc
   reference_keys.cc
   scenario_checks.cc
   scenario_emitter.cc
@@ -18,11 +19,17 @@ add_library(hbird_scenario STATIC
 )
 target_link_libraries(hbird_scenario PUBLIC hbird_base hbird_laws hbird_reference yaml-cpp)
 target_compile_options(hbird_scenario PRIVATE ${HBIRD_WARNINGS})
+# shipped_files.cc: where hbird's models and scenarios are (installed,
+# source tree).
+target_compile_definitions(hbird_scenario PRIVATE
+  HBIRD_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/hbird"
+  HBIRD_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}")
 
 # Installed as hbird::scenario (hbirdConfig.cmake), headers under include/hbird/scenario.
 hbird_install_part(scenario HEADERS
   disturbance_types.h
   field_rules.h
+  shipped_files.h
   scenario.h
   scenario_emitter.h
   scenario_error.h

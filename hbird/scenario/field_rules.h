@@ -93,10 +93,11 @@ struct NameChoiceRule {
   const std::vector<std::string>& (*names)();
 };
 
-// A file name, relative to the scenario file (to the working directory when
-// given by --set), made absolute; `default_relative` when absent.
+// An MJCF model path: relative to the scenario file (to the working
+// directory when given by --set), made absolute; a bare name not found there
+// is looked up as shipped_files.h says, and so is `default_name`.
 struct ModelFileRule {
-  const char* default_relative;
+  const char* default_name;
 };
 
 // Trial numbers in [1, trials] or "last" (kLastTrial).

@@ -11,6 +11,7 @@
 #include "hbird/scenario/scenario_emitter.h"
 #include "hbird/scenario/scenario_reader.h"
 #include "hbird/scenario/scenario_schema.h"
+#include "hbird/scenario/shipped_files.h"
 #include "hbird/scenario/stand_preset.h"
 #include "hbird/scenario/yaml_scalars.h"
 
@@ -215,10 +216,30 @@ void CheckModelFileExists(Scenario* scenario, const Checker& checker) {
                           path);
   }
   if (!std::filesystem::is_regular_file(status)) {
-    checker.Fail(ref, ref.present ? "model file not found: " + path
-                                  : "default model file not found: " + path +
-                                        " (set plant.model_file)");
+    if (ref.present) checker.Fail(ref, "model file not found: " + path);
+    std::string searched;
+    for (const std::filesystem::path& directory :
+         ModelSearchDirectories(checker.scenario_dir())) {
+      searched += ", " + directory.lexically_normal().string();
+    }
+    checker.Fail(ref, std::string("the stand model ") + kStandModelName +
+                          " is not next to the scenario nor in hbird's model "
+                          "directories (" +
+                          searched.substr(2) + "); set plant.model_file");
   }
+}
+
+// Without the stabiliser each axis is a free double integrator: a gust
+// pushes it away for good and the law has to learn the recovery as well.
+// Not an error (the open stand is a legitimate study), but rarely meant.
+void NoteOpenStandUnderDisturbance(Scenario* scenario, const Checker& checker) {
+  if (scenario->feedback.enabled || scenario->disturbances.empty()) return;
+  checker.Note(
+      "feedback.enabled is false: the law flies the open stand (a free "
+      "double integrator per axis), which the disturbances push away for "
+      "good; the paper scenarios learn on a PD-stabilised stand "
+      "(feedback: {enabled: true, kp_nm_per_rad, kd_nms_per_rad}, e.g. "
+      "scenarios/paper_gilc_gust.yaml)");
 }
 
 // The preset is read first; the keys after it overwrite what it set only

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "hbird/scenario/scenario_schema.h"
+#include "hbird/scenario/shipped_files.h"
 
 namespace hbird {
 namespace {
@@ -205,7 +206,7 @@ void WriteValue(YAML::Emitter* out, const NameChoiceRule&,
 
 void WriteValue(YAML::Emitter* out, const ModelFileRule&,
                 const std::string& value) {
-  *out << YAML::DoubleQuoted << value;
+  *out << YAML::DoubleQuoted << PortableModelPath(value);
 }
 
 void WriteValue(YAML::Emitter* out, TrialListRule,

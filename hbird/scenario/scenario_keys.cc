@@ -80,7 +80,7 @@ std::string DefaultText(const FieldSpec<std::string, TextRule>& field) {
   return out.c_str();
 }
 std::string DefaultText(const FieldSpec<std::string, ModelFileRule>& field) {
-  return field.rule.default_relative;
+  return field.rule.default_name;
 }
 
 // The reference types that take each term key, for its description.

@@ -17,6 +17,7 @@
 #include "hbird/scenario/event_assignments_reader.h"
 #include "hbird/scenario/scenario_limits.h"
 #include "hbird/scenario/scenario_schema.h"
+#include "hbird/scenario/shipped_files.h"
 #include "hbird/scenario/yaml_scalars.h"
 
 namespace hbird {
@@ -173,16 +174,15 @@ void Read(const Checker& c, const NodeRef& ref, const NameChoiceRule& rule,
 
 // Relative paths are relative to the scenario file, except on the command
 // line (--set), where the shell's directory is what the user sees.
+// A bare name not found there is looked up in hbird's model directories
+// (shipped_files.h).
 void Read(const Checker& c, const NodeRef& ref, const ModelFileRule& rule,
           std::string* value) {
   const std::string text =
-      ref.present ? ReadText(c, ref) : std::string(rule.default_relative);
+      ref.present ? ReadText(c, ref) : std::string(rule.default_name);
   if (text.empty()) c.Fail(ref, "expected a file name, got nothing");
-  fs::path path(text);
-  if (path.is_relative() && !(ref.present && c.context().FromOverride(ref))) {
-    path = c.scenario_dir() / path;
-  }
-  *value = fs::absolute(path).lexically_normal().string();
+  *value = ResolveModelPath(text, c.scenario_dir(),
+                            ref.present && c.context().FromOverride(ref));
 }
 
 void ReadTrialList(const Checker& c, const NodeRef& ref, int trials,

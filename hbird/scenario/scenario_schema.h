@@ -15,6 +15,7 @@
 #include "hbird/scenario/disturbance_types.h"
 #include "hbird/scenario/field_rules.h"
 #include "hbird/scenario/scenario.h"
+#include "hbird/scenario/shipped_files.h"
 
 namespace hbird {
 // The keys a reference term of `type` takes: the window keys and its own.
@@ -79,15 +80,15 @@ void CheckLawSettings(LawSettings* law, const Checker& checker);
 void CheckRenderLayout(RenderSettings* render, const Checker& checker);
 void DefaultOutputDirectory(Scenario* scenario, const Checker& checker);
 void CheckModelFileExists(Scenario* scenario, const Checker& checker);
+void NoteOpenStandUnderDisturbance(Scenario* scenario, const Checker& checker);
 // stand.preset sets the keys it owns before they are read (stand_preset.h).
 void ApplyStandPreset(StandSettings* stand, const Checker& checker);
 void ApplyStandPresetElsewhere(Scenario* scenario, const Checker& checker);
 
 template <typename Archive>
 void Serialize(Archive* a, PlantSettings* s) {
-  a->Visit(Field("model_file", &s->model_file,
-                 ModelFileRule{"../models/hummingbird_stand.xml"}, "",
-                 "MJCF file of the stand, relative to the scenario file"));
+  a->Visit(Field("model_file", &s->model_file, ModelFileRule{kStandModelName},
+                 "", "MJCF file of the stand, relative to the scenario file"));
   a->Visit(Field("timestep_s", &s->timestep_s, kPositive, "s", "physics step"));
   a->Visit(Field("integrator", &s->integrator,
                  ChoiceRule<Integrator>{kIntegratorChoices}, "",
@@ -406,6 +407,7 @@ void Serialize(Archive* a, Scenario* s) {
   a->Visit(Section("render", &s->render, "hbird run --render, hbird render"));
   a->Visit(
       TypedList("disturbances", &s->disturbances, "wrench sources, summed"));
+  a->Check(s, &NoteOpenStandUnderDisturbance);
   a->Visit(Section("aerodynamics", &s->aerodynamics,
                    "how wind becomes force and torque"));
   a->Visit(Section("measurement", &s->measurement,

@@ -536,5 +536,29 @@ TEST_F(ScenarioFileTest, ThePapersLawNamesAreAliases) {
   EXPECT_EQ(s.law.settings.count("zeta"), 1u);  // its defaults filled in
 }
 
+TEST_F(ScenarioFileTest, AGustOnTheOpenStandGetsANoteNamingTheStabiliser) {
+  const std::string gust =
+      "disturbances:\n  - {type: rectangular_gust, force_n: [0, 2, 0], "
+      "start_s: 3, duration_s: 0.5}\n";
+  const Scenario open =
+      LoadScenarioFile(Write("scenarios/open.yaml", "name: open\n" + gust),
+                       testing::BuiltinLaws());
+  ASSERT_EQ(open.notes.lines.size(), 1u);
+  EXPECT_NE(open.notes.lines[0].find("feedback.enabled is false"),
+            std::string::npos);
+  EXPECT_NE(open.notes.lines[0].find("feedback: {enabled: true"),
+            std::string::npos);
+  const Scenario closed = LoadScenarioFile(
+      Write("scenarios/closed.yaml",
+            "name: closed\nfeedback: {enabled: true, kp_nm_per_rad: 0.2, "
+            "kd_nms_per_rad: 0.065}\n" +
+                gust),
+      testing::BuiltinLaws());
+  EXPECT_TRUE(closed.notes.lines.empty());
+  const Scenario calm = LoadScenarioFile(
+      Write("scenarios/calm.yaml", "name: calm\n"), testing::BuiltinLaws());
+  EXPECT_TRUE(calm.notes.lines.empty());
+}
+
 }  // namespace
 }  // namespace hbird

@@ -1,0 +1,130 @@
+#include "hbird/cli/new_command.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <ostream>
+#include <regex>
+
+#include "hbird/base/atomic_file.h"
+#include "hbird/base/exit_code.h"
+#include "hbird/base/shell_quote.h"
+#include "hbird/base/text_file.h"
+#include "hbird/base/version.h"
+#include "hbird/cli/command_errors.h"
+#include "hbird/scenario/scenario_error.h"
+#include "hbird/scenario/scenario_file.h"
+#include "hbird/scenario/shipped_files.h"
+
+namespace hbird {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Names that are one file name on every system: no path, no spaces, no
+// characters a shell or a file system treats specially.
+bool IsPlainName(const std::string& name) {
+  static const std::regex plain("[A-Za-z0-9][A-Za-z0-9_.-]{0,63}");
+  return std::regex_match(name, plain) && name.find("..") == std::string::npos;
+}
+
+// The template's text: a shipped scenario by name, else a file.
+std::pair<std::string, std::string> TemplateText(const std::string& from) {
+  std::string path = FindShippedScenario(from);
+  if (path.empty()) {
+    if (!fs::exists(from)) {
+      throw ScenarioError(fmt::format(
+          "--from {}: expected the name of a shipped scenario (see the list "
+          "in the docs, e.g. paper_gilc) or a scenario file",
+          from));
+    }
+    path = from;
+  }
+  return {path, ReadTextFile(path, kMaxScenarioFileBytes, "scenario file")};
+}
+
+// The template with its name replaced and a first line saying where it
+// came from; a template without a `name:` line gets one.
+std::string Retitled(const std::string& text, const std::string& name,
+                     const std::string& from) {
+  static const std::regex name_line("^name:[^\\n]*", std::regex::multiline);
+  const std::string header = fmt::format(
+      "# {}: made by `hbird new` (hbird {}) from {}. Check it with\n"
+      "# `hbird validate {}.yaml`; every key: `hbird schema`.\n",
+      name, kVersion, from, name);
+  if (std::regex_search(text, name_line)) {
+    return header + std::regex_replace(text, name_line, "name: " + name,
+                                       std::regex_constants::format_first_only);
+  }
+  return header + "name: " + name + "\n" + text;
+}
+
+// Creates `path` exclusively (never over a file, never through a link).
+void WriteNewFile(const std::string& path, const std::string& text) {
+  const int fd = open(
+      path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    const int error = errno;
+    throw ScenarioError(
+        error == EEXIST
+            ? fmt::format("{}: already exists; choose another NAME or --out",
+                          path)
+            : fmt::format("{}: cannot create ({})", path, strerror(error)));
+  }
+  std::size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t n = write(fd, text.data() + written, text.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = errno;
+      close(fd);
+      unlink(path.c_str());
+      throw OutputError(
+          fmt::format("{}: write failed ({})", path, strerror(error)));
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (close(fd) != 0) {
+    const int error = errno;
+    unlink(path.c_str());
+    throw OutputError(
+        fmt::format("{}: write failed ({})", path, strerror(error)));
+  }
+}
+
+}  // namespace
+
+int NewCommand(const NewOptions& options, LawRegistry& registry,
+               std::ostream& out, std::ostream& err) {
+  return RunReportingErrors(err, kExitBadInput, [&] {
+    if (!IsPlainName(options.name)) {
+      throw ScenarioError(fmt::format(
+          "new {}: expected a name of letters, digits, '_', '-' or '.' "
+          "(at most 64, no path), as it becomes the file and run directory",
+          options.name));
+    }
+    const auto [template_path, text] = TemplateText(options.from);
+    const std::string path = options.output_file.empty()
+                                 ? options.name + ".yaml"
+                                 : options.output_file;
+    WriteNewFile(path, Retitled(text, options.name, options.from));
+    try {
+      LoadScenarioFile(path, registry);  // as `run` reads it, from here
+    } catch (...) {
+      std::error_code ignored;
+      fs::remove(path, ignored);  // ours: written a moment ago
+      throw;
+    }
+    out << "new scenario: " << fs::absolute(path).lexically_normal().string()
+        << "\n"
+        << "next: hbird validate " << ShellQuote(path) << " && hbird run "
+        << ShellQuote(path) << "\n";
+    return kExitOk;
+  });
+}
+
+}  // namespace hbird
