@@ -126,6 +126,7 @@ hbird_part_tests(cli SOURCES
   cli/render_command_test.cc
   cli/report_command_test.cc
   cli/rig_commands_test.cc
+  cli/schema_command_test.cc
   cli/shipped_scenarios_test.cc
   cli/sweep_interrupt_test.cc
   cli/render_progress_test.cc

@@ -343,7 +343,8 @@ int main(int argc, char** argv) {
                                    std::cerr);
         }
         if (schema->parsed()) {
-          hbird::PrintSchema(std::cout, schema_markdown);
+          hbird::PrintSchema(std::cout, schema_markdown,
+                             schema_markdown ? 0 : hbird::TerminalColumns());
           return hbird::kExitOk;
         }
         if (paper->parsed()) {

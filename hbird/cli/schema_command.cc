@@ -1,9 +1,14 @@
 #include "hbird/cli/schema_command.h"
 
 #include <fmt/format.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <ostream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "hbird/scenario/scenario_keys.h"
 
@@ -21,9 +26,34 @@ std::string EscapeCell(std::string text) {
   return out;
 }
 
+// `text` in lines of at most `width` characters (a longer word stands
+// alone), joined by a newline and `indent` spaces.
+std::string Wrapped(const std::string& text, std::size_t width,
+                    std::size_t indent) {
+  std::istringstream words(text);
+  std::string word, line, out;
+  while (words >> word) {
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      out += line + "\n" + std::string(indent, ' ');
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  return out + line;
+}
+
 }  // namespace
 
-void PrintSchema(std::ostream& out, bool markdown) {
+int TerminalColumns() {
+  winsize size{};
+  if (isatty(STDOUT_FILENO) == 0 ||
+      ioctl(STDOUT_FILENO, TIOCGWINSZ, &size) != 0) {
+    return 0;
+  }
+  return size.ws_col;
+}
+
+void PrintSchema(std::ostream& out, bool markdown, int width) {
   const std::vector<SchemaKey> keys = ScenarioSchemaKeys();
   if (markdown) {
     out << "| key | type | default | unit | description |\n"
@@ -46,9 +76,22 @@ void PrintSchema(std::ostream& out, bool markdown) {
     default_width = std::max(default_width, key.default_value.size());
   }
   default_width = std::min<std::size_t>(default_width, 24);
+  // Where the description starts; on a narrow terminal it goes below.
+  const std::size_t column = path_width + type_width + default_width + 17;
+  constexpr std::size_t kMinDescriptionWidth = 30;
+  const bool wrap = width > 0;
+  const bool below =
+      wrap && column + kMinDescriptionWidth > static_cast<std::size_t>(width);
   for (const SchemaKey& key : keys) {
     std::string description = key.description;
     if (!key.rule.empty()) description += " (" + key.rule + ")";
+    if (below) {
+      description = "\n    " + Wrapped(description,
+                                       static_cast<std::size_t>(width) - 4, 4);
+    } else if (wrap) {
+      description = Wrapped(description,
+                            static_cast<std::size_t>(width) - column, column);
+    }
     out << fmt::format("{:<{}}  {:<{}}  {:<{}}  {:<9}  {}\n", key.path,
                        path_width, key.type, type_width, key.default_value,
                        default_width, key.unit.empty() ? "-" : key.unit,

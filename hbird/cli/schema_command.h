@@ -8,8 +8,12 @@
 namespace hbird {
 
 // One key per line: path, type, default, unit, then rule and description.
-// `markdown`: a Markdown table instead.
-void PrintSchema(std::ostream& out, bool markdown);
+// `markdown`: a Markdown table instead. `width` > 0 (a terminal's columns):
+// descriptions are wrapped to it, their lines indented under the first.
+void PrintSchema(std::ostream& out, bool markdown, int width = 0);
+
+// The columns of the terminal on standard output, or 0 when it is not one.
+int TerminalColumns();
 
 }  // namespace hbird
 
