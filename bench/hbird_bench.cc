@@ -18,6 +18,8 @@
 #include "hbird/laws/plugin_loader.h"
 #include "hbird/plant/controller_model.h"
 #include "hbird/plant/plant.h"
+#include "hbird/rig/law_replay.h"
+#include "hbird/rig/learning_state.h"
 #include "hbird/scenario/scenario_file.h"
 #include "hbird/trial/campaign.h"
 #include "hbird/trial/trial_runner.h"
@@ -223,6 +225,61 @@ void BM_NormOptimalReset(benchmark::State& state, double solver) {
 BENCHMARK_CAPTURE(BM_NormOptimalReset, dense_factorisation, 0.0)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_NormOptimalReset, riccati, 1.0)
+    ->Unit(benchmark::kMillisecond);
+
+// What `hbird learn` adds per call (rig/law_replay.h): replaying a law over
+// 50 recorded trials at N = 1000 x 3 (the Reset, which every call did
+// before, is not timed), and the size of that state file.
+void BM_LearnReplay(benchmark::State& state, const std::string& law_name,
+                    const std::map<std::string, std::vector<double>>& settings,
+                    bool applied_inputs) {
+  constexpr int kRecordedTrials = 50;
+  const LiftedModel& g = PaperLiftedModel();
+  LearningState recorded;
+  recorded.law = law_name;
+  recorded.law_settings = settings;
+  recorded.input_from =
+      applied_inputs ? InputSource::kLog : InputSource::kCommanded;
+  recorded.scenario_sha256 = std::string(64, '0');
+  recorded.num_samples = g.num_samples();
+  recorded.relative_degrees = {1, 1, 1};
+  recorded.next_trial = kRecordedTrials + 1;
+  std::mt19937 rng(1);
+  std::normal_distribution<double> noise(0.0, 1e-2);
+  std::unique_ptr<LearningLaw> law = Laws().Create(law_name, settings, 3);
+  law->Reset(g);
+  Eigen::VectorXd input = Eigen::VectorXd::Zero(g.input_size());
+  for (int k = 0; k < kRecordedTrials; ++k) {
+    LearntTrial trial;
+    trial.error_rad.resize(g.output_size());
+    for (Eigen::Index i = 0; i < trial.error_rad.size(); ++i) {
+      trial.error_rad[i] = noise(rng);
+    }
+    trial.error_2norm_rad = ErrorTwoNorms(trial.error_rad);
+    if (applied_inputs) trial.applied_input_nm = 0.9 * input;
+    input = law->Update(UpdateInputOf(recorded, trial, input), trial.error_rad);
+    recorded.trials.push_back(std::move(trial));
+  }
+  recorded.input_nm = input;
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::unique_ptr<LearningLaw> fresh = Laws().Create(law_name, settings, 3);
+    fresh->Reset(g);
+    state.ResumeTiming();
+    ReplayLaw(*fresh, recorded, "bench");
+  }
+  state.counters["state_MB"] =
+      static_cast<double>(FormatLearningState(recorded).size()) / 1e6;
+}
+BENCHMARK_CAPTURE(BM_LearnReplay, norm_optimal_riccati_q_growth,
+                  "norm-optimal", {{"solver", {1.0}}, {"q_growth", {1.2}}},
+                  false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LearnReplay, norm_optimal_dense, "norm-optimal", {},
+                  false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LearnReplay, gradient_optimal_input_from_log,
+                  "gradient-optimal", {}, true)
     ->Unit(benchmark::kMillisecond);
 
 // Console output plus the ratios, from the same run.

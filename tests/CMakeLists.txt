@@ -42,6 +42,7 @@ hbird_part_tests(reference SOURCES
   reference/reference_test.cc
   LIBS hbird_reference)
 hbird_part_tests(rig SOURCES
+  rig/learning_state_test.cc
   rig/rig_files_test.cc
   LIBS hbird_rig)
 
@@ -56,13 +57,16 @@ hbird_test_plugin(hbird_test_laws_plugin laws/plugins/test_laws_plugin.cc)
 hbird_test_plugin(hbird_test_no_symbol_plugin laws/plugins/no_symbol_plugin.cc)
 hbird_test_plugin(hbird_test_abi_mismatch_plugin laws/plugins/abi_mismatch_plugin.cc)
 hbird_test_plugin(hbird_test_builtin_clash_plugin laws/plugins/builtin_clash_plugin.cc)
+hbird_test_plugin(hbird_test_trial_counter_plugin laws/plugins/trial_counter_plugin.cc)
 set(HBIRD_TEST_PLUGIN_DEFINITIONS
   HBIRD_TEST_LAWS_PLUGIN="$<TARGET_FILE:hbird_test_laws_plugin>"
   HBIRD_TEST_NO_SYMBOL_PLUGIN="$<TARGET_FILE:hbird_test_no_symbol_plugin>"
   HBIRD_TEST_ABI_MISMATCH_PLUGIN="$<TARGET_FILE:hbird_test_abi_mismatch_plugin>"
-  HBIRD_TEST_BUILTIN_CLASH_PLUGIN="$<TARGET_FILE:hbird_test_builtin_clash_plugin>")
+  HBIRD_TEST_BUILTIN_CLASH_PLUGIN="$<TARGET_FILE:hbird_test_builtin_clash_plugin>"
+  HBIRD_TEST_TRIAL_COUNTER_PLUGIN="$<TARGET_FILE:hbird_test_trial_counter_plugin>")
 set(HBIRD_TEST_PLUGINS hbird_test_laws_plugin hbird_test_no_symbol_plugin
-    hbird_test_abi_mismatch_plugin hbird_test_builtin_clash_plugin)
+    hbird_test_abi_mismatch_plugin hbird_test_builtin_clash_plugin
+    hbird_test_trial_counter_plugin)
 target_compile_definitions(hbird_laws_tests PRIVATE ${HBIRD_TEST_PLUGIN_DEFINITIONS})
 add_dependencies(hbird_laws_tests ${HBIRD_TEST_PLUGINS})
 hbird_part_tests(scenario SOURCES
@@ -124,6 +128,7 @@ hbird_part_tests(cli SOURCES
   cli/render_command_test.cc
   cli/report_command_test.cc
   cli/rig_commands_test.cc
+  cli/rig_learn_equals_run_test.cc
   cli/shipped_scenarios_test.cc
   cli/sweep_interrupt_test.cc
   cli/render_progress_test.cc

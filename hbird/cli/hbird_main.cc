@@ -97,6 +97,12 @@ int main(int argc, char** argv) {
       ->add_option("--out", learn_options.input_file,
                    "The next trial's input (CSV), must not exist")
       ->required();
+  learn
+      ->add_option("--input-from", learn_options.input_from,
+                   "The input the law learns with: commanded (the one hbird "
+                   "gave) or log (the torque the rig logged it applied); "
+                   "fixed by the first call")
+      ->check(CLI::IsMember({"commanded", "log"}));
   learn->add_option("--set", learn_options.overrides, kSetHelp)
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);

@@ -27,6 +27,10 @@ struct LearnOptions {
   std::string state_file;
   std::string log_file;    // empty: start a campaign
   std::string input_file;  // the next trial's input, written
+  // What the law's update takes as the trial's input: "commanded" (the
+  // input hbird gave; the log's torque must match it) or "log" (the torque
+  // the rig logged it applied). Fixed for a campaign by its first call.
+  std::string input_from = "commanded";
 };
 
 struct ReplayOptions {

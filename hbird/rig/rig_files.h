@@ -8,7 +8,11 @@
 // t_s = n * sample_period_s for n = 0, 1, ... (to within 1 us); angles are
 // the measured ZYX Euler angles (`_deg` columns are accepted too); tau_* is
 // the ILC torque the rig applied, about body x, y, z. Extra columns are
-// ignored, so a rig may log more.
+// ignored, so a rig may log more, but never a second column for a quantity
+// hbird reads (roll_rad beside roll_deg, Roll_rad beside roll_rad, roll in
+// another unit such as roll_mrad): which one is meant would be a guess.
+// The file must end with a complete row and a newline: a log cut short in
+// the middle of a number would otherwise still parse.
 //
 // An input file (what hbird hands the rig to play; `hbird replay` flies
 // one):
@@ -34,12 +38,18 @@ struct RigLog {
 
 // Reads the first `rows` samples of a rig log at `sample_period_s`. Throws
 // CsvError (one line: file, line or column, what was expected) if a column
-// is missing, a time is off the grid, or the log is shorter than `rows`.
+// is missing or ambiguous, a time is off the grid, the log is shorter than
+// `rows`, or its last line has no newline.
 RigLog ReadRigLog(const std::string& path, double sample_period_s, int rows);
+RigLog ParseRigLog(const std::string& text, const std::string& source,
+                   double sample_period_s, int rows);
 
 // The torque of an input file (rows x 3), checked like ReadRigLog.
 Eigen::MatrixXd ReadRigInput(const std::string& path, double sample_period_s,
                              int rows);
+Eigen::MatrixXd ParseRigInput(const std::string& text,
+                              const std::string& source,
+                              double sample_period_s, int rows);
 
 // File texts; numbers in their shortest exact form, so reading back gives
 // the same doubles (times to 9 significant digits, as a rig writes them).

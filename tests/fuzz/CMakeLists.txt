@@ -9,3 +9,12 @@ target_compile_definitions(hbird_scenario_fuzzer PRIVATE
   HBIRD_FUZZ_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 target_compile_options(hbird_scenario_fuzzer PRIVATE ${HBIRD_WARNINGS})
 target_link_options(hbird_scenario_fuzzer PRIVATE -fsanitize=fuzzer)
+
+# Rig logs, input files and learning states (hbird/rig).
+add_executable(hbird_rig_fuzzer rig_fuzzer.cc)
+set_target_properties(hbird_rig_fuzzer PROPERTIES
+                      RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_include_directories(hbird_rig_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(hbird_rig_fuzzer PRIVATE hbird_rig)
+target_compile_options(hbird_rig_fuzzer PRIVATE ${HBIRD_WARNINGS})
+target_link_options(hbird_rig_fuzzer PRIVATE -fsanitize=fuzzer)

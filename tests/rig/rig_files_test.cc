@@ -10,7 +10,6 @@
 #include <random>
 
 #include "hbird/base/numeric_csv.h"
-#include "hbird/rig/learning_state.h"
 #include "tests/support/temp_dir.h"
 
 namespace hbird {
@@ -100,45 +99,72 @@ TEST_F(RigFilesTest, InputFileCarriesTorqueAndRotorCommands) {
   EXPECT_EQ(csv.Column("t_s")[3], 0.03);  // written as a rig writes it
 }
 
-TEST_F(RigFilesTest, LearningStateRoundTripsExactly) {
-  LearningState state;
-  state.scenario_sha256 = std::string(64, 'a');
-  state.law = "norm-optimal";
-  state.next_trial = 4;
-  state.num_samples = 50;
-  state.relative_degrees = {1, 1, 2};
-  state.input_nm = Random(150, 1, 5).col(0);
-  state.error_2norm_history = {{1.5, 1.25, 1e-300}, {0.1, 0.2, 0.3}};
-  const std::string path = (dir_.path() / "state.json").string();
-  WriteLearningState(path, state);
-  const LearningState back = ReadLearningState(path);
-  EXPECT_EQ(back.scenario_sha256, state.scenario_sha256);
-  EXPECT_EQ(back.law, state.law);
-  EXPECT_EQ(back.next_trial, 4);
-  EXPECT_EQ(back.relative_degrees, state.relative_degrees);
-  EXPECT_EQ(back.input_nm, state.input_nm);
-  EXPECT_EQ(back.error_2norm_history, state.error_2norm_history);
+TEST_F(RigFilesTest, ALogCutShortIsRefusedEvenInsideANumber) {
+  const Eigen::MatrixXd angles = Random(5, 3, 6);
+  const std::string whole = FormatRigLog(0.01, angles, Random(5, 3, 7));
+  ASSERT_EQ(ErrorOf(whole, 5), "(accepted)");
+  // Cut inside the last cell: "0.0123..." becomes "0.01", still a number,
+  // and only the missing newline shows that the row is not complete.
+  for (std::size_t cut = 1; cut <= 6; ++cut) {
+    const std::string message = ErrorOf(whole.substr(0, whole.size() - cut), 5);
+    EXPECT_EQ(message, dir_.path().string() +
+                           "/log.csv:6: the last line has no newline: the "
+                           "file was cut short (expected complete rows, each "
+                           "ending with a newline)")
+        << "cut " << cut;
+  }
+  // Input files are held to the same rule.
+  const std::string input =
+      FormatRigInput(0.01, Random(3, 3, 8), Random(3, 4, 9).cwiseAbs());
+  EXPECT_THROW(
+      ReadRigInput(Write("input.csv", input.substr(0, input.size() - 2)), 0.01,
+                   3),
+      CsvError);
 }
 
-TEST_F(RigFilesTest, MalformedLearningStatesAreRefusedWithTheKey) {
-  const auto error_of = [&](const std::string& text) -> std::string {
-    try {
-      ReadLearningState(Write("state.json", text));
-    } catch (const LearningStateError& error) {
-      return error.what();
-    }
-    return "(accepted)";
-  };
-  const std::string path = dir_.path().string() + "/state.json";
-  EXPECT_EQ(error_of("{\"format\": 3}"),
-            path +
-                ": format: expected \"hbird-learning-state\" (is this a "
-                "learning state file?)");
-  EXPECT_EQ(error_of("[1, 2"), path + ": not a JSON learning state (byte 6)");
-  EXPECT_EQ(error_of("{\"format\": \"hbird-learning-state\", \"version\": 1}"),
-            path + ": scenario_sha256: expected a string");
-  EXPECT_EQ(error_of("{\"format\": \"hbird-learning-state\", \"version\": 2}"),
-            path + ": version: expected 1, got 2");
+TEST_F(RigFilesTest, AmbiguousOrForeignUnitColumnsAreRefused) {
+  const std::string rows = "0,0,0,0,0,0,0,0\n";
+  const std::string where = dir_.path().string() + "/log.csv:1: ";
+  // Two columns for roll, in two units.
+  EXPECT_EQ(
+      ErrorOf("t_s,roll_rad,roll_deg,pitch_rad,yaw_rad,tau_roll_nm,"
+              "tau_pitch_nm,tau_yaw_nm\n" + rows, 1),
+      where + "columns 'roll_rad' and 'roll_deg' both give roll: keep one "
+              "(expected roll_rad or roll_deg)");
+  // Two spellings of one name.
+  EXPECT_EQ(
+      ErrorOf("t_s,roll_rad,pitch_rad,yaw_rad,tau_roll_nm,TAU_ROLL_NM,"
+              "tau_pitch_nm,tau_yaw_nm\n" + rows, 1),
+      where + "columns 'tau_roll_nm' and 'TAU_ROLL_NM' both give tau_roll: "
+              "keep one (expected tau_roll_nm)");
+  // The right quantity in a unit hbird does not read, or another case.
+  EXPECT_EQ(ErrorOf("t_ms,roll_rad,pitch_rad,yaw_rad,tau_roll_nm,"
+                    "tau_pitch_nm,tau_yaw_nm\n0,0,0,0,0,0,0\n", 1),
+            where + "column 't_ms': expected t_s (names are case-sensitive; "
+                    "hbird reads these units only)");
+  EXPECT_EQ(ErrorOf("t_s,roll_rad,Pitch_rad,yaw_rad,tau_roll_nm,"
+                    "tau_pitch_nm,tau_yaw_nm\n0,0,0,0,0,0,0\n", 1),
+            where + "column 'Pitch_rad': expected pitch_rad or pitch_deg "
+                    "(names are case-sensitive; hbird reads these units "
+                    "only)");
+  EXPECT_EQ(ErrorOf("t_s,roll_rad,pitch_rad,yaw_mrad,tau_roll_nm,"
+                    "tau_pitch_nm,tau_yaw_nm\n0,0,0,0,0,0,0\n", 1),
+            where + "column 'yaw_mrad': expected yaw_rad or yaw_deg (names "
+                    "are case-sensitive; hbird reads these units only)");
+  // Other quantities a rig logs stay welcome.
+  EXPECT_EQ(ErrorOf("t_s,roll_rad,pitch_rad,yaw_rad,tau_roll_nm,"
+                    "tau_pitch_nm,tau_yaw_nm,roll_rate_radps\n" + rows, 1),
+            "(accepted)");
+}
+
+TEST_F(RigFilesTest, EveryRowOfALongerLogIsOnTheGrid) {
+  const std::string header =
+      "t_s,roll_rad,pitch_rad,yaw_rad,tau_roll_nm,tau_pitch_nm,tau_yaw_nm\n";
+  // Two trials glued: rows past the ones read restart the clock.
+  EXPECT_EQ(ErrorOf(header + "0,0,0,0,0,0,0\n0.01,0,0,0,0,0,0\n"
+                             "0,0,0,0,0,0,0\n", 2),
+            dir_.path().string() +
+                "/log.csv:4: t_s: expected 0.02 (sample 2), got 0");
 }
 
 }  // namespace
