@@ -158,6 +158,14 @@ void LearnFromLog(const LearnOptions& options, const Scenario& scenario,
   } catch (const std::runtime_error& error) {
     throw RigInputError(error.what());
   }
+  for (std::size_t k = 0; k < state.trials.size(); ++k) {
+    if (state.trials[k].log_sha256 == log.sha256) {
+      throw RigInputError(fmt::format(
+          "--log {}: already learnt from as trial {} (the same bytes); give "
+          "the log of trial {}",
+          options.log_file, k + 1, state.next_trial));
+    }
+  }
   // The rig must have played the input it was given for this trial; a log
   // of another trial would teach the law the wrong error. With
   // --input-from log the torque may differ (saturated, delayed): the law is
@@ -184,6 +192,7 @@ void LearnFromLog(const LearnOptions& options, const Scenario& scenario,
           options.log_file, state.next_trial, mismatch);
     }
   }
+  trial.log_sha256 = log.sha256;
   trial.error_rad = setup.lifted_reference - setup.Lift(log.angles_rad);
   trial.error_2norm_rad = ErrorTwoNorms(trial.error_rad);
   const Eigen::VectorXd next = law.Update(

@@ -36,9 +36,10 @@ class StateReader {
     return *it;
   }
 
-  std::string String(const Json& object, const std::string& key) const {
-    const Json& value = Member(object, key, "");
-    if (!value.is_string()) Fail(key, "expected a string");
+  std::string String(const Json& object, const std::string& key,
+                     const std::string& where = "") const {
+    const Json& value = Member(object, key, where);
+    if (!value.is_string()) Fail(where + key, "expected a string");
     return value.get<std::string>();
   }
 
@@ -200,6 +201,12 @@ LearningState ParseLearningState(const std::string& text,
     LearntTrial learnt;
     learnt.error_rad = reader.Vector(reader.Member(trial, "error_rad", where),
                                      where + "error_rad", size);
+    learnt.log_sha256 = reader.String(trial, "log_sha256", where);
+    if (learnt.log_sha256.size() != 64 ||
+        learnt.log_sha256.find_first_not_of("0123456789abcdef") !=
+            std::string::npos) {
+      reader.Fail(where + "log_sha256", "expected 64 lower-case hex digits");
+    }
     const Eigen::VectorXd norms =
         reader.Vector(reader.Member(trial, "error_2norm_rad", where),
                       where + "error_2norm_rad", 3);
@@ -261,7 +268,8 @@ std::string FormatLearningState(const LearningState& state) {
   text += " \"trials\": [";
   for (std::size_t k = 0; k < state.trials.size(); ++k) {
     const LearntTrial& trial = state.trials[k];
-    Json object = {{"error_2norm_rad", trial.error_2norm_rad},
+    Json object = {{"log_sha256", trial.log_sha256},
+                   {"error_2norm_rad", trial.error_2norm_rad},
                    {"error_rad", VectorJson(trial.error_rad)}};
     if (state.input_from == InputSource::kLog) {
       object["applied_input_nm"] = VectorJson(trial.applied_input_nm);

@@ -42,6 +42,7 @@ struct LearntTrial {
   Eigen::VectorXd error_rad;                // e_k = r - y_k, lifted, 3N
   std::array<double, 3> error_2norm_rad{};  // per channel, of error_rad
   Eigen::VectorXd applied_input_nm;         // 3N with kLog, else empty
+  std::string log_sha256;  // of the log learnt from: none is learnt twice
 };
 
 struct LearningState {

@@ -186,6 +186,7 @@ RigLog ParseRigLog(const std::string& text, const std::string& source,
     log.angles_rad.col(c) = Angle(csv, kChannelNames[c], rows);
   }
   log.torque_nm = Torque(csv, rows);
+  log.sha256 = csv.sha256;
   return log;
 }
 

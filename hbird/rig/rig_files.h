@@ -34,6 +34,7 @@ namespace hbird {
 struct RigLog {
   Eigen::MatrixXd angles_rad;  // rows x 3: roll, pitch, yaw
   Eigen::MatrixXd torque_nm;   // rows x 3: applied ILC torque
+  std::string sha256;          // of the file's bytes
 };
 
 // Reads the first `rows` samples of a rig log at `sample_period_s`. Throws

@@ -148,6 +148,14 @@ TEST_F(RigCommandsTest, RefusesToOverwriteAndToLearnFromAnotherTrial) {
   ASSERT_EQ(Learn(Path("log_1.csv"), Path("input_2.csv")), kExitOk);
   const std::string state_text = testing::FileText(Path("state.json"));
   EXPECT_EQ(Learn(Path("log_1.csv"), Path("input_3.csv")), kExitBadInput);
+  EXPECT_NE(err_.str().find("already learnt from as trial 1 (the same "
+                            "bytes); give the log of trial 2"),
+            std::string::npos)
+      << err_.str();
+  // A copy of it with one more comment line: caught by its torque.
+  std::ofstream(Path("log_1b.csv"))
+      << "# copied\n" << testing::FileText(Path("log_1.csv"));
+  EXPECT_EQ(Learn(Path("log_1b.csv"), Path("input_3.csv")), kExitBadInput);
   EXPECT_NE(err_.str().find("differs from the input hbird gave for trial 2"),
             std::string::npos)
       << err_.str();
@@ -243,10 +251,10 @@ TEST_F(RigCommandsTest, TwoConcurrentLearnsLeaveOneConsistentPair) {
       << ra.output << "\n" << rb.output;
   const testing::ProcessResult& loser = ra.exit_code == 0 ? rb : ra;
   // Refused either while the winner held the state, or after it, because
-  // the log is then of the trial before.
+  // the log has then been learnt.
   EXPECT_TRUE(loser.output.find("in use by pid") != std::string::npos ||
-              loser.output.find("differs from the input hbird gave for "
-                                "trial 2") != std::string::npos)
+              loser.output.find("already learnt from as trial 1") !=
+                  std::string::npos)
       << loser.output;
   const std::string written = Path(ra.exit_code == 0 ? "input_2a.csv"
                                                      : "input_2b.csv");

@@ -78,7 +78,7 @@ class LearnEqualsRunTest : public ::testing::Test {
 
   // The torque rows run flies in each trial.
   std::vector<Eigen::MatrixXd> RunInputs(const std::string& scenario,
-                                         const LawRegistry& registry) {
+                                         LawRegistry& registry) {
     std::vector<Eigen::MatrixXd> inputs;
     const CampaignResult result =
         RunCampaign(LoadScenarioFile(scenario, registry), registry,

@@ -39,6 +39,7 @@ LearningState TwoTrials(InputSource source) {
     trial.error_rad[7] = 1e-300;  // subnormal-adjacent values survive too
     trial.error_rad[8] = -0.0;
     trial.error_2norm_rad = ErrorTwoNorms(trial.error_rad);
+    trial.log_sha256 = std::string(64, static_cast<char>('a' + k));
     if (source == InputSource::kLog) trial.applied_input_nm = Random(60, 20 + k);
     state.trials.push_back(trial);
   }
@@ -88,6 +89,7 @@ TEST(LearningStateTest, RoundTripsBitForBit) {
       EXPECT_TRUE(SameBits(back.trials[k].error_rad, state.trials[k].error_rad));
       EXPECT_TRUE(SameBits(back.trials[k].applied_input_nm,
                            state.trials[k].applied_input_nm));
+      EXPECT_EQ(back.trials[k].log_sha256, state.trials[k].log_sha256);
       EXPECT_EQ(back.trials[k].error_2norm_rad,
                 state.trials[k].error_2norm_rad);
     }
@@ -165,6 +167,10 @@ TEST(LearningStateTest, NumbersAndTextThatAreNotAStateAreOneLine) {
             "not keep the history; start a new state file)");
   EXPECT_EQ(ErrorOf(Edited(",\n \"trials\"", ",\n \"trial\"")),
             "S.json: trials: missing");
+  EXPECT_EQ(ErrorOf(Edited("\"log_sha256\":\"bbbb", "\"log_sha256\":\"Bbbb")),
+            "S.json: trials[1].log_sha256: expected 64 lower-case hex digits");
+  EXPECT_EQ(ErrorOf(Edited("\"log_sha256\":\"bbbb", "\"log_sha\":\"bbbb")),
+            "S.json: trials[1].log_sha256: missing");
 }
 
 }  // namespace
