@@ -332,7 +332,9 @@ TEST_F(RigCommandsTest, AStateThatIsNotThisCampaignsIsRefusedWithTheKey) {
                      ": input_nm: the norm-optimal law replayed over the 1 "
                      "recorded trials gives another input");
   state = good;
-  state.trials[0].error_rad[4] *= 1.001;
+  Eigen::Index largest = 0;
+  state.trials[0].error_rad.cwiseAbs().maxCoeff(&largest);
+  state.trials[0].error_rad[largest] *= 1.001;
   state.trials[0].error_2norm_rad = ErrorTwoNorms(state.trials[0].error_rad);
   refused(state, ": input_nm: the norm-optimal law replayed");
   // A number beyond a double, and a cut file: one line naming the file.

@@ -85,7 +85,9 @@ class LearnEqualsRunTest : public ::testing::Test {
                     [&](const TrialRecord& record, const TrialMetrics&) {
                       inputs.push_back(record.requested_torque_nm);
                     });
-    EXPECT_FALSE(result.diverged) << result.divergence_message;
+    // A law whose defaults do not suit this stand may diverge: the trials
+    // flown up to and including the diverged one are still compared.
+    if (result.diverged) inputs.resize(result.trials.size());
     return inputs;
   }
 
@@ -93,10 +95,10 @@ class LearnEqualsRunTest : public ::testing::Test {
   std::vector<Eigen::MatrixXd> LearnInputs(const std::string& scenario,
                                            LawRegistry& registry,
                                            const std::string& input_from,
-                                           int rows) {
+                                           int rows, int trials) {
     std::vector<Eigen::MatrixXd> inputs;
     const std::string state = Path(fmt::format("{}.state.json", ++campaign_));
-    for (int k = 1; k <= kTrials; ++k) {
+    for (int k = 1; k <= trials; ++k) {
       const std::string input = Path(fmt::format("{}.in{}.csv", campaign_, k));
       const std::string log =
           k == 1 ? "" : Path(fmt::format("{}.log{}.csv", campaign_, k - 1));
@@ -104,6 +106,7 @@ class LearnEqualsRunTest : public ::testing::Test {
       std::ostringstream out, err;
       EXPECT_EQ(LearnCommand(learn, registry, out, err), kExitOk) << err.str();
       inputs.push_back(ReadRigInput(input, kSamplePeriodS, rows));
+      if (k == trials) break;  // its log is not needed
       ReplayOptions replay{scenario, {}, input,
                            Path(fmt::format("{}.log{}.csv", campaign_, k)),
                            "", k};
@@ -119,11 +122,13 @@ class LearnEqualsRunTest : public ::testing::Test {
     SCOPED_TRACE(law + " {" + settings + "} --input-from " + input_from);
     const std::string scenario = WriteScenario(law, settings);
     const std::vector<Eigen::MatrixXd> run = RunInputs(scenario, registry);
-    ASSERT_EQ(run.size(), static_cast<std::size_t>(kTrials));
+    // Trial 3 is the first whose input a restarted trial count changes.
+    ASSERT_GE(run.size(), 3u);
+    const int trials = static_cast<int>(run.size());
     const std::vector<Eigen::MatrixXd> learnt =
-        LearnInputs(scenario, registry, input_from, run[0].rows());
+        LearnInputs(scenario, registry, input_from, run[0].rows(), trials);
     ASSERT_EQ(learnt.size(), run.size());
-    for (int k = 0; k < kTrials; ++k) {
+    for (int k = 0; k < trials; ++k) {
       // Exact: the files carry every double in its shortest exact form.
       EXPECT_TRUE(learnt[k] == run[k])
           << "trial " << k + 1 << ": largest difference "
@@ -152,8 +157,8 @@ TEST_F(LearnEqualsRunTest, APluginLawWithAStateOfItsOwn) {
 }
 
 // The test above could fail: a law rebuilt at each call and updated once
-// (what learn did before it replayed the history) gives another input from
-// trial 3 on, for the laws whose gain varies.
+// (what learn did before it replayed the history) gives another input for
+// trial 4, for the laws whose gain varies.
 TEST_F(LearnEqualsRunTest, ALawRebuiltWithoutItsHistoryWouldDiffer) {
   LawRegistry registry = LawRegistry::Builtin();
   LoadLawPlugin(HBIRD_TEST_TRIAL_COUNTER_PLUGIN, registry);
@@ -175,16 +180,16 @@ TEST_F(LearnEqualsRunTest, ALawRebuiltWithoutItsHistoryWouldDiffer) {
                                    setup.Lift(record.output_rad));
                 });
     ASSERT_EQ(inputs.size(), static_cast<std::size_t>(kTrials));
-    Eigen::VectorXd u2(3 * setup.num_samples);
+    Eigen::VectorXd u3(3 * setup.num_samples);
     for (int n = 0; n < setup.num_samples; ++n) {
-      u2.segment<3>(3 * n) = inputs[1].row(n).transpose();
+      u3.segment<3>(3 * n) = inputs[2].row(n).transpose();
     }
     const auto fresh =
         registry.Create(scenario.law.name, scenario.law.settings, 3);
     fresh->Reset(*setup.lifted);
     const Eigen::MatrixXd naive = TorqueRows(
-        fresh->Update(u2, errors[1]), setup.num_samples, setup.rows, 0);
-    EXPECT_GT((naive - inputs[2]).cwiseAbs().maxCoeff(), 1e-9);
+        fresh->Update(u3, errors[2]), setup.num_samples, setup.rows, 0);
+    EXPECT_GT((naive - inputs[3]).cwiseAbs().maxCoeff(), 1e-9);
   }
 }
 

@@ -149,7 +149,7 @@ TEST(LearningStateTest, NumbersAndTextThatAreNotAStateAreOneLine) {
             "S.json: next_trial: expected an integer in [1, 1073741824]");
   EXPECT_EQ(ErrorOf(Edited("\"input_nm\": [", "\"input_nm\": [\"x\",")),
             "S.json: input_nm: expected a list of 60 numbers");
-  EXPECT_EQ(ErrorOf(Edited("\"q_growth\":[3]", "\"q_growth\":3")),
+  EXPECT_EQ(ErrorOf(Edited("\"q_growth\":[3.0]", "\"q_growth\":3.0")),
             "S.json: law_settings.q_growth: expected a list of numbers");
   EXPECT_EQ(ErrorOf("{\"format\": 3}"),
             "S.json: format: expected \"hbird-learning-state\" (is this a "
