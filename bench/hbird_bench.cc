@@ -271,12 +271,10 @@ void BM_LearnReplay(benchmark::State& state, const std::string& law_name,
   state.counters["state_MB"] =
       static_cast<double>(FormatLearningState(recorded).size()) / 1e6;
 }
-BENCHMARK_CAPTURE(BM_LearnReplay, norm_optimal_riccati_q_growth,
-                  "norm-optimal", {{"solver", {1.0}}, {"q_growth", {1.2}}},
-                  false)
+BENCHMARK_CAPTURE(BM_LearnReplay, norm_optimal_riccati_q_growth, "norm-optimal",
+                  {{"solver", {1.0}}, {"q_growth", {1.2}}}, false)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_LearnReplay, norm_optimal_dense, "norm-optimal", {},
-                  false)
+BENCHMARK_CAPTURE(BM_LearnReplay, norm_optimal_dense, "norm-optimal", {}, false)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LearnReplay, gradient_optimal_input_from_log,
                   "gradient-optimal", {}, true)

@@ -12,16 +12,16 @@
 #include "hbird/base/atomic_file.h"
 #include "hbird/base/exit_code.h"
 #include "hbird/base/sha256.h"
+#include "hbird/base/text_file.h"
 #include "hbird/cli/command_errors.h"
 #include "hbird/cli/commands.h"
 #include "hbird/disturbances/disturbance_set.h"
 #include "hbird/laws/law_registry.h"
 #include "hbird/plots/comparison_plot.h"
-#include "hbird/base/text_file.h"
 #include "hbird/rig/law_replay.h"
 #include "hbird/rig/learning_state.h"
-#include "hbird/rig/state_lock.h"
 #include "hbird/rig/rig_files.h"
+#include "hbird/rig/state_lock.h"
 #include "hbird/scenario/scenario_emitter.h"
 #include "hbird/scenario/scenario_file.h"
 #include "hbird/trial/campaign_setup.h"
@@ -86,8 +86,8 @@ void RefuseEvents(const Scenario& scenario, const std::string& file,
 InputSource InputSourceOf(const std::string& word) {
   if (word == "commanded" || word.empty()) return InputSource::kCommanded;
   if (word == "log") return InputSource::kLog;
-  throw RigInputError(fmt::format(
-      "--input-from {}: expected commanded or log", word.substr(0, 40)));
+  throw RigInputError(fmt::format("--input-from {}: expected commanded or log",
+                                  word.substr(0, 40)));
 }
 
 // The state belongs to this scenario: each field named, so a user sees
@@ -125,7 +125,8 @@ void CheckStateAgainstScenario(const LearningState& state,
          std::to_string(setup.num_samples));
   }
   if (state.relative_degrees != setup.relative_degrees) {
-    fail("relative_degrees", fmt::format("{}", fmt::join(state.relative_degrees, ", ")),
+    fail("relative_degrees",
+         fmt::format("{}", fmt::join(state.relative_degrees, ", ")),
          fmt::format("{}", fmt::join(setup.relative_degrees, ", ")));
   }
   if (state.input_from != source) {
@@ -195,12 +196,12 @@ void LearnFromLog(const LearnOptions& options, const Scenario& scenario,
   trial.log_sha256 = log.sha256;
   trial.error_rad = setup.lifted_reference - setup.Lift(log.angles_rad);
   trial.error_2norm_rad = ErrorTwoNorms(trial.error_rad);
-  const Eigen::VectorXd next = law.Update(
-      UpdateInputOf(state, trial, state.input_nm), trial.error_rad);
+  const Eigen::VectorXd next =
+      law.Update(UpdateInputOf(state, trial, state.input_nm), trial.error_rad);
   if (next.size() != state.input_nm.size() || !next.allFinite()) {
-    throw std::runtime_error(fmt::format(
-        "the {} update after trial {} produced a non-finite input",
-        scenario.law.name, state.next_trial));
+    throw std::runtime_error(
+        fmt::format("the {} update after trial {} produced a non-finite input",
+                    scenario.law.name, state.next_trial));
   }
   out << fmt::format("trial {}: error 2-norm {}\n", state.next_trial,
                      NormsText(trial.error_2norm_rad));
@@ -245,8 +246,8 @@ void WriteInputThenState(const LearnOptions& options,
   try {
     state_text = FormatLearningState(state);
   } catch (const LearningStateError& e) {
-    throw RigInputError(fmt::format("--state {}: {}", options.state_file,
-                                    e.what()));
+    throw RigInputError(
+        fmt::format("--state {}: {}", options.state_file, e.what()));
   }
   WriteFileAtomically(options.state_file, state_text);
 }
@@ -273,7 +274,8 @@ int Learn(const LearnOptions& options, LawRegistry& registry, std::ostream& out,
   const StateLock lock(options.state_file);
   LearningState state;
   std::error_code error;
-  const bool started = fs::exists(fs::symlink_status(options.state_file, error));
+  const bool started =
+      fs::exists(fs::symlink_status(options.state_file, error));
   if (options.log_file.empty()) {
     if (started) {
       throw RigInputError(fmt::format(
@@ -307,9 +309,8 @@ int Learn(const LearnOptions& options, LawRegistry& registry, std::ostream& out,
     }
     LearnFromLog(options, scenario, setup, *law, state, out, err);
   }
-  WriteInputThenState(options,
-                      InputFileText(scenario, setup, state.input_nm), state,
-                      err);
+  WriteInputThenState(options, InputFileText(scenario, setup, state.input_nm),
+                      state, err);
   out << fmt::format("trial {}: input written to {}\n", state.next_trial,
                      options.input_file);
   return kExitOk;
@@ -368,8 +369,8 @@ int Replay(const ReplayOptions& options, LawRegistry& registry,
       ErrorTwoNorms(setup.lifted_reference - setup.Lift(record.output_rad));
   out << "simulated: error 2-norm " << NormsText(simulated) << "\n";
   if (measured) {
-    const std::array<double, 3> real =
-        ErrorTwoNorms(setup.lifted_reference - setup.Lift(measured->angles_rad));
+    const std::array<double, 3> real = ErrorTwoNorms(
+        setup.lifted_reference - setup.Lift(measured->angles_rad));
     const std::array<double, 3> gap = ErrorTwoNorms(
         setup.Lift(measured->angles_rad) - setup.Lift(record.output_rad));
     out << "measured:  error 2-norm " << NormsText(real) << "\n";

@@ -30,7 +30,8 @@ void ReplayLaw(LearningLaw& law, const LearningState& state,
     if (next.size() != input.size() || !next.allFinite()) {
       throw LearningStateError(fmt::format(
           "{}: trials[{}]: replaying the {} update gave a {} input", state_path,
-          k, state.law, next.size() != input.size() ? "wrong-size" : "non-finite"));
+          k, state.law,
+          next.size() != input.size() ? "wrong-size" : "non-finite"));
     }
     input = std::move(next);
   }

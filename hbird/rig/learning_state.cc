@@ -159,9 +159,8 @@ LearningState ParseLearningState(const std::string& text,
   if (input_from == "log") {
     state.input_from = InputSource::kLog;
   } else if (input_from != "commanded") {
-    reader.Fail("input_from",
-                fmt::format("expected commanded or log, got '{}'",
-                            input_from.substr(0, 20)));
+    reader.Fail("input_from", fmt::format("expected commanded or log, got '{}'",
+                                          input_from.substr(0, 20)));
   }
   // A bound that keeps 3N numbers inside the file's size limit.
   state.num_samples = reader.Integer(root, "num_samples", 1, 10'000'000);
@@ -187,17 +186,17 @@ LearningState ParseLearningState(const std::string& text,
   const Json& trials = reader.Member(root, "trials", "");
   if (!trials.is_array()) reader.Fail("trials", "expected a list");
   if (trials.size() + 1 != static_cast<std::size_t>(state.next_trial)) {
-    reader.Fail("next_trial",
-                fmt::format("expected {} (one more than the {} trials "
-                            "recorded), got {}",
-                            trials.size() + 1, trials.size(),
-                            state.next_trial));
+    reader.Fail(
+        "next_trial",
+        fmt::format("expected {} (one more than the {} trials "
+                    "recorded), got {}",
+                    trials.size() + 1, trials.size(), state.next_trial));
   }
   for (std::size_t k = 0; k < trials.size(); ++k) {
     const std::string where = fmt::format("trials[{}].", k);
     const Json& trial = trials[k];
-    if (!trial.is_object()) reader.Fail(fmt::format("trials[{}]", k),
-                                        "expected a map");
+    if (!trial.is_object())
+      reader.Fail(fmt::format("trials[{}]", k), "expected a map");
     LearntTrial learnt;
     learnt.error_rad = reader.Vector(reader.Member(trial, "error_rad", where),
                                      where + "error_rad", size);
@@ -226,9 +225,8 @@ LearningState ParseLearningState(const std::string& text,
                               : "missing (input_from: log)");
     }
     if (has_applied) {
-      learnt.applied_input_nm =
-          reader.Vector(trial["applied_input_nm"], where + "applied_input_nm",
-                        size);
+      learnt.applied_input_nm = reader.Vector(trial["applied_input_nm"],
+                                              where + "applied_input_nm", size);
     }
     state.trials.push_back(std::move(learnt));
   }

@@ -196,8 +196,8 @@ Eigen::MatrixXd ReadRigInput(const std::string& path, double sample_period_s,
 }
 
 Eigen::MatrixXd ParseRigInput(const std::string& text,
-                              const std::string& source,
-                              double sample_period_s, int rows) {
+                              const std::string& source, double sample_period_s,
+                              int rows) {
   CheckSamplePeriod(sample_period_s);
   const NumericCsv csv = ParseRigCsv(text, source, TorqueQuantities());
   CheckGrid(csv, sample_period_s, rows);

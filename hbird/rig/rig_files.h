@@ -49,8 +49,8 @@ RigLog ParseRigLog(const std::string& text, const std::string& source,
 Eigen::MatrixXd ReadRigInput(const std::string& path, double sample_period_s,
                              int rows);
 Eigen::MatrixXd ParseRigInput(const std::string& text,
-                              const std::string& source,
-                              double sample_period_s, int rows);
+                              const std::string& source, double sample_period_s,
+                              int rows);
 
 // File texts; numbers in their shortest exact form, so reading back gives
 // the same doubles (times to 9 significant digits, as a rig writes them).

@@ -55,8 +55,9 @@ StateLock::StateLock(const std::string& state_path) {
         state_path, path));
   }
   if (fd_ < 0) {
-    throw OutputError(fmt::format("--state {}: cannot create lock file '{}': {}",
-                                  state_path, path, std::strerror(errno)));
+    throw OutputError(
+        fmt::format("--state {}: cannot create lock file '{}': {}", state_path,
+                    path, std::strerror(errno)));
   }
   while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     if (errno == EINTR) continue;

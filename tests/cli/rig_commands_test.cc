@@ -6,23 +6,23 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "hbird/base/exit_code.h"
 #include "hbird/plots/png_check.h"
 #include "hbird/rig/learning_state.h"
 #include "hbird/rig/rig_files.h"
 #include "hbird/rig/state_lock.h"
-#include "hbird/trial/campaign_setup.h"
-#include "tests/support/hbird_process.h"
 #include "hbird/scenario/scenario_file.h"
 #include "hbird/trial/campaign.h"
+#include "hbird/trial/campaign_setup.h"
 #include "tests/support/file_text.h"
+#include "tests/support/hbird_process.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/test_support.h"
 
@@ -56,8 +56,8 @@ class RigCommandsTest : public ::testing::Test {
   }
   int Learn(const std::string& log, const std::string& out_file,
             const std::string& input_from = "commanded") {
-    LearnOptions options{scenario_,         {},      Path("state.json"), log,
-                         out_file,          input_from};
+    LearnOptions options{scenario_, {},       Path("state.json"),
+                         log,       out_file, input_from};
     out_.str("");
     err_.str("");
     return LearnCommand(options, testing::BuiltinLaws(), out_, err_);
@@ -153,8 +153,8 @@ TEST_F(RigCommandsTest, RefusesToOverwriteAndToLearnFromAnotherTrial) {
             std::string::npos)
       << err_.str();
   // A copy of it with one more comment line: caught by its torque.
-  std::ofstream(Path("log_1b.csv"))
-      << "# copied\n" << testing::FileText(Path("log_1.csv"));
+  std::ofstream(Path("log_1b.csv")) << "# copied\n"
+                                    << testing::FileText(Path("log_1.csv"));
   EXPECT_EQ(Learn(Path("log_1b.csv"), Path("input_3.csv")), kExitBadInput);
   EXPECT_NE(err_.str().find("differs from the input hbird gave for trial 2"),
             std::string::npos)
@@ -165,9 +165,9 @@ TEST_F(RigCommandsTest, RefusesToOverwriteAndToLearnFromAnotherTrial) {
   // Learning trial 2 into an existing file of other contents: refused.
   ASSERT_EQ(Replay(Path("input_2.csv"), Path("log_2.csv")), kExitOk);
   EXPECT_EQ(Learn(Path("log_2.csv"), Path("input_1.csv")), kExitBadInput);
-  EXPECT_NE(err_.str().find("--out " + Path("input_1.csv") +
-                            ": the file exists"),
-            std::string::npos)
+  EXPECT_NE(
+      err_.str().find("--out " + Path("input_1.csv") + ": the file exists"),
+      std::string::npos)
       << err_.str();
   EXPECT_EQ(testing::FileText(Path("input_1.csv")), first_input);
   EXPECT_EQ(testing::FileText(Path("state.json")), state_text);
@@ -238,17 +238,16 @@ TEST_F(RigCommandsTest, TwoConcurrentLearnsLeaveOneConsistentPair) {
   ASSERT_EQ(Learn("", Path("input_1.csv")), kExitOk);
   ASSERT_EQ(Replay(Path("input_1.csv"), Path("log_1.csv")), kExitOk);
   const auto args = [&](const std::string& out) {
-    return std::vector<std::string>{"learn", scenario_,
-                                    "--state", Path("state.json"),
-                                    "--log",   Path("log_1.csv"),
-                                    "--out",   Path(out)};
+    return std::vector<std::string>{
+        "learn", scenario_,         "--state", Path("state.json"),
+        "--log", Path("log_1.csv"), "--out",   Path(out)};
   };
   testing::HbirdProcess a(args("input_2a.csv"));
   testing::HbirdProcess b(args("input_2b.csv"));
   const testing::ProcessResult ra = a.Wait();
   const testing::ProcessResult rb = b.Wait();
-  ASSERT_EQ((ra.exit_code == 0) + (rb.exit_code == 0), 1)
-      << ra.output << "\n" << rb.output;
+  ASSERT_EQ((ra.exit_code == 0) + (rb.exit_code == 0), 1) << ra.output << "\n"
+                                                          << rb.output;
   const testing::ProcessResult& loser = ra.exit_code == 0 ? rb : ra;
   // Refused either while the winner held the state, or after it, because
   // the log has then been learnt.
@@ -256,10 +255,10 @@ TEST_F(RigCommandsTest, TwoConcurrentLearnsLeaveOneConsistentPair) {
               loser.output.find("already learnt from as trial 1") !=
                   std::string::npos)
       << loser.output;
-  const std::string written = Path(ra.exit_code == 0 ? "input_2a.csv"
-                                                     : "input_2b.csv");
-  EXPECT_FALSE(fs::exists(Path(ra.exit_code == 0 ? "input_2b.csv"
-                                                 : "input_2a.csv")));
+  const std::string written =
+      Path(ra.exit_code == 0 ? "input_2a.csv" : "input_2b.csv");
+  EXPECT_FALSE(
+      fs::exists(Path(ra.exit_code == 0 ? "input_2b.csv" : "input_2a.csv")));
   const LearningState state = ReadLearningState(Path("state.json"));
   EXPECT_EQ(state.next_trial, 2);
   const CampaignSetup setup =
@@ -310,8 +309,9 @@ TEST_F(RigCommandsTest, AStateThatIsNotThisCampaignsIsRefusedWithTheKey) {
   const std::string where = "--state " + Path("state.json") + ": ";
   LearningState state = good;
   state.law_settings["r"] = {1e-3, 1e-4, 1e-4};
-  refused(state, where + "law_settings.r: 0.001, 0.0001, 0.0001 there, "
-                         "0.0001, 0.0001, 0.0001 in");
+  refused(state, where +
+                     "law_settings.r: 0.001, 0.0001, 0.0001 there, "
+                     "0.0001, 0.0001, 0.0001 in");
   state = good;
   state.law = "gradient";
   refused(state, where + "law: gradient there, norm-optimal in");
@@ -404,8 +404,8 @@ TEST_F(RigCommandsTest, InputFromLogLearnsFromTheAppliedTorque) {
   for (int n = 0; n < setup.num_samples; ++n) {
     u.segment<3>(3 * n) = applied.row(n).transpose();
   }
-  const auto law = testing::BuiltinLaws().Create(
-      scenario.law.name, scenario.law.settings, 3);
+  const auto law = testing::BuiltinLaws().Create(scenario.law.name,
+                                                 scenario.law.settings, 3);
   law->Reset(*setup.lifted);
   const Eigen::VectorXd expected =
       law->Update(u, setup.lifted_reference - setup.Lift(log.angles_rad));

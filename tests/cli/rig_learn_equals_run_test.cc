@@ -45,8 +45,8 @@ std::string SettingsYaml(const LawInfo& info) {
   for (const SettingSpec& spec : info.settings) {
     const auto it = VaryingSettings().find(spec.key);
     if (it == VaryingSettings().end()) continue;
-    yaml += fmt::format("{}{}: {}", yaml.empty() ? "" : ", ", spec.key,
-                        it->second);
+    yaml +=
+        fmt::format("{}{}: {}", yaml.empty() ? "" : ", ", spec.key, it->second);
   }
   return yaml;
 }
@@ -107,9 +107,9 @@ class LearnEqualsRunTest : public ::testing::Test {
       EXPECT_EQ(LearnCommand(learn, registry, out, err), kExitOk) << err.str();
       inputs.push_back(ReadRigInput(input, kSamplePeriodS, rows));
       if (k == trials) break;  // its log is not needed
-      ReplayOptions replay{scenario, {}, input,
-                           Path(fmt::format("{}.log{}.csv", campaign_, k)),
-                           "", k};
+      ReplayOptions replay{
+          scenario, {}, input, Path(fmt::format("{}.log{}.csv", campaign_, k)),
+          "",       k};
       EXPECT_EQ(ReplayCommand(replay, registry, out, err), kExitOk)
           << err.str();
     }
@@ -187,8 +187,8 @@ TEST_F(LearnEqualsRunTest, ALawRebuiltWithoutItsHistoryWouldDiffer) {
     const auto fresh =
         registry.Create(scenario.law.name, scenario.law.settings, 3);
     fresh->Reset(*setup.lifted);
-    const Eigen::MatrixXd naive = TorqueRows(
-        fresh->Update(u3, errors[2]), setup.num_samples, setup.rows, 0);
+    const Eigen::MatrixXd naive = TorqueRows(fresh->Update(u3, errors[2]),
+                                             setup.num_samples, setup.rows, 0);
     EXPECT_GT((naive - inputs[3]).cwiseAbs().maxCoeff(), 1e-9);
   }
 }

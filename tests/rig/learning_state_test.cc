@@ -40,7 +40,8 @@ LearningState TwoTrials(InputSource source) {
     trial.error_rad[8] = -0.0;
     trial.error_2norm_rad = ErrorTwoNorms(trial.error_rad);
     trial.log_sha256 = std::string(64, static_cast<char>('a' + k));
-    if (source == InputSource::kLog) trial.applied_input_nm = Random(60, 20 + k);
+    if (source == InputSource::kLog)
+      trial.applied_input_nm = Random(60, 20 + k);
     state.trials.push_back(trial);
   }
   return state;
@@ -86,7 +87,8 @@ TEST(LearningStateTest, RoundTripsBitForBit) {
     EXPECT_TRUE(SameBits(back.input_nm, state.input_nm));
     ASSERT_EQ(back.trials.size(), 2u);
     for (int k = 0; k < 2; ++k) {
-      EXPECT_TRUE(SameBits(back.trials[k].error_rad, state.trials[k].error_rad));
+      EXPECT_TRUE(
+          SameBits(back.trials[k].error_rad, state.trials[k].error_rad));
       EXPECT_TRUE(SameBits(back.trials[k].applied_input_nm,
                            state.trials[k].applied_input_nm));
       EXPECT_EQ(back.trials[k].log_sha256, state.trials[k].log_sha256);
@@ -109,9 +111,9 @@ TEST(LearningStateTest, FieldsThatDisagreeAreRefusedWithTheKey) {
             "S.json: input_nm: expected a list of 60 numbers");
   EXPECT_EQ(ErrorOf(Edited("\"error_rad\":[", "\"error_rad\":[0,")),
             "S.json: trials[0].error_rad: expected a list of 60 numbers");
-  EXPECT_EQ(
-      ErrorOf(Edited("\"relative_degrees\": [1,1,2]", "\"relative_degrees\": [1,1]")),
-      "S.json: relative_degrees: expected a list of 3 integers");
+  EXPECT_EQ(ErrorOf(Edited("\"relative_degrees\": [1,1,2]",
+                           "\"relative_degrees\": [1,1]")),
+            "S.json: relative_degrees: expected a list of 3 integers");
   EXPECT_EQ(ErrorOf(Edited("\"relative_degrees\": [1,1,2]",
                            "\"relative_degrees\": [1,1,99]")),
             "S.json: relative_degrees[2]: expected an integer in [0, "

@@ -126,34 +126,46 @@ TEST_F(RigFilesTest, AmbiguousOrForeignUnitColumnsAreRefused) {
   const std::string rows = "0,0,0,0,0,0,0,0\n";
   const std::string where = dir_.path().string() + "/log.csv:1: ";
   // Two columns for roll, in two units.
-  EXPECT_EQ(
-      ErrorOf("t_s,roll_rad,roll_deg,pitch_rad,yaw_rad,tau_roll_nm,"
-              "tau_pitch_nm,tau_yaw_nm\n" + rows, 1),
-      where + "columns 'roll_rad' and 'roll_deg' both give roll: keep one "
-              "(expected roll_rad or roll_deg)");
+  EXPECT_EQ(ErrorOf("t_s,roll_rad,roll_deg,pitch_rad,yaw_rad,tau_roll_nm,"
+                    "tau_pitch_nm,tau_yaw_nm\n" +
+                        rows,
+                    1),
+            where +
+                "columns 'roll_rad' and 'roll_deg' both give roll: keep one "
+                "(expected roll_rad or roll_deg)");
   // Two spellings of one name.
-  EXPECT_EQ(
-      ErrorOf("t_s,roll_rad,pitch_rad,yaw_rad,tau_roll_nm,TAU_ROLL_NM,"
-              "tau_pitch_nm,tau_yaw_nm\n" + rows, 1),
-      where + "columns 'tau_roll_nm' and 'TAU_ROLL_NM' both give tau_roll: "
-              "keep one (expected tau_roll_nm)");
+  EXPECT_EQ(ErrorOf("t_s,roll_rad,pitch_rad,yaw_rad,tau_roll_nm,TAU_ROLL_NM,"
+                    "tau_pitch_nm,tau_yaw_nm\n" +
+                        rows,
+                    1),
+            where +
+                "columns 'tau_roll_nm' and 'TAU_ROLL_NM' both give tau_roll: "
+                "keep one (expected tau_roll_nm)");
   // The right quantity in a unit hbird does not read, or another case.
   EXPECT_EQ(ErrorOf("t_ms,roll_rad,pitch_rad,yaw_rad,tau_roll_nm,"
-                    "tau_pitch_nm,tau_yaw_nm\n0,0,0,0,0,0,0\n", 1),
-            where + "column 't_ms': expected t_s (names are case-sensitive; "
-                    "hbird reads these units only)");
+                    "tau_pitch_nm,tau_yaw_nm\n0,0,0,0,0,0,0\n",
+                    1),
+            where +
+                "column 't_ms': expected t_s (names are case-sensitive; "
+                "hbird reads these units only)");
   EXPECT_EQ(ErrorOf("t_s,roll_rad,Pitch_rad,yaw_rad,tau_roll_nm,"
-                    "tau_pitch_nm,tau_yaw_nm\n0,0,0,0,0,0,0\n", 1),
-            where + "column 'Pitch_rad': expected pitch_rad or pitch_deg "
-                    "(names are case-sensitive; hbird reads these units "
-                    "only)");
+                    "tau_pitch_nm,tau_yaw_nm\n0,0,0,0,0,0,0\n",
+                    1),
+            where +
+                "column 'Pitch_rad': expected pitch_rad or pitch_deg "
+                "(names are case-sensitive; hbird reads these units "
+                "only)");
   EXPECT_EQ(ErrorOf("t_s,roll_rad,pitch_rad,yaw_mrad,tau_roll_nm,"
-                    "tau_pitch_nm,tau_yaw_nm\n0,0,0,0,0,0,0\n", 1),
-            where + "column 'yaw_mrad': expected yaw_rad or yaw_deg (names "
-                    "are case-sensitive; hbird reads these units only)");
+                    "tau_pitch_nm,tau_yaw_nm\n0,0,0,0,0,0,0\n",
+                    1),
+            where +
+                "column 'yaw_mrad': expected yaw_rad or yaw_deg (names "
+                "are case-sensitive; hbird reads these units only)");
   // Other quantities a rig logs stay welcome.
   EXPECT_EQ(ErrorOf("t_s,roll_rad,pitch_rad,yaw_rad,tau_roll_nm,"
-                    "tau_pitch_nm,tau_yaw_nm,roll_rate_radps\n" + rows, 1),
+                    "tau_pitch_nm,tau_yaw_nm,roll_rate_radps\n" +
+                        rows,
+                    1),
             "(accepted)");
 }
 
@@ -162,7 +174,8 @@ TEST_F(RigFilesTest, EveryRowOfALongerLogIsOnTheGrid) {
       "t_s,roll_rad,pitch_rad,yaw_rad,tau_roll_nm,tau_pitch_nm,tau_yaw_nm\n";
   // Two trials glued: rows past the ones read restart the clock.
   EXPECT_EQ(ErrorOf(header + "0,0,0,0,0,0,0\n0.01,0,0,0,0,0,0\n"
-                             "0,0,0,0,0,0,0\n", 2),
+                             "0,0,0,0,0,0,0\n",
+                    2),
             dir_.path().string() +
                 "/log.csv:4: t_s: expected 0.02 (sample 2), got 0");
 }

@@ -18,12 +18,15 @@ class TrialCountingLaw final : public hbird::LearningLaw {
   explicit TrialCountingLaw(const LawConfig& config)
       : beta_(config.Number("beta")), momentum_(config.Number("momentum")) {}
   static LawDescription Info() {
-    return {"test-counting",
-            "u += (beta / k) G^T e + momentum (u_k - u_{k-1}), k its own count",
-            {{"beta", "step size of update 1, (N m / rad)^2", {0.02}, 0.0,
-              false},
-             {"momentum", "weight of the last change of input", {0.3}, 0.0,
-              false}}};
+    return {
+        "test-counting",
+        "u += (beta / k) G^T e + momentum (u_k - u_{k-1}), k its own count",
+        {{"beta", "step size of update 1, (N m / rad)^2", {0.02}, 0.0, false},
+         {"momentum",
+          "weight of the last change of input",
+          {0.3},
+          0.0,
+          false}}};
   }
   std::vector<std::string> Reset(const LiftedModel& model) override {
     model_ = &model;
