@@ -62,7 +62,13 @@ StateLock::StateLock(const std::string& state_path) {
   while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     if (errno == EINTR) continue;
     const int error_number = errno;
+    // The holder writes its name just after it takes the lock: give it a
+    // moment rather than name nobody.
     std::string holder = PrintableLine(ReadUpTo(fd_));
+    for (int wait = 0; holder.empty() && wait < 20; ++wait) {
+      ::usleep(10'000);
+      holder = PrintableLine(ReadUpTo(fd_));
+    }
     if (holder.empty()) holder = "another hbird process";
     ::close(fd_);
     fd_ = -1;

@@ -251,7 +251,7 @@ TEST_F(RigCommandsTest, TwoConcurrentLearnsLeaveOneConsistentPair) {
   const testing::ProcessResult& loser = ra.exit_code == 0 ? rb : ra;
   // Refused either while the winner held the state, or after it, because
   // the log has then been learnt.
-  EXPECT_TRUE(loser.output.find("in use by pid") != std::string::npos ||
+  EXPECT_TRUE(loser.output.find(": in use by ") != std::string::npos ||
               loser.output.find("already learnt from as trial 1") !=
                   std::string::npos)
       << loser.output;
