@@ -31,6 +31,7 @@ nav:
       - Laws: reference/laws.md
       - Command line: reference/cli.md
       - The run directory: reference/run-directory.md
+      - Rig files and state: rig.md
   - Explanation:
       - Learning laws: explanation/learning-laws.md
       - Reproducing the paper: explanation/paper-results.md
