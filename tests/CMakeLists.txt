@@ -70,6 +70,7 @@ hbird_part_tests(scenario SOURCES
   scenario/scenario_limits_test.cc
   scenario/scenario_schema_test.cc
   scenario/stand_preset_test.cc
+  scenario/resolved_round_trip_test.cc
   LIBS hbird_scenario)
 hbird_part_tests(plant SOURCES
   plant/actuator_authority_test.cc
@@ -127,6 +128,7 @@ hbird_part_tests(cli SOURCES
   cli/shipped_scenarios_test.cc
   cli/sweep_interrupt_test.cc
   cli/render_progress_test.cc
+  cli/error_messages_test.cc
   LIBS hbird_commands)
 target_compile_definitions(hbird_cli_tests PRIVATE ${HBIRD_TEST_PLUGIN_DEFINITIONS})
 add_dependencies(hbird_cli_tests ${HBIRD_TEST_PLUGINS})

@@ -146,9 +146,10 @@ int ValidateCommand(const std::vector<std::string>& files,
       PrintNotes(scenario, err);
       // A sweep file: every case expanded and parsed (LoadSweepSpec).
       std::string cases;
+      std::optional<SweepSpec> sweep;
       if (IsSweepFile(file)) {
-        const SweepSpec spec = LoadSweepSpec(file, overrides, registry);
-        cases = fmt::format(", sweep of {} cases", spec.cases.size());
+        sweep = LoadSweepSpec(file, overrides, registry);
+        cases = fmt::format(", sweep of {} cases", sweep->cases.size());
       }
       // A fit file: its section read and every range end parsed.
       if (IsFitFile(file)) {
@@ -158,6 +159,14 @@ int ValidateCommand(const std::vector<std::string>& files,
       }
       const std::vector<std::string> warnings =
           CheckRunnable(scenario, registry);
+      // Every case prepared as the sweep would prepare it (a case whose
+      // values read fine can still fail there): its messages name the file.
+      if (sweep) {
+        for (const SweepCase& sweep_case : sweep->cases) {
+          CheckCampaign(CaseScenario(*sweep, sweep_case, overrides, registry),
+                        registry);
+        }
+      }
       out << fmt::format(
           "{}: ok (law {}, {} trials of {} s, sample period {} s, physics "
           "step {} s{})\n",

@@ -167,6 +167,9 @@ std::unique_ptr<LearningLaw> AsFixedMap(std::unique_ptr<LearningLaw> law,
   if (*fixed_map) return law;
   law->Update(Eigen::VectorXd::Zero(nominal.input_size()), first_error);
   *first_gain = law->last_gain();
+  // No gain to freeze at (0 / 0 on a zero error): freezing would build a
+  // law from a NaN setting, which names a key the file does not have.
+  if (!std::isfinite(*first_gain)) return law;
   std::unique_ptr<LearningLaw> frozen = law->FrozenAtLastGain();
   if (frozen == nullptr) return law;
   frozen->Reset(nominal);

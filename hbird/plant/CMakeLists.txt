@@ -2,6 +2,7 @@
 # controller's model of it (analytic or linearised).
 add_library(hbird_plant STATIC
   controller_model.cc
+  mjcf_error.cc
   mujoco_handles.cc
   plant.cc
   plant_linearisation.cc

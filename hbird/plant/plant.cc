@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <limits>
 
+#include "hbird/plant/mjcf_error.h"
+
 namespace hbird {
 namespace {
 
@@ -60,8 +62,7 @@ Plant Plant::Load(const PlantSettings& settings) {
   char error[1000] = "";
   UniqueMjModel model(mj_loadXML(file.c_str(), nullptr, error, sizeof(error)));
   if (!model) {
-    throw ModelError(fmt::format("{}: cannot load MJCF: {}", file,
-                                 error[0] ? error : "unknown error"));
+    throw ModelError(OneLineMjcfError(file, error));
   }
   mjModel* m = model.get();
 

@@ -3,12 +3,14 @@
 // controller's lifted model as operators (and dense for small N), and
 // learning laws written as Python classes. Errors arrive as hbird.Error
 // (hbird.InputError for bad input) with the command line's messages.
+#include <fmt/format.h>
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <exception>
 #include <memory>
 #include <string>
 #include <vector>
@@ -90,42 +92,18 @@ py::dict Record(const TrialRecord& r) {
   return d;
 }
 
-// Runs the campaign; with `law` (a Python object with reset(model) and
-// update(u, e)) instead of the scenario's law.
-py::dict RunCampaignPy(const PyScenario& s, py::object law, bool time_series) {
-  LawRegistry registry = *s.registry;
-  Scenario scenario = s.scenario;
-  if (!law.is_none()) {
-    const std::string name =
-        "python:" +
-        py::str(py::type::of(law).attr("__name__")).cast<std::string>();
-    LawInfo info;
-    info.name = name;
-    info.summary = "a learning law written in Python";
-    info.origin = "python";
-    PyObject* object = law.ptr();  // kept alive by the caller's reference
-    info.create = [object](const LawConfig&) {
-      return std::unique_ptr<LearningLaw>(std::make_unique<PythonLaw>(object));
-    };
-    if (registry.Find(name) == nullptr) registry.Register(std::move(info));
-    scenario.law.name = name;
-    scenario.law.settings.clear();
-  }
-  std::vector<TrialRecord> records;
-  CampaignResult result;
-  {
-    py::gil_scoped_release release;
-    result = RunCampaign(scenario, registry,
-                         [&](const TrialRecord& record, const TrialMetrics&) {
-                           if (time_series) records.push_back(record);
-                         });
-  }
-  const Eigen::Index k = static_cast<Eigen::Index>(result.trials.size());
+// The campaign's metrics (and records) as numpy arrays: what run_campaign
+// returns, and what an exception leaving it carries as `result`.
+py::dict ResultDict(const std::string& law_name,
+                    const std::vector<TrialMetrics>& trials,
+                    const std::vector<TrialRecord>& records,
+                    const CampaignResult& result, bool complete) {
+  const Eigen::Index k = static_cast<Eigen::Index>(trials.size());
   Eigen::MatrixXd error_2norm(k, 3), error_rms(k, 3);
   Eigen::VectorXd input_2norm(k), law_gain(k), elapsed(k);
   Eigen::VectorXi saturated(k);
   for (Eigen::Index i = 0; i < k; ++i) {
-    const TrialMetrics& m = result.trials[i];
+    const TrialMetrics& m = trials[i];
     for (int c = 0; c < 3; ++c) {
       error_2norm(i, c) = m.error_2norm[c];
       error_rms(i, c) = m.error_rms_rad[c];
@@ -136,7 +114,8 @@ py::dict RunCampaignPy(const PyScenario& s, py::object law, bool time_series) {
     saturated[i] = m.saturated_samples;
   }
   py::dict out;
-  out["law"] = scenario.law.name;
+  out["law"] = law_name;
+  out["complete"] = complete;        // false: stopped early (see the exception)
   out["error_2norm"] = error_2norm;  // rad, K x 3 (roll, pitch, yaw)
   out["error_rms_rad"] = error_rms;
   out["input_2norm"] = input_2norm;
@@ -151,6 +130,98 @@ py::dict RunCampaignPy(const PyScenario& s, py::object law, bool time_series) {
   for (const TrialRecord& record : records) series.append(Record(record));
   out["time_series"] = series;
   return out;
+}
+
+// Raises `failure` in Python with the trials flown as its `result`: a
+// Python exception (a law's, or KeyboardInterrupt) as itself, an hbird one
+// as hbird.InputError / hbird.Error.
+[[noreturn]] void RaiseWithResult(const std::exception_ptr& failure,
+                                  PendingPythonError& pending,
+                                  const py::dict& partial) {
+  const auto attach = [&partial](const py::handle value) {
+    if (PyObject_SetAttrString(value.ptr(), "result", partial.ptr()) != 0) {
+      PyErr_Clear();  // an exception type without attributes: raised bare
+    }
+  };
+  if (pending.error) {
+    py::error_already_set error = *pending.error;
+    pending.error.reset();
+    attach(error.value());
+    throw error;
+  }
+  try {
+    std::rethrow_exception(failure);
+  } catch (py::error_already_set& error) {
+    attach(error.value());
+    throw;
+  } catch (const std::exception& error) {
+    const bool input = dynamic_cast<const ScenarioError*>(&error) != nullptr ||
+                       dynamic_cast<const ConfigError*>(&error) != nullptr;
+    const py::object type =
+        py::module_::import("hbird").attr(input ? "InputError" : "Error");
+    const py::object value = type(error.what());
+    attach(value);
+    PyErr_SetObject(type.ptr(), value.ptr());
+    throw py::error_already_set();
+  }
+}
+
+// Runs the campaign; with `law` (a Python object with reset(model) and
+// update(u, e)) instead of the scenario's law. Ctrl-C is looked for after
+// every trial; whatever stops the campaign is raised with the trials flown.
+py::dict RunCampaignPy(const PyScenario& s, py::object law, bool time_series) {
+  LawRegistry registry = *s.registry;
+  Scenario scenario = s.scenario;
+  auto pending = std::make_shared<PendingPythonError>();
+  if (!law.is_none()) {
+    CheckPythonLaw(law);  // before trial 1, not after it
+    const std::string name =
+        "python:" +
+        py::str(py::type::of(law).attr("__name__")).cast<std::string>();
+    LawInfo info;
+    info.name = name;
+    info.summary = "a learning law written in Python";
+    info.origin = "python";
+    PyObject* object = law.ptr();  // kept alive by the caller's reference
+    info.create = [object, pending](const LawConfig&) {
+      return std::unique_ptr<LearningLaw>(
+          std::make_unique<PythonLaw>(object, pending));
+    };
+    if (registry.Find(name) == nullptr) registry.Register(std::move(info));
+    scenario.law.name = name;
+    scenario.law.settings.clear();
+  }
+  std::vector<TrialMetrics> trials;
+  std::vector<TrialRecord> records;
+  CampaignResult result;
+  std::exception_ptr failure;
+  {
+    py::gil_scoped_release release;
+    try {
+      result = RunCampaign(
+          scenario, registry,
+          [&](const TrialRecord& record, const TrialMetrics& metrics) {
+            trials.push_back(metrics);
+            if (time_series) records.push_back(record);
+            py::gil_scoped_acquire gil;
+            // Not while a law's exception is unwinding (it is reported).
+            if (!pending->error && PyErr_CheckSignals() != 0) {
+              pending->error.emplace();  // KeyboardInterrupt, usually
+              throw PythonRaised(fmt::format(
+                  "stopped by a signal after trial {}", metrics.trial));
+            }
+          });
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  }
+  if (failure) {
+    RaiseWithResult(failure, *pending,
+                    ResultDict(scenario.law.name, trials, records, result,
+                               /*complete=*/false));
+  }
+  return ResultDict(scenario.law.name, trials, records, result,
+                    /*complete=*/true);
 }
 
 }  // namespace
@@ -263,7 +334,9 @@ PYBIND11_MODULE(hbird, m) {
       "laws",
       [](const std::vector<std::string>& plugins) {
         std::vector<py::dict> out;
-        for (const LawInfo& info : RegistryWith(plugins)->laws()) {
+        // Held for the loop: laws() refers into it.
+        const std::shared_ptr<LawRegistry> registry = RegistryWith(plugins);
+        for (const LawInfo& info : registry->laws()) {
           py::dict d;
           d["name"] = info.name;
           d["summary"] = info.summary;

@@ -62,7 +62,21 @@ Eigen::MatrixXd LiftedModelHandle::Dense(double max_bytes) const {
   return g.ToDense();
 }
 
-PythonLaw::PythonLaw(PyObject* law) : law_(law) {
+void CheckPythonLaw(py::handle law) {
+  const std::string name = py::str(py::type::of(law).attr("__name__"));
+  for (const char* method : {"reset", "update"}) {
+    if (!py::hasattr(law, method) ||
+        !PyCallable_Check(law.attr(method).ptr())) {
+      throw py::type_error(fmt::format(
+          "python law '{}' has no {} method (a law needs reset(model) and "
+          "update(u, e) -> u)",
+          name, method));
+    }
+  }
+}
+
+PythonLaw::PythonLaw(PyObject* law, std::shared_ptr<PendingPythonError> pending)
+    : law_(law), pending_(std::move(pending)) {
   py::gil_scoped_acquire gil;
   Py_INCREF(law_);
   name_ = py::str(py::type::of(py::handle(law_)).attr("__name__"));
@@ -78,6 +92,14 @@ void PythonLaw::Fail(const std::string& what) const {
   throw PluginError(fmt::format("python law '{}': {}", name_, what));
 }
 
+void PythonLaw::Raise(const py::error_already_set& error,
+                      const std::string& where) const {
+  const std::string type = py::str(error.type().attr("__name__"));
+  if (pending_ != nullptr && !pending_->error) pending_->error.emplace(error);
+  throw PythonRaised(
+      fmt::format("python law '{}': {} raised {}", name_, where, type));
+}
+
 std::vector<std::string> PythonLaw::Reset(const LiftedModel& model) {
   py::gil_scoped_acquire gil;
   if (alive_ != nullptr) *alive_ = false;  // an earlier campaign's model
@@ -90,7 +112,7 @@ std::vector<std::string> PythonLaw::Reset(const LiftedModel& model) {
         py::handle(law_).attr("reset")(LiftedModelHandle(&model, alive_));
     if (!result.is_none()) warnings = result.cast<std::vector<std::string>>();
   } catch (const py::error_already_set& error) {
-    Fail(std::string("reset failed: ") + error.what());
+    Raise(error, "reset");
   } catch (const py::cast_error&) {
     Fail("reset must return None or a list of warning strings");
   }
@@ -109,6 +131,7 @@ Eigen::VectorXd PythonLaw::Update(const Eigen::VectorXd& input,
         py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
             result);
     if (!array || array.ndim() != 1) {
+      PyErr_Clear();  // ensure() leaves the conversion's error set
       Fail(
           fmt::format("update after trial {} must return a 1-D array of "
                       "numbers",
@@ -116,7 +139,7 @@ Eigen::VectorXd PythonLaw::Update(const Eigen::VectorXd& input,
     }
     next = Eigen::Map<const Eigen::VectorXd>(array.data(), array.size());
   } catch (const py::error_already_set& e) {
-    Fail(fmt::format("update after trial {} failed: {}", updates_, e.what()));
+    Raise(e, fmt::format("update after trial {}", updates_));
   }
   if (next.size() != input.size()) {
     Fail(
@@ -135,24 +158,33 @@ Eigen::VectorXd PythonLaw::Update(const Eigen::VectorXd& input,
   return next;
 }
 
+// No last_gain method: NaN (the law has no scalar gain). One that raises
+// stops the campaign with its exception, as every other callback does.
 double PythonLaw::last_gain() const {
   py::gil_scoped_acquire gil;
   const py::handle law(law_);
-  if (!py::hasattr(law, "last_gain")) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
   try {
+    if (!py::hasattr(law, "last_gain")) {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
     return law.attr("last_gain")().cast<double>();
-  } catch (const std::exception&) {
-    return std::numeric_limits<double>::quiet_NaN();
+  } catch (const py::error_already_set& error) {
+    Raise(error, fmt::format("last_gain after trial {}", updates_));
+  } catch (const py::cast_error&) {
+    Fail(
+        fmt::format("last_gain after trial {} must return a number", updates_));
   }
 }
 
 bool PythonLaw::gain_varies_per_trial() const {
   py::gil_scoped_acquire gil;
   const py::handle law(law_);
-  return py::hasattr(law, "gain_varies_per_trial") &&
-         py::bool_(law.attr("gain_varies_per_trial"));
+  try {
+    return py::hasattr(law, "gain_varies_per_trial") &&
+           py::bool_(law.attr("gain_varies_per_trial"));
+  } catch (const py::error_already_set& error) {
+    Raise(error, "gain_varies_per_trial");
+  }
 }
 
 }  // namespace hbird::python

@@ -8,6 +8,8 @@
 
 #include <Eigen/Dense>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -44,13 +46,34 @@ class LiftedModelHandle {
   std::shared_ptr<const bool> alive_;  // null: owned, always alive
 };
 
+// What Python raised inside a campaign (a law's callback, or Ctrl-C seen
+// between trials), kept so that run_campaign raises that very exception,
+// its type and traceback intact, once the campaign has unwound. Destroyed
+// with the GIL held (pybind11's error_already_set takes it itself).
+struct PendingPythonError {
+  std::optional<pybind11::error_already_set> error;
+};
+
+// Thrown through the campaign when PendingPythonError holds the error: what()
+// says where it happened, for a caller that cannot raise the original.
+class PythonRaised : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The names of the methods a Python law must have, checked before trial 1:
+// throws pybind11::type_error naming the missing one.
+void CheckPythonLaw(pybind11::handle law);
+
 // A Python object with reset(model) -> optional list of warnings and
 // update(u, e) -> u (numpy arrays, lifted), optionally last_gain() and a
 // gain_varies_per_trial attribute. Runs with the GIL taken per call; a
-// Python exception or a wrong result becomes a PluginError naming the law.
+// Python exception is stored in `pending` and thrown on as PythonRaised; a
+// wrong result becomes a PluginError naming the law.
 class PythonLaw final : public LearningLaw {
  public:
-  explicit PythonLaw(PyObject* law);  // borrowed; the caller keeps it alive
+  // `law` is borrowed; the caller keeps it alive.
+  PythonLaw(PyObject* law, std::shared_ptr<PendingPythonError> pending);
   ~PythonLaw() override;
 
   std::vector<std::string> Reset(const LiftedModel& model) override;
@@ -61,8 +84,12 @@ class PythonLaw final : public LearningLaw {
 
  private:
   [[noreturn]] void Fail(const std::string& what) const;
+  // Keeps `error` for run_campaign and throws PythonRaised.
+  [[noreturn]] void Raise(const pybind11::error_already_set& error,
+                          const std::string& where) const;
 
   PyObject* law_;
+  std::shared_ptr<PendingPythonError> pending_;
   std::string name_;
   const LiftedModel* model_ = nullptr;
   std::shared_ptr<bool> alive_;

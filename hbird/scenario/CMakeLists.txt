@@ -3,6 +3,7 @@
 add_library(hbird_scenario STATIC
   disturbance_types.cc
   event_assignments_reader.cc
+  key_location.cc
   reference_keys.cc
   scenario_checks.cc
   scenario_emitter.cc

@@ -256,6 +256,10 @@ struct EventSettings {
 // setting: two scenarios compare equal whatever their notes say.
 struct ReadNotes {
   std::vector<std::string> lines;
+  // Where each key the file or an override set was written: path
+  // ("feedback.kp_nm_per_rad", "...[0]") -> "FILE:LINE:COL" or "--set A"
+  // (key_location.h), for messages about values found wrong after reading.
+  std::map<std::string, std::string> where;
 
   bool operator==(const ReadNotes&) const { return true; }
 };

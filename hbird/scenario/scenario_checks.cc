@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <utility>
 
 #include "hbird/laws/law_config.h"
@@ -18,6 +19,11 @@ namespace hbird {
 namespace {
 
 constexpr double kMultipleRelativeTolerance = 1e-9;
+// Linux's NAME_MAX and a margin below PATH_MAX for the files inside.
+constexpr std::size_t kMaxFileNameBytes = 255;
+constexpr std::size_t kMaxOutputPathBytes = 3072;
+// ".prev-YYYYmmddTHHMMSSZ-kk" (output/previous_results.cc) must still fit.
+constexpr std::size_t kMaxDirectoryNameBytes = kMaxFileNameBytes - 32;
 
 // Splits "law.settings.beta: expected ..." into its path and the rest.
 std::pair<std::string, std::string> SplitConfigMessage(
@@ -192,9 +198,33 @@ void CheckRenderLayout(RenderSettings* render, const Checker& checker) {
 }
 
 void DefaultOutputDirectory(Scenario* scenario, const Checker& checker) {
-  if (!checker.Ref("output.directory").present) {
+  const NodeRef directory = checker.Ref("output.directory");
+  if (!directory.present) {
     scenario->output.directory =
         (std::filesystem::path("runs") / scenario->name).string();
+  }
+  // Refused here rather than by mkdir after the model is compiled: every
+  // part a name the file system takes (NAME_MAX), the last one with room
+  // for the ".prev-<UTC time>-k" an earlier run's results move to.
+  const std::string& path = scenario->output.directory;
+  const NodeRef& where = directory.present ? directory : checker.Ref("name");
+  if (path.size() > kMaxOutputPathBytes) {
+    checker.Fail(where, fmt::format("expected an output directory path of at "
+                                    "most {} bytes, got {} bytes",
+                                    kMaxOutputPathBytes, path.size()));
+  }
+  const std::filesystem::path parts(path);
+  for (auto part = parts.begin(); part != parts.end(); ++part) {
+    const bool last = std::next(part) == parts.end();
+    const std::size_t most = last ? kMaxDirectoryNameBytes : kMaxFileNameBytes;
+    if (part->string().size() > most) {
+      checker.Fail(where,
+                   fmt::format("expected an output directory whose {} has at "
+                               "most {} bytes{}, got {} bytes ('{:.40}...')",
+                               last ? "last part" : "every part", most,
+                               last ? " (room for its .prev- copy)" : "",
+                               part->string().size(), OneLine(part->string())));
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <string>
 
 #include "hbird/scenario/scenario_emitter.h"
@@ -62,10 +63,20 @@ Scenario ApplyEvents(const Scenario& base, const std::vector<int>& events,
       origins.push_back({set.key, assignment, label});
     }
   }
+  const std::vector<OverrideOrigin> assigned = origins;
   Scenario applied =
       ReadScenario(ErrorContext(base.source_file, std::move(origins)), root,
                    base.source_file, registry, /*plugin_loader=*/nullptr);
   applied.source_file = base.source_file;
+  // Read from the emitted text: its lines are not the file's. A key keeps
+  // its place in the file unless an event sets it.
+  std::map<std::string, std::string> where = base.notes.where;
+  for (const auto& [path, location] : applied.notes.where) {
+    for (const OverrideOrigin& origin : assigned) {
+      if (IsUnder(path, origin.path)) where[path] = location;
+    }
+  }
+  applied.notes.where = std::move(where);
   return applied;
 }
 

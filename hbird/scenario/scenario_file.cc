@@ -73,7 +73,8 @@ YAML::Node LoadOneDocument(const std::string& yaml_text,
 
 Scenario ParseScenario(const std::string& yaml_text,
                        const std::string& source_name, LawRegistry& registry,
-                       const std::vector<std::string>& overrides) {
+                       const std::vector<std::string>& overrides,
+                       const std::vector<std::string>& labels) {
   YAML::Node root;
   try {
     root = LoadOneDocument(yaml_text, source_name);
@@ -93,11 +94,26 @@ Scenario ParseScenario(const std::string& yaml_text,
         mark.is_null() ? 1 : mark.column + 1,
         root.IsNull() ? std::string("an empty document") : Describe(root)));
   }
-  const std::vector<std::string> notes =
-      ApplyOverrides(root, overrides, registry);
+  const auto label = [&](std::size_t i) {
+    return i < labels.size() ? labels[i] : std::string();
+  };
+  std::vector<std::string> notes;
+  try {
+    notes = ApplyOverrides(root, overrides, registry);
+  } catch (const ScenarioError& error) {
+    // "--set A: why" -> "LABEL: why" for an assignment with a label.
+    const std::string what = error.what();
+    for (std::size_t i = 0; i < overrides.size(); ++i) {
+      const std::string prefix = "--set " + overrides[i] + ": ";
+      if (!label(i).empty() && what.starts_with(prefix)) {
+        throw ScenarioError(label(i) + ": " + what.substr(prefix.size()));
+      }
+    }
+    throw;
+  }
   std::vector<OverrideOrigin> origins;
-  for (const std::string& assignment : overrides) {
-    origins.push_back({OverridePath(assignment), assignment});
+  for (std::size_t i = 0; i < overrides.size(); ++i) {
+    origins.push_back({OverridePath(overrides[i]), overrides[i], label(i)});
   }
   Scenario scenario =
       ReadScenario(ErrorContext(source_name, std::move(origins)), root,
@@ -105,6 +121,17 @@ Scenario ParseScenario(const std::string& yaml_text,
   scenario.notes.lines.insert(scenario.notes.lines.begin(), notes.begin(),
                               notes.end());
   CheckEvents(scenario, registry);
+  // A run writes the resolved scenario beside its results and must be able
+  // to read it back: every default listed, strings escaped, it can be
+  // several times the file.
+  const std::size_t resolved = EmitResolved(scenario).size();
+  if (resolved > kMaxScenarioFileBytes) {
+    throw ScenarioError(fmt::format(
+        "{}: expected a scenario whose resolved form (the scenario.yaml a "
+        "run writes) is at most {} bytes, the most hbird reads, got {} bytes "
+        "(fewer reference terms, events or shorter texts)",
+        source_name, kMaxScenarioFileBytes, resolved));
+  }
   return scenario;
 }
 

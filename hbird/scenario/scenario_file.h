@@ -30,9 +30,13 @@ Scenario LoadScenarioFile(const std::string& path, LawRegistry& registry,
 // The same for YAML text already in memory. `source_name` is the file name
 // used in messages; its directory resolves plant.model_file and its stem is
 // the default name.
+// `labels[i]`, if given and not empty, replaces "--set overrides[i]" at
+// the start of messages about what that override assigned (a sweep case's
+// values name the sweep file and the case).
 Scenario ParseScenario(const std::string& yaml_text,
                        const std::string& source_name, LawRegistry& registry,
-                       const std::vector<std::string>& overrides = {});
+                       const std::vector<std::string>& overrides = {},
+                       const std::vector<std::string>& labels = {});
 
 }  // namespace hbird
 

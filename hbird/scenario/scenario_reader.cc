@@ -547,6 +547,23 @@ class ReadArchive {
   const Scenario* scenario_;
 };
 
+// Every key present, and each element of a list, with where it was written
+// (Scenario::notes.where).
+void RecordLocations(const Checker& checker, Scenario* scenario) {
+  const ErrorContext& context = checker.context();
+  for (const auto& [path, ref] : checker.refs()) {
+    if (!ref.present || path.empty()) continue;
+    scenario->notes.where[path] =
+        context.Locate(ref.node, path, ref.key, /*with_path=*/false);
+    if (!ref.node.IsSequence()) continue;
+    for (std::size_t i = 0; i < ref.node.size(); ++i) {
+      const std::string element = fmt::format("{}[{}]", path, i);
+      scenario->notes.where[element] =
+          context.Locate(ref.node[i], element, ref.node, /*with_path=*/false);
+    }
+  }
+}
+
 }  // namespace
 
 NodeRef Checker::Ref(const std::string& path) const {
@@ -568,6 +585,7 @@ Scenario ReadScenario(const ErrorContext& context, const YAML::Node& root,
   ReadArchive archive(&checker, &map, &scenario);
   Serialize(&archive, &scenario);
   scenario.notes.lines = checker.notes();
+  RecordLocations(checker, &scenario);
   CheckScenarioLimits(scenario);  // sizes, before anything is allocated
   return scenario;
 }

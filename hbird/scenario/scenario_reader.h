@@ -33,6 +33,7 @@ class Checker {
   // reader has not looked it up.
   NodeRef Ref(const std::string& path) const;
   void Record(const NodeRef& ref) { refs_[ref.path] = ref; }
+  const std::map<std::string, NodeRef>& refs() const { return refs_; }
 
   [[noreturn]] void Fail(const NodeRef& ref, const std::string& message) const {
     context_.Fail(ref, message);

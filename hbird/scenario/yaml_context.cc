@@ -36,15 +36,16 @@ const OverrideOrigin* ErrorContext::OriginOf(const std::string& path,
   return nullptr;
 }
 
-void ErrorContext::Fail(const YAML::Node& node, const std::string& path,
-                        const std::string& message,
-                        const YAML::Node& fallback) const {
+std::string ErrorContext::Locate(const YAML::Node& node,
+                                 const std::string& path,
+                                 const YAML::Node& fallback,
+                                 bool with_path) const {
   if (const OverrideOrigin* origin = OriginOf(path, node)) {
     const std::string where =
-        (path == origin->path || path.empty()) ? "" : path + ": ";
+        (path == origin->path || path.empty() || !with_path) ? "" : ": " + path;
     const std::string who =
         origin->label.empty() ? "--set " + origin->assignment : origin->label;
-    throw ScenarioError(fmt::format("{}: {}{}", who, where, message));
+    return who + where;
   }
   std::string location = source_;
   YAML::Mark mark = node.Mark();
@@ -52,8 +53,14 @@ void ErrorContext::Fail(const YAML::Node& node, const std::string& path,
   if (!mark.is_null()) {
     location += fmt::format(":{}:{}", mark.line + 1, mark.column + 1);
   }
-  throw ScenarioError(fmt::format("{}: {}{}", location,
-                                  path.empty() ? "" : path + ": ", message));
+  return path.empty() || !with_path ? location : location + ": " + path;
+}
+
+void ErrorContext::Fail(const YAML::Node& node, const std::string& path,
+                        const std::string& message,
+                        const YAML::Node& fallback) const {
+  throw ScenarioError(
+      fmt::format("{}: {}", Locate(node, path, fallback), message));
 }
 
 MapView::MapView(const ErrorContext& context, const NodeRef& ref,

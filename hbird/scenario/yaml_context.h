@@ -44,6 +44,14 @@ class ErrorContext {
   const OverrideOrigin* OriginOf(const std::string& path,
                                  const YAML::Node& node) const;
 
+  // "FILE:LINE:COL: path" (`fallback`'s position when `node` has none), or
+  // "--set ASSIGNMENT[: path]" when an override put the value there: what
+  // every message about the value starts with. Without `with_path`, only
+  // "FILE:LINE:COL" or "--set ASSIGNMENT".
+  std::string Locate(const YAML::Node& node, const std::string& path,
+                     const YAML::Node& fallback = YAML::Node(),
+                     bool with_path = true) const;
+
   // Throws ScenarioError located at `node` (or `fallback` when `node` has
   // no position) unless an override is the origin of `path`.
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& path,

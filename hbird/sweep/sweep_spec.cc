@@ -311,11 +311,24 @@ Scenario CaseScenario(const SweepSpec& spec, const SweepCase& sweep_case,
   std::vector<std::string> all = overrides;
   all.insert(all.end(), sweep_case.overrides.begin(),
              sweep_case.overrides.end());
+  // The case's own values are no --set of the user's: their messages name
+  // the sweep file, the case and the value.
+  std::vector<std::string> labels(overrides.size());
+  for (const std::string& assignment : sweep_case.overrides) {
+    labels.push_back(fmt::format("{}: sweep case {}: {}", spec.file,
+                                 sweep_case.index, assignment));
+  }
   try {
-    return ParseScenario(spec.text, spec.file, registry, all);
+    return ParseScenario(spec.text, spec.file, registry, all, labels);
   } catch (const ScenarioError& error) {
-    throw ScenarioError(
-        fmt::format("sweep case {}: {}", sweep_case.index, error.what()));
+    const std::string what = error.what();
+    if (what.starts_with(spec.file + ": sweep case ")) throw;
+    if (what.starts_with(spec.file + ":")) {  // located in the file
+      throw ScenarioError(
+          fmt::format("{} (sweep case {})", what, sweep_case.index));
+    }
+    throw ScenarioError(fmt::format("{}: sweep case {}: {}", spec.file,
+                                    sweep_case.index, what));
   }
 }
 

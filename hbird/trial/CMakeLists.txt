@@ -4,6 +4,7 @@ add_library(hbird_trial STATIC
   campaign.cc
   campaign_setup.cc
   feasibility.cc
+  preparation_checks.cc
   lift_rows.cc
   trial_runner.cc
 )

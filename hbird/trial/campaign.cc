@@ -176,6 +176,8 @@ CampaignResult RunCampaign(const Scenario& scenario,
         } else {
           input = law->Update(input, measured_error);
         }
+        // Inside: a law whose last_gain fails still reports the trial.
+        if (!reset) metrics.law_gain = law->last_gain();
       } catch (...) {
         // The trial was flown: report it before the failure.
         metrics.elapsed_s =
@@ -184,7 +186,6 @@ CampaignResult RunCampaign(const Scenario& scenario,
         if (observer) observer(record, metrics);
         throw;
       }
-      if (!reset) metrics.law_gain = law->last_gain();
     }
     metrics.elapsed_s =
         std::chrono::duration<double>(Clock::now() - start).count();

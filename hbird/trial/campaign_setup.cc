@@ -1,11 +1,16 @@
 #include "hbird/trial/campaign_setup.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "hbird/plant/controller_model.h"
 #include "hbird/reference/reference.h"
+#include "hbird/scenario/key_location.h"
 #include "hbird/trial/lift_rows.h"
+#include "hbird/trial/preparation_checks.h"
 
 namespace hbird {
 
@@ -21,19 +26,34 @@ CampaignSetup PrepareCampaign(const Scenario& scenario,
   if (!(scenario.perturbation == PerturbationSettings{})) {
     setup.perturbed = Plant::Perturbed(setup.nominal, scenario.perturbation);
   }
+  CheckFeedbackGains(scenario, setup.plant());
   const double ts = scenario.timing.sample_period_s;
   setup.num_samples =
       static_cast<int>(std::lround(scenario.timing.trial_length_s / ts));
   setup.model = BuildControllerModel(
       scenario, model_from_true_plant ? setup.plant() : setup.nominal);
-  setup.relative_degrees = RelativeDegrees(
-      setup.model, scenario.controller_model.relative_degree_tolerance);
+  try {
+    setup.relative_degrees = RelativeDegrees(
+        setup.model, scenario.controller_model.relative_degree_tolerance);
+  } catch (const std::runtime_error& error) {
+    // The model is built from several keys; the message says which.
+    FailAtKey(scenario,
+              scenario.feedback.enabled ? "feedback.kp_nm_per_rad"
+                                        : "controller_model",
+              fmt::format("expected a controller model in which every output "
+                          "responds to the input, got: {} (the model comes "
+                          "from the plant, feedback and controller_model "
+                          "keys and timing.sample_period_s)",
+                          error.what()));
+  }
   const int max_degree = *std::max_element(setup.relative_degrees.begin(),
                                            setup.relative_degrees.end());
   setup.rows = setup.num_samples + std::max(0, max_degree);
   setup.lifted = std::make_unique<StateSpaceLiftedModel>(
       setup.model, setup.num_samples, setup.relative_degrees);
+  CheckLiftedModel(scenario, *setup.lifted);
   setup.reference = SampleReference(scenario.reference, ts, setup.rows);
+  CheckSampledReference(scenario, setup.reference);
   setup.lifted_reference = setup.Lift(setup.reference);
   return setup;
 }

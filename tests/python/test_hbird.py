@@ -4,6 +4,7 @@ same laws built in, metrics recomputed from the time series, and errors with
 the command line's messages."""
 import os
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -128,24 +129,209 @@ def test_metrics_match_the_time_series():
                                          rel=1e-12, abs=1e-15)
 
 
-def test_python_law_failures_are_hbird_errors():
-    class Broken:
+def test_a_wrong_result_from_a_python_law_is_an_hbird_error():
+    class WrongSize:
         def reset(self, model):
             pass
 
-        def update(self, u, e):
-            raise ValueError("deliberate")
-
-    class WrongSize(Broken):
         def update(self, u, e):
             return u[:-1]
 
     scenario = hbird.load_scenario(PAPER_GILC, SHORT)
     with pytest.raises(hbird.Error,
-                       match=r"^python law 'Broken': update after trial 1 "
-                             r"failed: ValueError: deliberate"):
-        hbird.run_campaign(scenario, law=Broken())
-    with pytest.raises(hbird.Error,
                        match=r"^python law 'WrongSize': update after trial 1 "
                              r"returned 599 numbers, expected 600 \(N m\)$"):
         hbird.run_campaign(scenario, law=WrongSize())
+
+
+class Raising:
+    """A law whose callback `method` raises LookupError on `trial` (the
+    update after that trial; last_gain is asked after each update)."""
+
+    def __init__(self, method, trial=2):
+        self.method, self.trial, self.updates = method, trial, 0
+
+    def _maybe_raise(self, method):
+        if method == self.method:
+            raise LookupError(f"deliberate in {method}")
+
+    def reset(self, model):
+        self.model = model
+        if self.trial == 0:
+            self._maybe_raise("reset")
+
+    def update(self, u, e):
+        self.updates += 1
+        if self.updates == self.trial:
+            self._maybe_raise("update")
+        return u + 0.05 * self.model.adjoint(e)
+
+    def last_gain(self):
+        if self.updates == self.trial:
+            self._maybe_raise("last_gain")
+        return 0.05
+
+
+@pytest.mark.parametrize("method,trial", [("reset", 0), ("update", 2),
+                                          ("last_gain", 2)])
+def test_an_exception_in_any_python_callback_keeps_its_type_and_the_trials(
+        method, trial):
+    scenario = hbird.load_scenario(PAPER_GILC, SHORT)
+    with pytest.raises(LookupError) as caught:
+        hbird.run_campaign(scenario, law=Raising(method, trial))
+    error = caught.value
+    # The law's own exception object, not a copy whose message pastes it.
+    assert str(error) == f"deliberate in {method}"
+    assert type(error) is LookupError
+    # Its traceback still reaches the law's own frame.
+    frames = []
+    tb = error.__traceback__
+    while tb is not None:
+        frames.append(tb.tb_frame.f_code.co_name)
+        tb = tb.tb_next
+    assert "_maybe_raise" in frames
+    # The trials flown before it: none if reset failed; trials 1 and 2 when
+    # the update after trial 2 (or its last_gain) failed, equal to a clean
+    # two-trial run of the same law.
+    partial = error.result
+    assert partial["complete"] is False
+    flown = 0 if method == "reset" else 2
+    assert partial["error_2norm"].shape == (flown, 3)
+    assert len(partial["time_series"]) == flown
+    if flown:
+        clean = hbird.run_campaign(
+            hbird.load_scenario(PAPER_GILC, ["trials=2", SHORT[1]]),
+            law=Raising("nothing"))
+        assert clean["complete"] is True
+        np.testing.assert_array_equal(partial["error_2norm"],
+                                      clean["error_2norm"])
+
+
+def test_a_python_law_without_update_is_refused_before_trial_1():
+    class NoUpdate:
+        resets = 0
+
+        def reset(self, model):
+            NoUpdate.resets += 1
+
+    scenario = hbird.load_scenario(PAPER_GILC, SHORT)
+    with pytest.raises(TypeError, match=r"python law 'NoUpdate' has no update "
+                                        r"method"):
+        hbird.run_campaign(scenario, law=NoUpdate())
+    assert NoUpdate.resets == 0  # refused before anything was flown
+
+    class NotCallable:
+        update = 3
+
+        def reset(self, model):
+            pass
+
+    with pytest.raises(TypeError, match=r"'NotCallable' has no update"):
+        hbird.run_campaign(scenario, law=NotCallable())
+
+
+def test_a_failing_hbird_law_carries_the_trials_flown():
+    class Diverging:
+        def reset(self, model):
+            pass
+
+        def update(self, u, e):
+            u = u.copy()
+            u[0] = float("nan")
+            return u
+
+    scenario = hbird.load_scenario(PAPER_GILC, SHORT)
+    with pytest.raises(hbird.Error, match="non-finite value") as caught:
+        hbird.run_campaign(scenario, law=Diverging())
+    assert caught.value.result["error_2norm"].shape == (1, 3)
+
+
+def test_laws_lists_every_built_in_law_every_time():
+    # It raised MemoryError: the registry died before its list was read.
+    for _ in range(3):
+        laws = hbird.laws()
+        names = [law["name"] for law in laws]
+        assert {"gradient", "gradient-optimal", "norm-optimal"} <= set(names)
+        gradient = next(law for law in laws if law["name"] == "gradient")
+        assert any(s["key"] == "beta_relative" for s in gradient["settings"])
+
+
+# Ctrl-C: a child process runs a long campaign and reports each trial by
+# a line on stdout; SIGINT after the second trial must stop it within one
+# trial, as KeyboardInterrupt carrying the trials flown.
+INTERRUPTED_CHILD = r"""
+import sys, hbird
+scenario = hbird.load_scenario(sys.argv[1], ["trials=300",
+                                             "timing.trial_length_s=2"])
+
+class Reporting:
+    def __init__(self, built_in):
+        self.built_in, self.k = built_in, 0
+    def reset(self, model):
+        self.model = model
+    def update(self, u, e):
+        self.k += 1
+        print("trial", self.k, flush=True)
+        return u + 0.05 * self.model.adjoint(e)
+
+try:
+    hbird.run_campaign(scenario, law=Reporting(False),
+                       time_series=False)
+    print("finished", flush=True)
+except KeyboardInterrupt as stop:
+    print("interrupted", stop.result["error_2norm"].shape[0],
+          stop.result["complete"], max(stop.result["elapsed_s"]),
+          flush=True)
+"""
+
+BUILT_IN_CHILD = r"""
+import sys, time, hbird
+scenario = hbird.load_scenario(sys.argv[1], ["trials=300",
+                                             "timing.trial_length_s=2"])
+print("trial 0", flush=True)
+try:
+    hbird.run_campaign(scenario, time_series=False)
+    print("finished", flush=True)
+except KeyboardInterrupt as stop:
+    print("interrupted", stop.result["error_2norm"].shape[0],
+          stop.result["complete"], max(stop.result["elapsed_s"]),
+          flush=True)
+"""
+
+
+@pytest.mark.parametrize("child", [INTERRUPTED_CHILD, BUILT_IN_CHILD],
+                         ids=["python_law", "built_in_law"])
+def test_ctrl_c_stops_a_campaign_within_a_trial_with_the_trials_flown(child):
+    import signal
+    import time
+    process = subprocess.Popen([sys.executable, "-c", child, PAPER_GILC],
+                               stdout=subprocess.PIPE, text=True,
+                               env=os.environ)
+    try:
+        first = process.stdout.readline()
+        assert first.startswith("trial"), first
+        if child is BUILT_IN_CHILD:
+            time.sleep(1.0)  # inside the campaign, a few trials in
+        else:
+            process.stdout.readline()  # the update after trial 2
+        process.send_signal(signal.SIGINT)
+        sent = time.monotonic()
+        rest = process.stdout.read()
+        process.wait(timeout=60)
+        stopped_after_s = time.monotonic() - sent
+    finally:
+        process.kill()
+    last = rest.strip().splitlines()[-1]
+    assert last.startswith("interrupted"), rest
+    _, flown, complete, longest_trial_s = last.split()
+    flown, longest_trial_s = int(flown), float(longest_trial_s)
+    assert complete == "False"
+    if child is BUILT_IN_CHILD:
+        assert 1 <= flown < 300
+    else:
+        # Sent during the update after trial 2: trial 3 at most is flown.
+        assert flown in (2, 3), flown
+    # Stopped within the trial running when the signal came (plus the
+    # child's exit); unseen, the campaign runs on for minutes.
+    assert stopped_after_s < 2 * longest_trial_s + 2.0, (stopped_after_s,
+                                                         longest_trial_s)
