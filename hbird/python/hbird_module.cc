@@ -26,6 +26,7 @@
 #include "hbird/python/python_law.h"
 #include "hbird/scenario/scenario_file.h"
 #include "hbird/trial/campaign.h"
+#include "hbird/trial/campaign_setup.h"
 
 namespace py = pybind11;
 
@@ -68,15 +69,12 @@ int NumSamples(const Scenario& scenario) {
                                       scenario.timing.sample_period_s));
 }
 
-// The controller's lifted model, built as the campaign builds it.
+// The controller's lifted model, built as the campaign builds it (and
+// refused as the campaign would refuse it, naming the file and the key).
 LiftedModelHandle ControllerModel(const PyScenario& s) {
-  const Plant nominal = Plant::Load(s.scenario.plant);
-  const DiscreteLinearModel model = BuildControllerModel(s.scenario, nominal);
-  auto lifted = std::make_shared<StateSpaceLiftedModel>(
-      model, NumSamples(s.scenario),
-      RelativeDegrees(model,
-                      s.scenario.controller_model.relative_degree_tolerance));
-  return LiftedModelHandle(std::move(lifted));
+  CampaignSetup setup = PrepareCampaign(s.scenario);
+  return LiftedModelHandle(
+      std::shared_ptr<const LiftedModel>(std::move(setup.lifted)));
 }
 
 py::dict Record(const TrialRecord& r) {

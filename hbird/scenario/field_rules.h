@@ -29,8 +29,16 @@ inline constexpr NumberRule kPositive{"a number > 0",
                                       [](double v) { return v > 0; }};
 inline constexpr NumberRule kNonNegative{"a number >= 0",
                                          [](double v) { return v >= 0; }};
-inline constexpr NumberRule kScale{"a scale factor > 0",
-                                   [](double v) { return v > 0; }};
+// A model-mismatch factor: beyond a thousand either way the perturbed plant
+// is another machine (and at 1e300 it stops responding, or overflows).
+inline constexpr NumberRule kScale{
+    "a scale factor in [0.001, 1000]",
+    [](double v) { return v >= 1e-3 && v <= 1e3; }};
+// A centre-of-mass offset (m): inside the Hummingbird's 0.54 m frame
+// (AscTec: 0.17 m arms); beyond it gravity's torque means nothing here.
+inline constexpr NumberRule kComOffset{
+    "a number in [-0.5, 0.5] (m, within the airframe)",
+    [](double v) { return v >= -0.5 && v <= 0.5; }};
 inline constexpr NumberRule kNonNegativeOrKeep{
     "a number >= 0 (or -1: keep the model file's value)",
     [](double v) { return v >= 0 || v == -1; }, "-1: the model file's value"};

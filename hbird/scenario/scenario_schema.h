@@ -92,7 +92,7 @@ void Serialize(Archive* a, PlantSettings* s) {
   a->Visit(Field("integrator", &s->integrator,
                  ChoiceRule<Integrator>{kIntegratorChoices}, "",
                  "MuJoCo integrator"));
-  a->Visit(Field("com_offset_m", &s->com_offset_m, kAnyNumber, "m",
+  a->Visit(Field("com_offset_m", &s->com_offset_m, kComOffset, "m",
                  "centre of mass relative to the pivot, body axes "
                  "(stand.preset)"));
   a->Visit(Field("joint_damping_nms_per_rad", &s->joint_damping_nms_per_rad,
@@ -244,7 +244,7 @@ void Serialize(Archive* a, PerturbationSettings* s) {
   a->Visit(Field("inertia_scale", &s->inertia_scale, kScale, "",
                  "body inertia factor per body axis"));
   a->Visit(Field("mass_scale", &s->mass_scale, kScale, "", "mass factor"));
-  a->Visit(Field("com_offset_m", &s->com_offset_m, kAnyNumber, "m",
+  a->Visit(Field("com_offset_m", &s->com_offset_m, kComOffset, "m",
                  "added to plant.com_offset_m"));
   a->Visit(Field("thrust_coefficient_scale", &s->thrust_coefficient_scale,
                  kScale, "", "rotor thrust coefficient factor"));

@@ -173,6 +173,23 @@ TEST_F(ErrorMessagesTest, AReferenceBeyondTheTiltLimitByARampNamesIt) {
                           R"(:\d+: reference\.roll: expected a reference )");
 }
 
+TEST_F(ErrorMessagesTest, MismatchValuesOutsideAMeaningfulRangeNameTheirKey) {
+  // Both ran to exit 0 with a plant that no longer responds (1e300) or
+  // diverged on a 1e300 m centre of mass.
+  const fs::path file = dir_.path() / "mismatch.yaml";
+  std::ofstream(file) << "trials: 2\nplant: {model_file: " << ShippedModel()
+                      << "}\nperturbation:\n  mass_scale: 1e300\n";
+  ExpectRefused(file, "^hbird: error: " + Escaped(file) +
+                          R"(:4:15: perturbation\.mass_scale: expected a )"
+                          R"(scale factor in \[0\.001, 1000\], got 1e300$)");
+  const fs::path com = dir_.path() / "com.yaml";
+  std::ofstream(com) << "trials: 2\nplant:\n  model_file: " << ShippedModel()
+                     << "\n  com_offset_m: [0, 0, 1e300]\n";
+  ExpectRefused(com, "^hbird: error: " + Escaped(com) +
+                         R"(:4:\d+: plant\.com_offset_m\[2\]: expected a )"
+                         R"(number in \[-0\.5, 0\.5\])");
+}
+
 TEST_F(ErrorMessagesTest, AnOverrideIsBlamedAsTheOverride) {
   const fs::path file = Write("fine.yaml", kGains, kSine);
   const auto result =
@@ -197,10 +214,11 @@ TEST_F(ErrorMessagesTest, ACorruptModelIsOneLineNamingTheModelAndItsLine) {
   EXPECT_EQ(result.exit_code, 1);
   const std::vector<std::string> lines = Lines(result.output);
   ASSERT_EQ(lines.size(), 1u) << result.output;
-  // tinyxml2 reports the mismatched close tag on line 4.
+  // tinyxml2 names the element left open, on line 3.
   EXPECT_TRUE(std::regex_search(
-      lines[0], std::regex("^hbird: error: " + Escaped(model) +
-                           R"(:4: cannot load MJCF: XML_ERROR_\w+)")))
+      lines[0],
+      std::regex("^hbird: error: " + Escaped(model) +
+                 R"(:3: cannot load MJCF: XML_ERROR_MISMATCHED_ELEMENT )")))
       << lines[0];
 }
 
@@ -217,7 +235,7 @@ TEST_F(ErrorMessagesTest, ASweepCaseErrorNamesTheSweepFileAndTheCase) {
       result.output,
       std::regex("^hbird: error: " + Escaped(file) +
                  R"(: sweep case 1: perturbation\.mass_scale=-1(\.0)?: )"
-                 R"(expected a scale factor > 0, got -1)")))
+                 R"(expected a scale factor in \[0\.001, 1000\], got -1)")))
       << result.output;
 }
 
@@ -227,9 +245,10 @@ TEST_F(ErrorMessagesTest, ASweepCaseFailingInPreparationNamesTheSweepFile) {
   const fs::path file = dir_.path() / "stiff_case.yaml";
   std::ofstream(file) << "trials: 2\nplant: {model_file: " << ShippedModel()
                       << "}\ntiming: {trial_length_s: 0.5}\n"
+                      << "feedback: {enabled: true}\n"
                       << "sweep:\n  grid:\n"
-                      << "    feedback.kp_nm_per_rad: ['[0.2, 0.2, 0.2]', "
-                         "'[1e6, 0.2, 0.2]']\n";
+                      << "    feedback.kp_nm_per_rad: [[0.2, 0.2, 0.2], "
+                         "[1e6, 0.2, 0.2]]\n";
   const auto result = RunHbirdArgs({"validate", file.string()});
   EXPECT_EQ(result.exit_code, 1) << result.output;
   EXPECT_TRUE(std::regex_search(

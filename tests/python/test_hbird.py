@@ -335,3 +335,18 @@ def test_ctrl_c_stops_a_campaign_within_a_trial_with_the_trials_flown(child):
     # child's exit); unseen, the campaign runs on for minutes.
     assert stopped_after_s < 2 * longest_trial_s + 2.0, (stopped_after_s,
                                                          longest_trial_s)
+
+
+def test_a_meaningless_gain_is_refused_naming_its_key_before_trial_1():
+    # Was "RelativeDegrees: output channel 0 does not respond to any input
+    # within 8 samples" from controller_model and run_campaign alike.
+    stiff = "feedback.kp_nm_per_rad=[1e300, 0.2, 0.2]"
+    scenario = hbird.load_scenario(PAPER_GILC, SHORT + [stiff])
+    expected = (r"^--set feedback\.kp_nm_per_rad=\[1e300, 0\.2, 0\.2\]: "
+                r"feedback\.kp_nm_per_rad\[0\]: expected a gain the physics "
+                r"step can fly")
+    with pytest.raises(hbird.InputError, match=expected):
+        hbird.controller_model(scenario)
+    with pytest.raises(hbird.InputError, match=expected) as caught:
+        hbird.run_campaign(scenario)
+    assert caught.value.result["error_2norm"].shape == (0, 3)

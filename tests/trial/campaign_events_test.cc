@@ -257,10 +257,12 @@ TEST(CampaignEventsTest, RelearningAfterAPayloadReachesTheNewPlantsOwnLevel) {
 
 TEST(CampaignEventsTest, BadEventsAreOneLineErrorsNamingTheEvent) {
   const std::string base = Base(kNormOptimal, 6);
-  EXPECT_EQ(Failure(base + "events:\n  - {from_trial: 2, set: "
-                           "{perturbation.mass_scale: -1}}\n"),
-            "/tmp/events_test.yaml:10:27: events[0] 'event 1': set "
-            "perturbation.mass_scale: expected a scale factor > 0, got -1");
+  EXPECT_EQ(
+      Failure(base + "events:\n  - {from_trial: 2, set: "
+                     "{perturbation.mass_scale: -1}}\n"),
+      "/tmp/events_test.yaml:10:27: events[0] 'event 1': set "
+      "perturbation.mass_scale: expected a scale factor in [0.001, 1000], "
+      "got -1");
   const std::string unknown =
       Failure(base +
               "events:\n  - {name: typo, from_trial: 2, set: "
