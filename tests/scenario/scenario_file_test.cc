@@ -459,8 +459,8 @@ TEST_F(ScenarioFileTest, OneNumberSetsEveryThreeVectorKeyAlike) {
   EXPECT_EQ(s.plant.com_offset_m, (Vec3{-0.001, -0.001, -0.001}));
   // The one number is checked by the key's rule, like each of three.
   EXPECT_EQ(ErrorOf(path, {"perturbation.inertia_scale=-1"}),
-            "--set perturbation.inertia_scale=-1: expected a scale factor > "
-            "0, got -1");
+            "--set perturbation.inertia_scale=-1: expected a scale factor in "
+            "[0.001, 1000], got -1");
   // The resolved scenario writes the three.
   EXPECT_NE(EmitResolved(s, false).find("inertia_scale: [2, 2, 2]"),
             std::string::npos);
