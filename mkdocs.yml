@@ -32,6 +32,7 @@ nav:
       - Command line: reference/cli.md
       - The run directory: reference/run-directory.md
       - Rig files and state: rig.md
+      - Errors and exit codes: errors.md
   - Explanation:
       - Learning laws: explanation/learning-laws.md
       - Reproducing the paper: explanation/paper-results.md
