@@ -81,6 +81,7 @@ set(HBIRD_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter)
 # dependency order). Its build tree is build/parts, so that build/hbird is
 # the executable.
 include(GNUInstallDirs)
+set(HBIRD_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/hbird)
 add_subdirectory(hbird parts)
 if(HBIRD_BUILD_PYTHON)
   set(Python_EXECUTABLE ${HBIRD_PYTHON_EXECUTABLE})
@@ -93,14 +94,13 @@ endif()
 # The installed package: bin/hbird, the parts' libraries and headers, the
 # model and scenarios under share/hbird, the examples, and hbirdConfig.cmake.
 include(CMakePackageConfigHelpers)
-set(HBIRD_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/hbird)
+include(cmake/hbird_part_dependencies.cmake)
+hbird_part_dependency_table(HBIRD_PART_TABLE)
 set(HBIRD_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/hbird)
 file(STRINGS hbird/laws/plugin_abi.h HBIRD_ABI_LINE
      REGEX "^#define HBIRD_PLUGIN_ABI_VERSION ")
 string(REGEX REPLACE ".* ([0-9]+)$" "\\1" HBIRD_PLUGIN_ABI_VERSION
        "${HBIRD_ABI_LINE}")
-install(EXPORT hbirdTargets NAMESPACE hbird::
-        DESTINATION ${HBIRD_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/hbirdConfig.cmake.in
   ${PROJECT_BINARY_DIR}/hbirdConfig.cmake
   INSTALL_DESTINATION ${HBIRD_INSTALL_CMAKEDIR}

@@ -8,12 +8,12 @@ namespace {
 
 class PluginGradientOptimalLaw final : public hbird::LearningLaw {
  public:
-  static constexpr bool kGainVariesPerTrial = true;
   explicit PluginGradientOptimalLaw(const hbird::LawConfig& config)
       : law_(config) {}
   static hbird::LawDescription Info() {
     hbird::LawDescription description = hbird::GradientOptimalLaw::Info();
     description.name = "plugin-gradient-optimal";
+    description.aliases.clear();  // the built-in law keeps "G-ILC"
     return description;
   }
   std::vector<std::string> Reset(const hbird::LiftedModel& model) override {

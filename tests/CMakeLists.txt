@@ -45,10 +45,19 @@ hbird_part_tests(rig SOURCES
   rig/rig_files_test.cc
   LIBS hbird_rig)
 
-# Law plugins as test fixtures: one good plugin and three broken ones.
+# Law plugins as test fixtures: good ones in C++ (the adapter) and in C (the
+# bare ABI, version 2 and version 1 from the frozen header), and broken ones.
 function(hbird_test_plugin name source)
   add_library(${name} MODULE ${source})
-  target_link_libraries(${name} PRIVATE hbird_laws)
+  if(source MATCHES "\\.c$")
+    # C: the header alone, no hbird library (as a plugin written in C).
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+    set_target_properties(${name} PROPERTIES C_STANDARD 11
+                          C_VISIBILITY_PRESET hidden)
+    target_compile_options(${name} PRIVATE -Wall -Wextra -Werror)
+  else()
+    target_link_libraries(${name} PRIVATE hbird_laws)
+  endif()
   set_target_properties(${name} PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
 endfunction()
@@ -56,13 +65,20 @@ hbird_test_plugin(hbird_test_laws_plugin laws/plugins/test_laws_plugin.cc)
 hbird_test_plugin(hbird_test_no_symbol_plugin laws/plugins/no_symbol_plugin.cc)
 hbird_test_plugin(hbird_test_abi_mismatch_plugin laws/plugins/abi_mismatch_plugin.cc)
 hbird_test_plugin(hbird_test_builtin_clash_plugin laws/plugins/builtin_clash_plugin.cc)
+hbird_test_plugin(hbird_test_v1_plugin laws/plugins/v1_scale_plugin.c)
+hbird_test_plugin(hbird_test_c_v2_plugin laws/plugins/c_v2_plugin.c)
+hbird_test_plugin(hbird_test_bad_table_plugin laws/plugins/bad_table_plugin.c)
 set(HBIRD_TEST_PLUGIN_DEFINITIONS
   HBIRD_TEST_LAWS_PLUGIN="$<TARGET_FILE:hbird_test_laws_plugin>"
   HBIRD_TEST_NO_SYMBOL_PLUGIN="$<TARGET_FILE:hbird_test_no_symbol_plugin>"
   HBIRD_TEST_ABI_MISMATCH_PLUGIN="$<TARGET_FILE:hbird_test_abi_mismatch_plugin>"
-  HBIRD_TEST_BUILTIN_CLASH_PLUGIN="$<TARGET_FILE:hbird_test_builtin_clash_plugin>")
+  HBIRD_TEST_BUILTIN_CLASH_PLUGIN="$<TARGET_FILE:hbird_test_builtin_clash_plugin>"
+  HBIRD_TEST_V1_PLUGIN="$<TARGET_FILE:hbird_test_v1_plugin>"
+  HBIRD_TEST_C_V2_PLUGIN="$<TARGET_FILE:hbird_test_c_v2_plugin>"
+  HBIRD_TEST_BAD_TABLE_PLUGIN="$<TARGET_FILE:hbird_test_bad_table_plugin>")
 set(HBIRD_TEST_PLUGINS hbird_test_laws_plugin hbird_test_no_symbol_plugin
-    hbird_test_abi_mismatch_plugin hbird_test_builtin_clash_plugin)
+    hbird_test_abi_mismatch_plugin hbird_test_builtin_clash_plugin
+    hbird_test_v1_plugin hbird_test_c_v2_plugin hbird_test_bad_table_plugin)
 target_compile_definitions(hbird_laws_tests PRIVATE ${HBIRD_TEST_PLUGIN_DEFINITIONS})
 add_dependencies(hbird_laws_tests ${HBIRD_TEST_PLUGINS})
 hbird_part_tests(scenario SOURCES
@@ -154,6 +170,12 @@ add_test(NAME install_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
                  ${PROJECT_BINARY_DIR})
 set_tests_properties(install_package PROPERTIES TIMEOUT 300 LABELS install)
+# Every installed header compiles alone against the installed prefix.
+add_test(NAME install_headers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/headers_test.sh
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(install_headers PROPERTIES TIMEOUT 1200 LABELS install
+                     PROCESSORS 2)
 
 # The Python module (pytest from Debian, run by Debian's python3) and its
 # example script.

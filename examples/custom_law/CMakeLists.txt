@@ -9,7 +9,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(hbird 0.1 REQUIRED)
+# Only the laws part: Eigen and fmt, none of MuJoCo, OSMesa, FFmpeg, matio, NLopt.
+find_package(hbird 0.1 REQUIRED COMPONENTS laws)
 
 # A plugin is a MODULE library: loaded with dlopen, never linked against.
 add_library(inverse_model_law MODULE inverse_model_law.cc)

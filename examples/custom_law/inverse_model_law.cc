@@ -82,6 +82,10 @@ class InverseModelLaw final : public hbird::LearningLaw {
 
   double last_gain() const override { return gain_; }
 
+  // u + L e with one L = gain G^-1 for the campaign: hbird may predict the
+  // contraction before trial 1 (without this it makes no prediction).
+  hbird::LawForm form() const override { return hbird::LawForm::kFixedLinear; }
+
  private:
   double gain_;
   int num_samples_ = 0;

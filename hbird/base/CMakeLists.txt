@@ -29,6 +29,7 @@ hbird_install_part(base HEADERS
   interrupt_watch.h
   json_number.h
   numeric_csv.h
+  progress_bar.h
   sha256.h
   single_line.h
   shell_quote.h

@@ -28,6 +28,8 @@ class ErrorFeedbackLaw : public LearningLaw {
   std::vector<std::string> Reset(const LiftedModel& model) override;
   Eigen::VectorXd Update(const Eigen::VectorXd& input,
                          const Eigen::VectorXd& error) override;
+  // u + L e with the fixed shifted error-feedback matrix L.
+  LawForm form() const override { return LawForm::kFixedLinear; }
 
   // Spectral radius of I - (Kp + Kd) g_1 found by the last Reset (< 1 is
   // necessary and sufficient for convergence, not for monotone convergence).

@@ -36,6 +36,8 @@ class GradientLaw final : public LearningLaw {
   Eigen::VectorXd Update(const Eigen::VectorXd& input,
                          const Eigen::VectorXd& error) override;
   double last_gain() const override { return beta_; }
+  // u + beta G^T e with one beta for the campaign.
+  LawForm form() const override { return LawForm::kFixedLinear; }
 
   double beta() const { return beta_; }
   // 2 / sigma_max(G)^2 from the last Reset.

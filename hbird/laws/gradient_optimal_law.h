@@ -34,7 +34,8 @@ class GradientOptimalLaw final : public LearningLaw {
                          const Eigen::VectorXd& error) override;
   // beta_k of the last Update.
   double last_gain() const override { return beta_; }
-  bool gain_varies_per_trial() const override { return true; }
+  // beta_k depends on e_k: not one linear map; FrozenAtLastGain holds it.
+  LawForm form() const override { return LawForm::kVaryingGain; }
   // The fixed-beta gradient law with beta = beta_k of the last Update.
   std::unique_ptr<LearningLaw> FrozenAtLastGain() const override;
 

@@ -1,5 +1,6 @@
 #include "hbird/laws/law_registry.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -43,18 +44,30 @@ void LawRegistry::Register(LawInfo info) {
 
 void LawRegistry::RegisterPlugin(PluginRecord record,
                                  std::vector<LawInfo> laws) {
-  for (std::size_t i = 0; i < laws.size(); ++i) {
-    const std::string& name = laws[i].name;
-    if (const LawInfo* taken = Find(name)) {
-      throw ConfigError(record.path + ": law '" + name + "' clashes with the " +
-                        (taken->origin == "built-in"
-                             ? std::string("built-in law of that name")
-                             : "law of that name in " + taken->origin));
-    }
-    for (std::size_t j = 0; j < i; ++j) {
-      if (laws[j].name == name) {
-        throw ConfigError(record.path + ": registers law '" + name + "' twice");
+  // Names and aliases alike: a scenario writes either.
+  std::vector<std::string> seen;
+  for (const LawInfo& law : laws) {
+    std::vector<std::string> names = law.aliases;
+    names.insert(names.begin(), law.name);
+    for (const std::string& name : names) {
+      const std::string what =
+          (name == law.name ? "law '" : "law '" + law.name + "': alias '") +
+          name + "'";
+      if (const LawInfo* taken = Find(name)) {
+        throw ConfigError(record.path + ": " + what + " clashes with the " +
+                          (taken->origin == "built-in"
+                               ? std::string("built-in law ")
+                               : "law ") +
+                          "'" + taken->name + "'" +
+                          (taken->origin == "built-in"
+                               ? std::string()
+                               : " in " + taken->origin));
       }
+      if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
+        throw ConfigError(record.path + ": registers the name '" + name +
+                          "' twice");
+      }
+      seen.push_back(name);
     }
   }
   for (LawInfo& info : laws) {

@@ -48,8 +48,8 @@ class LawRegistry {
 
   // Throws std::invalid_argument if the name is taken (naming who has it).
   void Register(LawInfo info);
-  // Registers a plugin's laws all or none: throws ConfigError if any name is
-  // taken or repeated.
+  // Registers a plugin's laws all or none: throws ConfigError if any name or
+  // alias is taken or repeated.
   void RegisterPlugin(PluginRecord record, std::vector<LawInfo> laws);
   // By name or alias (LawDescription::aliases); nullptr if unknown.
   const LawInfo* Find(const std::string& name) const;

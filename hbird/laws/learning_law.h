@@ -14,6 +14,16 @@
 
 namespace hbird {
 
+// See LearningLaw::form().
+enum class LawForm {
+  kOther,        // not known to be u + L e with a fixed L: not predicted so
+  kFixedLinear,  // u_{k+1} = u_k + L e_k, L the same every trial
+  // Not one fixed map, because its gain changes from trial to trial, but
+  // FrozenAtLastGain() gives the kFixedLinear law of one trial's gain (built
+  // in only: the plugin ABI carries kOther and kFixedLinear).
+  kVaryingGain,
+};
+
 class LearningLaw {
  public:
   virtual ~LearningLaw() = default;
@@ -32,14 +42,17 @@ class LearningLaw {
   // gradient laws; NaN where it has no meaning).
   virtual double last_gain() const { return 0.0 / 0.0; }
 
-  // False for a law that is one fixed linear map, u_{k+1} = u_k + L e_k
-  // (what a sweep's prediction iterates); true when its gain changes from
-  // trial to trial (gradient-optimal's beta_k).
-  virtual bool gain_varies_per_trial() const { return false; }
+  // What the law's update is, for predictions made before trial 1
+  // (feasibility, the sweep's predicted column). kFixedLinear promises
+  // u_{k+1} = u_k + L e_k with one matrix L for every trial (so L e =
+  // Update(0, e)); everything else is kOther. The default is kOther, so a law
+  // that does not say is never predicted as u + L e.
+  virtual LawForm form() const { return LawForm::kOther; }
 
-  // For a law whose gain varies: the fixed linear law that holds the gain of
-  // the last Update (not yet Reset), so a prediction can iterate it. nullptr
-  // when the law has no such form (then it is predicted as it is).
+  // For a kVaryingGain law (gradient-optimal's beta_k, norm-optimal's
+  // growing Q_k): the kFixedLinear law that holds the gain of the last Update
+  // (not yet Reset), so a prediction can iterate it and say so. nullptr when
+  // the law has no such form (then no prediction is made).
   virtual std::unique_ptr<LearningLaw> FrozenAtLastGain() const {
     return nullptr;
   }

@@ -48,7 +48,11 @@ class NormOptimalLaw final : public LearningLaw {
   // Q_k / Q of the last Update (NaN for a fixed weight, as for laws without
   // a gain).
   double last_gain() const override;
-  bool gain_varies_per_trial() const override { return q_growth_ != 1.0; }
+  // A fixed weight is one linear map; a growing Q_k is not (FrozenAtLastGain
+  // gives the map of one trial).
+  LawForm form() const override {
+    return q_growth_ == 1.0 ? LawForm::kFixedLinear : LawForm::kVaryingGain;
+  }
   // The fixed-weight law with Q = Q_k of the last Update.
   std::unique_ptr<LearningLaw> FrozenAtLastGain() const override;
 

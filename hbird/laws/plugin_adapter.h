@@ -5,16 +5,22 @@
 //   class MyLaw final : public hbird::LearningLaw {
 //    public:
 //     explicit MyLaw(const hbird::LawConfig& config);
-//     static hbird::LawDescription Info();   // name, summary, settings
+//     // name, summary, settings (with their choices), aliases
+//     static hbird::LawDescription Info();
 //     std::vector<std::string> Reset(const hbird::LiftedModel& g) override;
 //     Eigen::VectorXd Update(const Eigen::VectorXd& u,
 //                            const Eigen::VectorXd& e) override;
+//     // Only if exactly true: u + L e with one L for every trial.
+//     hbird::LawForm form() const override { return LawForm::kFixedLinear; }
 //   };
 //   HBIRD_EXPORT_LAWS(MyLaw)   // several: HBIRD_EXPORT_LAWS(A, B)
 //
-// Optional static members: `static constexpr bool kWantsDenseModel = true`
-// (G::ToDense() then reads the matrix hbird hands over instead of building
-// it from products) and `static constexpr bool kGainVariesPerTrial = true`.
+// Everything Info() says crosses the boundary (a choice setting's words, the
+// aliases), so the law reads in `hbird laws` and in scenarios exactly as a
+// built-in one. form() is asked per instance; kVaryingGain becomes "other"
+// (FrozenAtLastGain does not cross the boundary). Optional static member:
+// `static constexpr bool kWantsDenseModel = true` (G::ToDense() then reads
+// the matrix hbird hands over instead of building it from products).
 // Every exception is caught here and becomes the law's error message; none
 // crosses into hbird. Link the plugin with hbird::laws (for LawConfig).
 #ifndef HBIRD_LAWS_PLUGIN_ADAPTER_H_
@@ -97,15 +103,6 @@ constexpr bool WantsDenseModel() {
   }
 }
 
-template <typename T>
-constexpr bool GainVariesPerTrial() {
-  if constexpr (requires { T::kGainVariesPerTrial; }) {
-    return T::kGainVariesPerTrial;
-  } else {
-    return false;
-  }
-}
-
 inline void CopyText(const std::string& text, char* buffer, size_t size) {
   if (buffer == nullptr || size == 0) return;
   const size_t count = std::min(text.size(), size - 1);
@@ -131,24 +128,43 @@ class LawTable {
 
  private:
   LawTable() : description_(T::Info()) {
-    for (const SettingSpec& spec : description_.settings) {
-      settings_.push_back({spec.key.c_str(), spec.description.c_str(),
-                           spec.default_value.data(),
-                           static_cast<int>(spec.default_value.size()),
-                           spec.min_exclusive, spec.per_channel ? 1 : 0});
+    // Pointers into description_, which never changes after this.
+    choices_.resize(description_.settings.size());
+    for (std::size_t i = 0; i < description_.settings.size(); ++i) {
+      const SettingSpec& spec = description_.settings[i];
+      for (const std::string& word : spec.choices) {
+        choices_[i].push_back(word.c_str());
+      }
+      hbird_law_setting setting;
+      hbird_default_setting(&setting);
+      setting.key = spec.key.c_str();
+      setting.description = spec.description.c_str();
+      setting.default_values = spec.default_value.data();
+      setting.num_default_values = static_cast<int>(spec.default_value.size());
+      setting.min_exclusive = spec.min_exclusive;
+      setting.per_channel = spec.per_channel ? 1 : 0;
+      setting.choices = choices_[i].data();
+      setting.num_choices = static_cast<int>(choices_[i].size());
+      settings_.push_back(setting);
     }
-    law_ = {description_.name.c_str(),
-            description_.summary.c_str(),
-            settings_.data(),
-            static_cast<int>(settings_.size()),
-            WantsDenseModel<T>() ? 1 : 0,
-            GainVariesPerTrial<T>() ? 1 : 0,
-            &Create,
-            &Reset,
-            &Update,
-            &LastGain,
-            &ErrorMessage,
-            &Destroy};
+    for (const std::string& alias : description_.aliases) {
+      aliases_.push_back(alias.c_str());
+    }
+    hbird_default_law(&law_);
+    law_.name = description_.name.c_str();
+    law_.summary = description_.summary.c_str();
+    law_.settings = settings_.data();
+    law_.num_settings = static_cast<int>(settings_.size());
+    law_.wants_dense_model = WantsDenseModel<T>() ? 1 : 0;
+    law_.aliases = aliases_.data();
+    law_.num_aliases = static_cast<int>(aliases_.size());
+    law_.create = &Create;
+    law_.reset = &Reset;
+    law_.update = &Update;
+    law_.last_gain = &LastGain;
+    law_.error_message = &ErrorMessage;
+    law_.destroy = &Destroy;
+    law_.form = &Form;
   }
 
   static void* Create(const hbird_law_config* config, char* error,
@@ -217,6 +233,16 @@ class LawTable {
   static double LastGain(void* handle) noexcept {
     return static_cast<Instance<T>*>(handle)->law->last_gain();
   }
+  static int Form(void* handle) noexcept {
+    try {
+      return static_cast<Instance<T>*>(handle)->law->form() ==
+                     LawForm::kFixedLinear
+                 ? HBIRD_LAW_FORM_FIXED_LINEAR
+                 : HBIRD_LAW_FORM_OTHER;
+    } catch (...) {
+      return HBIRD_LAW_FORM_OTHER;  // the safe answer: no u + L e prediction
+    }
+  }
   static const char* ErrorMessage(void* handle) noexcept {
     return static_cast<Instance<T>*>(handle)->error.c_str();
   }
@@ -225,7 +251,9 @@ class LawTable {
   }
 
   LawDescription description_;
+  std::vector<std::vector<const char*>> choices_;  // per setting
   std::vector<hbird_law_setting> settings_;
+  std::vector<const char*> aliases_;
   hbird_law law_{};
 };
 

@@ -158,6 +158,19 @@ Eigen::VectorXd PluginLaw::Update(const Eigen::VectorXd& input,
   return next;
 }
 
+LawForm PluginLaw::form() const {
+  if (instance_ == nullptr || table_->callbacks.form == nullptr) {
+    return LawForm::kOther;
+  }
+  const int form = table_->callbacks.form(instance_);
+  if (form == HBIRD_LAW_FORM_FIXED_LINEAR) return LawForm::kFixedLinear;
+  if (form == HBIRD_LAW_FORM_OTHER) return LawForm::kOther;
+  Fail(fmt::format(
+      "form returned {}, expected HBIRD_LAW_FORM_OTHER ({}) or "
+      "HBIRD_LAW_FORM_FIXED_LINEAR ({})",
+      form, HBIRD_LAW_FORM_OTHER, HBIRD_LAW_FORM_FIXED_LINEAR));
+}
+
 double PluginLaw::last_gain() const {
   if (instance_ == nullptr || table_->callbacks.last_gain == nullptr) {
     return std::numeric_limits<double>::quiet_NaN();

@@ -48,9 +48,9 @@ class PluginLaw final : public LearningLaw {
   Eigen::VectorXd Update(const Eigen::VectorXd& input,
                          const Eigen::VectorXd& error) override;
   double last_gain() const override;
-  bool gain_varies_per_trial() const override {
-    return table_->callbacks.gain_varies_per_trial != 0;
-  }
+  // The plugin's declared form (its form callback); kOther when it has
+  // none. Throws PluginError for a value that is no HBIRD_LAW_FORM_*.
+  LawForm form() const override;
 
  private:
   [[noreturn]] void Fail(const std::string& what) const;

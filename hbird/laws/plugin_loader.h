@@ -10,10 +10,11 @@
 namespace hbird {
 
 // Loads `path` (made absolute) into `registry`, all its laws or none.
-// Loading the same file again does nothing. Throws ConfigError, one line
-// starting with the path: file missing, not a shared library, no
-// registration function, a different ABI version (both given), a law
-// table that is incomplete, or a law name already registered.
+// Loading the same file again does nothing. Reads tables of plugin ABI
+// version 1 and 2 (plugin_abi.h, docs/plugins.md). Throws ConfigError, one
+// line starting with the path: file missing, not a shared library, no
+// registration function, a newer ABI version (both given), a law table that
+// is incomplete or malformed, or a law name or alias already registered.
 void LoadLawPlugin(const std::string& path, LawRegistry& registry);
 
 }  // namespace hbird

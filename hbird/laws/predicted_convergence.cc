@@ -1,5 +1,7 @@
 #include "hbird/laws/predicted_convergence.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -158,19 +160,39 @@ ContractionPrediction PredictContraction(LearningLaw& law,
   return prediction;
 }
 
-std::unique_ptr<LearningLaw> AsFixedMap(std::unique_ptr<LearningLaw> law,
-                                        const LiftedModel& nominal,
-                                        const Eigen::VectorXd& first_error,
-                                        double* first_gain, bool* fixed_map) {
-  *first_gain = std::nan("");
-  *fixed_map = !law->gain_varies_per_trial();
-  if (*fixed_map) return law;
-  law->Update(Eigen::VectorXd::Zero(nominal.input_size()), first_error);
-  *first_gain = law->last_gain();
-  std::unique_ptr<LearningLaw> frozen = law->FrozenAtLastGain();
-  if (frozen == nullptr) return law;
-  frozen->Reset(nominal);
-  return frozen;
+LinearPrediction PlanLinearPrediction(std::unique_ptr<LearningLaw> law,
+                                      const std::string& name,
+                                      const LiftedModel& nominal,
+                                      const Eigen::VectorXd& first_error) {
+  LinearPrediction plan;
+  const std::string not_linear = fmt::format(
+      "law '{}' does not declare itself a fixed linear map u_(k+1) = u_k + "
+      "L e_k, so it is not predicted as one",
+      name);
+  switch (law->form()) {
+    case LawForm::kFixedLinear:
+      plan.law = std::move(law);
+      return plan;
+    case LawForm::kVaryingGain: {
+      law->Update(Eigen::VectorXd::Zero(nominal.input_size()), first_error);
+      plan.first_gain = law->last_gain();
+      plan.law = law->FrozenAtLastGain();
+      if (plan.law == nullptr || plan.law->form() != LawForm::kFixedLinear) {
+        plan.law.reset();
+        plan.skipped = not_linear + " (it has no fixed-gain form)";
+        return plan;
+      }
+      plan.law->Reset(nominal);
+      plan.frozen = true;
+      return plan;
+    }
+    case LawForm::kOther:
+      break;
+  }
+  // Issue 20's hook: predicting such a law by running its own Update on the
+  // linear model (only when the user asks, bounded in time) goes here.
+  plan.skipped = not_linear;
+  return plan;
 }
 
 MeasuredContraction MeasureContraction(const Eigen::VectorXd& error_norms) {

@@ -4,15 +4,19 @@
 // learning matrix L (u_{k+1} = u_k + L e_k) gives the error map
 //   e_{k+1} = E e_k,  E = I - G_true L.
 // Gradient, fixed beta: L = beta G^T; norm-optimal: L = (R + G^T Q G)^-1 G^T Q;
-// P/D/PD-type: the shifted error-feedback matrices. The gradient-optimal law
-// is not a fixed map (beta_k depends on e_k): it is predicted with its first
-// gain beta_1 held fixed, and says so. Eigen only.
+// P/D/PD-type: the shifted error-feedback matrices. Only a law that declares
+// itself such a map (LearningLaw::form() == kFixedLinear) is predicted so. A
+// law whose gain varies per trial (kVaryingGain: gradient-optimal's beta_k,
+// norm-optimal's growing Q_k) is predicted with its first gain held fixed,
+// and says so; any other law (kOther: every law that does not say, plugins
+// and Python laws by default) is not predicted, with a note. Eigen only.
 #ifndef HBIRD_LAWS_PREDICTED_CONVERGENCE_H_
 #define HBIRD_LAWS_PREDICTED_CONVERGENCE_H_
 
 #include <Eigen/Dense>
 #include <limits>
 #include <memory>
+#include <string>
 
 #include "hbird/ilc/lifted_model.h"
 #include "hbird/laws/learning_law.h"
@@ -83,14 +87,24 @@ ContractionPrediction PredictContraction(LearningLaw& law,
                                          const Eigen::VectorXd& first_error,
                                          int trials, bool with_spectrum);
 
-// `law` (Reset on `nominal`) as a fixed linear map: itself, or for a law
-// whose gain varies per trial (gradient-optimal) the law frozen at the gain
-// of its first update from `first_error`, as the law defines it. Sets
-// *first_gain (NaN for a fixed map) and *fixed_map.
-std::unique_ptr<LearningLaw> AsFixedMap(std::unique_ptr<LearningLaw> law,
-                                        const LiftedModel& nominal,
-                                        const Eigen::VectorXd& first_error,
-                                        double* first_gain, bool* fixed_map);
+// How a law is predicted: the fixed linear map to iterate, or why none.
+struct LinearPrediction {
+  // kFixedLinear, Reset on the nominal model; nullptr: no prediction.
+  std::unique_ptr<LearningLaw> law;
+  bool frozen = false;  // the law's gain frozen at its first update
+  double first_gain = ContractionPrediction::kNaN;  // when frozen
+  std::string skipped;  // why there is no prediction (law == nullptr)
+};
+
+// `law` (Reset on `nominal`, named `name` in messages) as a fixed linear
+// map: itself when it declares kFixedLinear; for kVaryingGain the law frozen
+// at the gain of its first update from `first_error`, as the law defines it;
+// for kOther nothing, with the reason in `skipped`. Never calls Update of a
+// kOther law.
+LinearPrediction PlanLinearPrediction(std::unique_ptr<LearningLaw> law,
+                                      const std::string& name,
+                                      const LiftedModel& nominal,
+                                      const Eigen::VectorXd& first_error);
 
 // Measured counterparts from the error norms ||e_1||..||e_K||.
 struct MeasuredContraction {

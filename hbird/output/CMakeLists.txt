@@ -12,6 +12,7 @@ target_compile_options(hbird_output PRIVATE ${HBIRD_WARNINGS})
 
 # Installed as hbird::output (hbirdConfig.cmake), headers under include/hbird/output.
 hbird_install_part(output HEADERS
+  paper_tables.h
   run_directory.h
   run_writer.h
 )

@@ -12,6 +12,7 @@ target_compile_options(hbird_plots PRIVATE ${HBIRD_WARNINGS})
 # Installed as hbird::plots (hbirdConfig.cmake), headers under include/hbird/plots.
 hbird_install_part(plots HEADERS
   comparison_plot.h
+  gnuplot.h
   plots.h
   robustness_plot.h
 )

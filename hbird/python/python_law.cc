@@ -148,11 +148,18 @@ double PythonLaw::last_gain() const {
   }
 }
 
-bool PythonLaw::gain_varies_per_trial() const {
+LawForm PythonLaw::form() const {
   py::gil_scoped_acquire gil;
   const py::handle law(law_);
-  return py::hasattr(law, "gain_varies_per_trial") &&
-         py::bool_(law.attr("gain_varies_per_trial"));
+  if (!py::hasattr(law, "law_form")) return LawForm::kOther;
+  const py::object value = law.attr("law_form");
+  if (py::isinstance<py::str>(value)) {
+    const std::string word = value.cast<std::string>();
+    if (word == "fixed_linear") return LawForm::kFixedLinear;
+    if (word == "other") return LawForm::kOther;
+  }
+  Fail("law_form must be 'fixed_linear' or 'other', got " +
+       py::repr(value).cast<std::string>());
 }
 
 }  // namespace hbird::python

@@ -46,7 +46,8 @@ class LiftedModelHandle {
 
 // A Python object with reset(model) -> optional list of warnings and
 // update(u, e) -> u (numpy arrays, lifted), optionally last_gain() and a
-// gain_varies_per_trial attribute. Runs with the GIL taken per call; a
+// law_form attribute: "fixed_linear" (u + L e with one L for every trial,
+// predicted as such) or "other" (the default when it is absent). Runs with the GIL taken per call; a
 // Python exception or a wrong result becomes a PluginError naming the law.
 class PythonLaw final : public LearningLaw {
  public:
@@ -57,7 +58,8 @@ class PythonLaw final : public LearningLaw {
   Eigen::VectorXd Update(const Eigen::VectorXd& input,
                          const Eigen::VectorXd& error) override;
   double last_gain() const override;
-  bool gain_varies_per_trial() const override;
+  // Throws PluginError if law_form is neither word.
+  LawForm form() const override;
 
  private:
   [[noreturn]] void Fail(const std::string& what) const;

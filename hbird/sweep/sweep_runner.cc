@@ -43,19 +43,18 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-// The law as a fixed linear map on the nominal model. A law whose gain
-// varies per trial (gradient-optimal) is not one: the gain of its first
-// update (from e_1) is held fixed, as the law itself defines.
-std::unique_ptr<LearningLaw> PredictionLaw(const LawRegistry& registry,
-                                           const Scenario& scenario,
-                                           const LiftedModel& nominal,
-                                           const Eigen::VectorXd& first_error,
-                                           double* first_gain,
-                                           bool* fixed_map) {
+// The law as a fixed linear map on the nominal model, as far as the law
+// declares one (PlanLinearPrediction): a law whose gain varies per trial
+// (gradient-optimal) is held at the gain of its first update from e_1; a
+// law of another form is not predicted.
+LinearPrediction PredictionLaw(const LawRegistry& registry,
+                               const Scenario& scenario,
+                               const LiftedModel& nominal,
+                               const Eigen::VectorXd& first_error) {
   auto law = registry.Create(scenario.law.name, scenario.law.settings, 3);
   law->Reset(nominal);
-  return AsFixedMap(std::move(law), nominal, first_error, first_gain,
-                    fixed_map);
+  return PlanLinearPrediction(std::move(law), scenario.law.name, nominal,
+                              first_error);
 }
 
 Json Predict(const LawRegistry& registry, const Scenario& scenario,
@@ -87,12 +86,15 @@ Json Predict(const LawRegistry& registry, const Scenario& scenario,
   } else {
     return Json{{"error", "no first trial"}};
   }
-  double beta_1 = 0;
-  bool fixed_map = true;
-  auto law = PredictionLaw(registry, scenario, g, e1, &beta_1, &fixed_map);
+  const LinearPrediction plan = PredictionLaw(registry, scenario, g, e1);
+  if (plan.law == nullptr) {
+    return Json{{"skipped", plan.skipped}, {"e1_measured", from_measurement}};
+  }
+  const double beta_1 = plan.first_gain;
+  const bool fixed_map = !plan.frozen;
   const bool with_spectrum = g.output_size() <= max_dense_size;
-  const ContractionPrediction p =
-      PredictContraction(*law, g_true, e1, scenario.trials, with_spectrum);
+  const ContractionPrediction p = PredictContraction(
+      *plan.law, g_true, e1, scenario.trials, with_spectrum);
   Json out = {{"final_ratio", JsonNumber<Json>(p.final_ratio)},
               {"rate", JsonNumber<Json>(p.rate)},
               {"monotone", p.monotone},
@@ -191,12 +193,15 @@ Json RunSweepCase(const SweepSpec& spec, const SweepCase& sweep_case,
     out["predicted"] =
         Predict(registry, scenario, result.relative_degrees,
                 first ? &*first : nullptr, num_samples, spec.max_dense_size);
-    // Converging = finished all trials with ||e_K|| < ||e_1||.
-    const bool measured_converges = !result.diverged && final_ratio < 1.0;
-    const Json& predicted_ratio = out["predicted"]["final_ratio"];
-    const bool predicted_converges =
-        predicted_ratio.is_number() && predicted_ratio.get<double>() < 1.0;
-    out["agree"] = measured_converges == predicted_converges;
+    // Converging = finished all trials with ||e_K|| < ||e_1||. Without a
+    // prediction there is nothing to agree with: no "agree".
+    if (!out["predicted"].contains("skipped")) {
+      const bool measured_converges = !result.diverged && final_ratio < 1.0;
+      const Json& predicted_ratio = out["predicted"]["final_ratio"];
+      const bool predicted_converges =
+          predicted_ratio.is_number() && predicted_ratio.get<double>() < 1.0;
+      out["agree"] = measured_converges == predicted_converges;
+    }
   } catch (const std::exception& error) {
     out["error"] = error.what();
   }
@@ -258,6 +263,17 @@ std::vector<std::string> WriteSweepTable(std::vector<Json> cases,
   WriteFileAtomically((dir / "sweep.json").string(), table.dump(1) + "\n");
   WriteFileAtomically((dir / "sweep.csv").string(), SweepTableCsv(table));
   std::vector<std::string> warnings;
+  int skipped = 0;
+  std::string reason;
+  for (const Json& c : table["cases"]) {
+    if (c.contains("predicted") && c["predicted"].contains("skipped")) {
+      if (skipped++ == 0) reason = c["predicted"]["skipped"].get<std::string>();
+    }
+  }
+  if (skipped > 0) {
+    warnings.push_back(fmt::format(
+        "no predicted columns for {} case(s): {}", skipped, reason));
+  }
   if (auto warning =
           WriteRobustnessPlot(table, (dir / "robustness.png").string())) {
     warnings.push_back(*warning);

@@ -103,10 +103,18 @@ Feasibility CheckFeasibility(const Scenario& scenario,
 
   const LiftedModel& g = *setup.lifted;
   const Eigen::VectorXd& e1 = setup.lifted_reference;  // trial 1: u = 0
-  auto law = registry.Create(scenario.law.name, scenario.law.settings, 3);
-  law->Reset(g);
-  double first_gain = Feasibility::kNaN;
-  law = AsFixedMap(std::move(law), g, e1, &first_gain, &f.fixed_map);
+  const double sigma = LargestSingularValue(g);
+  f.gain_bound = 2.0 / (sigma * sigma);
+  auto created = registry.Create(scenario.law.name, scenario.law.settings, 3);
+  created->Reset(g);
+  LinearPrediction plan =
+      PlanLinearPrediction(std::move(created), scenario.law.name, g, e1);
+  f.fixed_map = !plan.frozen;
+  if (plan.law == nullptr) {
+    f.prediction_skipped = plan.skipped;
+    return f;
+  }
+  LearningLaw* law = plan.law.get();
   const bool with_spectrum = g.output_size() <= kFeasibilityDenseLimit;
   const ContractionPrediction p =
       PredictContraction(*law, g, e1, scenario.trials, with_spectrum);
@@ -114,9 +122,6 @@ Feasibility CheckFeasibility(const Scenario& scenario,
   f.predicted_monotone = p.monotone;
   f.spectral_radius = p.spectral_radius;
   f.norm_2 = p.norm_2;
-
-  const double sigma = LargestSingularValue(g);
-  f.gain_bound = 2.0 / (sigma * sigma);
   // Is L = beta G^T? Compare one step with G^T e.
   const Eigen::VectorXd step = LearningStep(*law, e1, g.input_size());
   const Eigen::VectorXd adjoint = g.Adjoint(e1);
@@ -160,6 +165,13 @@ std::vector<std::string> FeasibilityLines(const Feasibility& f) {
       "{:.3g} N m; authority about the collective {:.3g}, {:.3g}, {:.3g} N m",
       f.peak_torque_nm[0], f.peak_torque_nm[1], f.peak_torque_nm[2],
       f.authority_nm[0], f.authority_nm[1], f.authority_nm[2]));
+  if (!f.prediction_skipped.empty()) {
+    lines.push_back("no contraction prediction: " + f.prediction_skipped);
+    lines.push_back(fmt::format(
+        "monotone gain bound of a gradient step 2 / sigma_max(G)^2 = {:.4g}",
+        f.gain_bound));
+    return lines;
+  }
   std::string spectrum =
       std::isfinite(f.spectral_radius)
           ? fmt::format("rho(E) {:.6g}, ||E||_2 {:.6g}", f.spectral_radius,

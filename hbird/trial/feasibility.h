@@ -8,6 +8,8 @@
 //   - contraction: the law's error map E = I - G L on the nominal G
 //     (laws/predicted_convergence.h): the predicted ||e_K|| / ||e_1|| from
 //     e_1 = r, and rho(E), ||E||_2 when 3N is at most kFeasibilityDenseLimit;
+//     only for a law that declares the form u + L e (or a varying gain it
+//     can freeze), otherwise skipped with a note (the law is never called);
 //   - the monotone-convergence gain bound 2 / sigma_max(G)^2 of a gradient
 //     step L = beta G^T, compared with the law's gain when L is of that form.
 // Disturbances, noise and the stand's scatter are not part of it.
@@ -39,7 +41,10 @@ struct Feasibility {
   bool predicted_monotone = true;
   double spectral_radius = kNaN;  // of E; NaN above the dense limit
   double norm_2 = kNaN;
-  bool fixed_map = true;              // false: gain frozen at beta_1 (eq. 35)
+  bool fixed_map = true;  // false: gain frozen at beta_1 (eq. 35)
+  // Why the contraction was not predicted (the law does not declare itself
+  // a fixed linear map, LearningLaw::form); empty when it was.
+  std::string prediction_skipped;
   double gain_bound = kNaN;           // 2 / sigma_max(G)^2
   double gradient_gain = kNaN;        // beta when L = beta G^T, else NaN
   std::vector<std::string> warnings;  // what will go wrong, what to change

@@ -155,8 +155,8 @@ TEST_F(PluginCliTest, BadPluginArgumentsExitOneWithOneLine) {
   const Result abi = RunHbirdShell(
       "laws --plugin '" + std::string(HBIRD_TEST_ABI_MISMATCH_PLUGIN) + "'");
   EXPECT_EQ(abi.exit_code, 1);
-  EXPECT_NE(abi.output.find("plugin ABI version 2, but this hbird has "
-                            "version 1"),
+  EXPECT_NE(abi.output.find("plugin ABI version 3, but this hbird loads "
+                            "versions 1 to 2"),
             std::string::npos)
       << abi.output;
 }
@@ -205,6 +205,133 @@ TEST_F(PluginCliTest, FailingPluginUpdateExitsTwoKeepingFinishedTrials) {
         nlohmann::json::parse(FileText(out / "summary.json"));
     EXPECT_EQ(summary["trials"].size(), 2u) << fault;
   }
+}
+
+// The line of `text` that starts with `start` (empty if none).
+std::string LineStarting(const std::string& text, const std::string& start) {
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind(start, 0) == 0) return line;
+  }
+  return "";
+}
+
+// `text` with every `from` replaced by `to`.
+std::string Replaced(std::string text, const std::string& from,
+                     const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+// A plugin law with an alias and a choice setting is listed exactly as the
+// built-in norm-optimal (alias NO-ILC, choice solver: dense | riccati):
+// the same line shapes, word for word apart from its own names.
+TEST_F(PluginCliTest, LawsListsAPluginLawInTheShapeOfABuiltIn) {
+  const std::string plugin = (root_ / "lib/laws.so").string();
+  const Result result = RunHbirdShell("laws --plugin '" + plugin + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const std::string built_in = LineStarting(result.output, "norm-optimal: ");
+  ASSERT_NE(built_in.find("  (also: NO-ILC)"), std::string::npos) << built_in;
+  EXPECT_EQ(LineStarting(result.output, "test-p-type: "),
+            "test-p-type: u += gain e or gain G^T e, a choice and an alias"
+            "  (also: TEST-P)  [plugin " +
+                plugin + "]");
+  const std::string solver = LineStarting(result.output, "    solver ");
+  ASSERT_NE(solver.find("default dense      "), std::string::npos) << solver;
+  ASSERT_NE(solver.find(" (one of dense | riccati)"), std::string::npos);
+  EXPECT_EQ(LineStarting(result.output, "    signal "),
+            "    signal               default adjoint    error: u += gain e; "
+            "adjoint: u += gain G^T e (one of error | adjoint)");
+}
+
+// A scenario may name the plugin law by its alias and its choice by the
+// word; the resolved scenario writes the name and the word (and runs again
+// to the same numbers), and the word reaches the law (error and adjoint
+// learn differently).
+TEST_F(PluginCliTest, AliasAndChoiceWordWorkInAScenario) {
+  const auto run = [&](const std::string& name, const std::string& law) {
+    const std::string scenario =
+        Scenario(name, law, "plugins: [lib/laws.so]\n");
+    const Result result = RunHbirdShell("run '" + scenario +
+                                        "' -q --no-plots --out '" +
+                                        (root_ / name).string() + "'");
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+    return FileText(root_ / name / "trials.csv");
+  };
+  const std::string by_alias =
+      run("alias", "{name: TEST-P, settings: {signal: error, gain: 0.3}}");
+  const std::string by_name = run(
+      "name", "{name: test-p-type, settings: {signal: error, gain: 0.3}}");
+  const std::string adjoint = run(
+      "adjoint", "{name: test-p-type, settings: {signal: adjoint, gain: 0.3}}");
+  EXPECT_EQ(by_alias, by_name);
+  EXPECT_NE(by_alias, adjoint);
+  const std::string resolved = FileText(root_ / "alias/scenario.yaml");
+  EXPECT_NE(resolved.find("name: test-p-type"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("signal: error"), std::string::npos) << resolved;
+  const Result again = RunHbirdShell(
+      "run '" + (root_ / "alias/scenario.yaml").string() +
+      "' -q --no-plots --out '" + (root_ / "again").string() + "'");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(FileText(root_ / "again/trials.csv"), by_alias);
+}
+
+// A wrong word is the built-in's one-line error, with the plugin's names.
+TEST_F(PluginCliTest, WrongChoiceWordIsTheBuiltInError) {
+  const std::string built_in_law =
+      "{name: norm-optimal, settings: {solver: ricatti}}";
+  const std::string plugin_law =
+      "{name: test-p-type, settings: {signal: erorr}}";
+  const std::string built_in_file = Scenario("builtin_word", built_in_law);
+  const Result built_in = RunHbirdShell("validate '" + built_in_file + "'");
+  const std::string plugin_file =
+      Scenario("plugin_word", plugin_law, "plugins: [lib/laws.so]\n");
+  // Both point at the word: line 7 ("law: " + the law), its column.
+  const auto at = [](const std::string& law, const std::string& word) {
+    return ":7:" + std::to_string(6 + law.find(word)) + ": ";
+  };
+  const Result plugin = RunHbirdShell("validate '" + plugin_file + "'");
+  EXPECT_EQ(built_in.exit_code, 1) << built_in.output;
+  EXPECT_EQ(plugin.exit_code, 1) << plugin.output;
+  EXPECT_EQ(ErrorLines(plugin.output), 1) << plugin.output;
+  std::string expected = built_in.output;
+  for (const auto& [from, to] :
+       std::vector<std::pair<std::string, std::string>>{
+           {built_in_file + at(built_in_law, "ricatti"),
+            plugin_file + at(plugin_law, "erorr")},
+           {"norm-optimal", "test-p-type"},
+           {"solver", "signal"},
+           {"dense, riccati", "error, adjoint"},
+           {"'ricatti'", "'erorr'"},
+           {"'riccati'", "'error'"}}) {
+    expected = Replaced(expected, from, to);
+  }
+  EXPECT_NE(built_in.output.find("expected one of dense, riccati"),
+            std::string::npos)
+      << built_in.output;
+  EXPECT_EQ(plugin.output, expected);
+}
+
+// validate says why a law of undeclared form gets no contraction prediction
+// (a Q-filtered P-type law is not u + L e), and warns nothing about it.
+TEST_F(PluginCliTest, ValidateNotesALawOfUndeclaredForm) {
+  const std::string scenario = Scenario(
+      "undeclared", "{name: test-q-filtered}", "plugins: [lib/laws.so]\n");
+  const Result result = RunHbirdShell("validate '" + scenario + "'");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find(
+                "  no contraction prediction: law 'test-q-filtered' does not "
+                "declare itself a fixed linear map u_(k+1) = u_k + L e_k, so "
+                "it is not predicted as one\n"),
+            std::string::npos)
+      << result.output;
+  EXPECT_EQ(result.output.find("predicted on the nominal model"),
+            std::string::npos)
+      << result.output;
+  EXPECT_EQ(result.output.find("warning"), std::string::npos) << result.output;
 }
 
 }  // namespace

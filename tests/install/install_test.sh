@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # The installed package on its own: installs hbird into a temporary prefix,
 # moves the prefix elsewhere (so nothing can point back at the build tree),
-# builds examples/custom_law out of tree against that prefix only, runs its
-# scenario with the installed hbird, and checks that the inverse-model law
-# contracts the error by |1 - gain| per trial, as theory says on the nominal
-# model.
+# builds examples/custom_law out of tree against that prefix only, as on a
+# machine without the MuJoCo, NLopt, yaml-cpp, nlohmann-json, CLI11, OSMesa,
+# FFmpeg and matio development packages (their CMake packages disabled,
+# pkg-config pointed at an empty directory; the same setting must fail for
+# the components that need them, so the hiding is real), runs its scenario
+# with the installed hbird, and checks that the inverse-model law contracts
+# the error by |1 - gain| per trial, as theory says on the nominal model.
 # usage: install_test.sh BUILD_DIR
 set -euo pipefail
 build_dir=$(cd "$1" && pwd)
@@ -16,8 +19,38 @@ mv "$work/staging" "$work/prefix"   # the installed tree, relocated
 prefix=$work/prefix
 example=$prefix/share/hbird/examples/custom_law
 
+# What hbird::laws does not need, hidden: find_package of these fails, and
+# pkg-config finds no module at all.
+mkdir "$work/no_pkgconfig"
+hidden=(-DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+for package in mujoco NLopt yaml-cpp nlohmann_json CLI11; do
+  hidden+=("-DCMAKE_DISABLE_FIND_PACKAGE_$package=TRUE")
+done
+export PKG_CONFIG_LIBDIR=$work/no_pkgconfig PKG_CONFIG_PATH=
+
+# Control: with that hiding, each component needing one of them fails.
+mkdir "$work/control"
+for component in render fit matfile plant scenario; do
+  cat >"$work/control/CMakeLists.txt" <<EOF
+cmake_minimum_required(VERSION 3.22)
+project(control LANGUAGES CXX)
+find_package(hbird REQUIRED COMPONENTS $component)
+EOF
+  if cmake -S "$work/control" -B "$work/control/build_$component" \
+      -DCMAKE_PREFIX_PATH="$prefix" "${hidden[@]}" \
+      >"$work/control/$component.log" 2>&1; then
+    echo "COMPONENTS $component was found with its packages hidden"
+    exit 1
+  fi
+done
+grep -q "need the pkg-config modules osmesa" "$work/control/render.log" || {
+  cat "$work/control/render.log"
+  exit 1
+}
+
 cmake -S "$example" -B "$work/example" -DCMAKE_PREFIX_PATH="$prefix" \
-  -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF >/dev/null
+  "${hidden[@]}" >/dev/null
+unset PKG_CONFIG_LIBDIR PKG_CONFIG_PATH
 # Found through the prefix, not the build tree or the sources.
 hbird_dir=$(sed -n 's/^hbird_DIR:PATH=//p' "$work/example/CMakeCache.txt")
 [[ $hbird_dir == "$prefix/"* ]] || { echo "hbird_DIR is $hbird_dir"; exit 1; }
@@ -27,6 +60,12 @@ plugin=$work/example/inverse_model_law.so
 
 "$prefix/bin/hbird" laws --plugin "$plugin" | grep -q '^inverse-model: '
 gain=0.5
+# The law declares itself u + L e (ABI 2's form), so validate predicts it:
+# on the nominal model e_k = (1 - gain)^(k-1) e_1, over 6 trials 0.5^5.
+"$prefix/bin/hbird" validate "$example/inverse_model.yaml" --plugin "$plugin" \
+  --set law.settings.gain=$gain >"$work/validate.txt"
+grep -Eq "predicted on the nominal model: \|\|e_K\|\| / \|\|e_1\|\| = 0\.031[23] \(monotone\)" \
+  "$work/validate.txt" || { cat "$work/validate.txt"; exit 1; }
 "$prefix/bin/hbird" run "$example/inverse_model.yaml" --plugin "$plugin" \
   --set law.settings.gain=$gain --out "$work/run" -q --no-plots >/dev/null
 

@@ -194,6 +194,72 @@ TEST_F(LawsOnStandTest, NormOptimalErrorMapIsEq48) {
   EXPECT_LT(e1.norm(), 0.5 * reference_.norm());  // it learned something
 }
 
+// What a law declares about its form (LearningLaw::form) must be true, since
+// predictions rely on it. kFixedLinear: over a campaign every update is
+// u_k + L e_k with one linear L, the step a fresh law makes from u = 0.
+// kVaryingGain: some trial's step differs from that (so kFixedLinear would
+// be false) or the step is not linear in e, and the frozen law is
+// kFixedLinear.
+TEST_F(LawsOnStandTest, DeclaredFormsAreTrue) {
+  struct Case {
+    std::string name;
+    std::map<std::string, std::vector<double>> settings;
+    LawForm form;
+  };
+  const std::vector<Case> cases = {
+      {"p-type", {}, LawForm::kFixedLinear},
+      {"d-type", {}, LawForm::kFixedLinear},
+      {"pd-type", {}, LawForm::kFixedLinear},
+      {"gradient", {}, LawForm::kFixedLinear},
+      {"gradient", {{"beta_relative", {0.5}}}, LawForm::kFixedLinear},
+      {"norm-optimal", {}, LawForm::kFixedLinear},
+      {"norm-optimal", {{"q_growth", {1.0}}}, LawForm::kFixedLinear},
+      {"gradient-optimal", {}, LawForm::kVaryingGain},
+      {"norm-optimal",
+       {{"q_growth", {2.0}}, {"q_growth_trials", {3}}},
+       LawForm::kVaryingGain},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    auto law = MakeLaw(c.name, c.settings, 3);
+    auto fresh = MakeLaw(c.name, c.settings, 3);
+    ASSERT_EQ(law->form(), c.form);
+    law->Reset(plant_);
+    fresh->Reset(plant_);
+    const auto step_from_zero = [&](const Eigen::VectorXd& e) {
+      auto probe = MakeLaw(c.name, c.settings, 3);
+      probe->Reset(plant_);
+      return probe->Update(Eigen::VectorXd::Zero(plant_.input_size()), e);
+    };
+    double worst = 0.0;  // largest relative gap from u + L e over 4 trials
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(plant_.input_size());
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::VectorXd e = reference_ - plant_.Apply(u);
+      const Eigen::VectorXd next = law->Update(u, e);
+      const Eigen::VectorXd fixed_step = step_from_zero(e);
+      worst = std::max(worst,
+                       (next - u - fixed_step).norm() / fixed_step.norm());
+      u = next;
+    }
+    // and whether L is linear: L(a + 2 b) = L a + 2 L b.
+    const Eigen::VectorXd a = reference_;
+    const Eigen::VectorXd b = plant_.Apply(reference_).reverse();
+    const Eigen::VectorXd sum = step_from_zero(a + 2.0 * b);
+    const double nonlinearity =
+        (sum - step_from_zero(a) - 2.0 * step_from_zero(b)).norm() /
+        sum.norm();
+    if (c.form == LawForm::kFixedLinear) {
+      EXPECT_LT(worst, 1e-9);
+      EXPECT_LT(nonlinearity, 1e-9);
+    } else {
+      EXPECT_GT(std::max(worst, nonlinearity), 1e-3);
+      auto frozen = law->FrozenAtLastGain();
+      ASSERT_NE(frozen, nullptr);
+      EXPECT_EQ(frozen->form(), LawForm::kFixedLinear);
+    }
+  }
+}
+
 TEST(NormOptimalLawTest, ErrorMapIsEq48ForAnArbitraryMatrix) {
   // Not block-Toeplitz, so the law takes its general G^T Q G path.
   std::mt19937 generator(3);
@@ -272,7 +338,7 @@ TEST(NormOptimalVaryingWeightTest, EachUpdateIsEq48WithQkOnBothSolvers) {
   auto riccati = MakeLaw("norm-optimal", settings, 3);
   dense->Reset(plant);
   riccati->Reset(plant);
-  EXPECT_TRUE(dense->gain_varies_per_trial());
+  EXPECT_EQ(dense->form(), LawForm::kVaryingGain);
   const Eigen::MatrixXd g = plant.ToDense();
   const Eigen::VectorXd reference = SineReference(samples, 3);
   const Eigen::VectorXd r_inverse = r.cwiseInverse().replicate(samples, 1);

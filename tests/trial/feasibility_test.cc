@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "hbird/scenario/scenario_file.h"
 #include "tests/support/test_support.h"
@@ -53,6 +54,7 @@ TEST(FeasibilityTest, ShippedGradientOptimalNeedsNoWarning) {
   }
   EXPECT_LT(f.predicted_final_ratio, 0.1);
   EXPECT_FALSE(f.fixed_map);  // eq. 35's gain, frozen for the prediction
+  EXPECT_TRUE(f.prediction_skipped.empty());
   EXPECT_GT(f.gain_bound, 0.0);
   // The frozen optimal gain is a gradient step below the bound.
   EXPECT_LT(f.gradient_gain, f.gain_bound);
@@ -69,6 +71,53 @@ TEST(FeasibilityTest, GainAboveTheMonotoneBoundWarnsWhatToChange) {
   EXPECT_GT(f.predicted_final_ratio, 1.0);
   EXPECT_TRUE(AnyWarningHas(f, "lower law.settings beta below"))
       << (f.warnings.empty() ? "no warning" : f.warnings.front());
+}
+
+// u_{k+1} = 0.9 (u_k + 0.5 e_k), a Q-filtered P-type law that does not
+// declare its form (LearningLaw's default): counts its updates.
+class UndeclaredLaw final : public LearningLaw {
+ public:
+  explicit UndeclaredLaw(int* updates) : updates_(updates) {}
+  std::vector<std::string> Reset(const LiftedModel&) override { return {}; }
+  Eigen::VectorXd Update(const Eigen::VectorXd& u,
+                         const Eigen::VectorXd& e) override {
+    ++*updates_;
+    return 0.9 * (u + 0.5 * e);
+  }
+
+ private:
+  int* updates_;
+};
+
+// A law that does not say it is u + L e is not predicted as one: no ratio,
+// no contraction warning, a note instead, and the law is never called.
+TEST(FeasibilityTest, LawOfUndeclaredFormIsNotPredicted) {
+  int updates = 0;
+  LawRegistry registry = LawRegistry::Builtin();
+  LawInfo info;
+  info.name = "undeclared";
+  info.summary = "a Q-filtered P-type law";
+  info.create = [&updates](const LawConfig&) {
+    return std::unique_ptr<LearningLaw>(
+        std::make_unique<UndeclaredLaw>(&updates));
+  };
+  registry.Register(std::move(info));
+  const Scenario scenario =
+      LoadScenarioFile(testing::ShippedScenarioPath("paper_gilc"), registry,
+                       {"law.name=undeclared", "law.settings={}"});
+  const CampaignSetup setup = PrepareCampaign(scenario);
+  const Feasibility f = CheckFeasibility(scenario, setup, registry);
+  EXPECT_EQ(updates, 0);
+  EXPECT_TRUE(std::isnan(f.predicted_final_ratio));
+  EXPECT_TRUE(std::isnan(f.spectral_radius));
+  EXPECT_TRUE(std::isnan(f.gradient_gain));
+  EXPECT_TRUE(f.warnings.empty()) << f.warnings.front();
+  EXPECT_EQ(f.prediction_skipped,
+            "law 'undeclared' does not declare itself a fixed linear map "
+            "u_(k+1) = u_k + L e_k, so it is not predicted as one");
+  const std::vector<std::string> lines = FeasibilityLines(f);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[1], "no contraction prediction: " + f.prediction_skipped);
 }
 
 TEST(FeasibilityTest, StepBeyondTheAuthorityWarnsItWillSaturate) {

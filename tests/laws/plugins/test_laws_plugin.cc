@@ -5,11 +5,23 @@
 //   test-faulty          u += k e, then misbehaves after trial `fault_trial`
 //                        as `fault` says: 1 wrong size, 2 NaN, 3 infinity,
 //                        4 an error from update
+//   test-p-type          (alias TEST-P) u += gain e or u += gain G^T e, as
+//                        the choice setting `signal` says (error |
+//                        adjoint); declares the fixed linear form
+//   test-q-filtered      u_{k+1} = q (u_k + gain e_k): linear, but not
+//                        u + L e, and it declares no form; last_gain is
+//                        the instance's number of updates, and the
+//                        exported hbird_test_q_filtered_updates counts
+//                        every instance's (so a test sees whether hbird
+//                        called it)
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include "hbird/laws/plugin_adapter.h"
+
+// Updates of every test-q-filtered instance (read with dlsym by the tests).
+extern "C" HBIRD_PLUGIN_EXPORT int hbird_test_q_filtered_updates = 0;
 
 namespace {
 
@@ -127,6 +139,65 @@ class TestFaultyLaw final : public hbird::LearningLaw {
   int trial_ = 0;
 };
 
+class TestPTypeLaw final : public hbird::LearningLaw {
+ public:
+  explicit TestPTypeLaw(const LawConfig& config)
+      : gain_(config.Number("gain")),
+        adjoint_(config.Number("signal") == 1.0) {}
+  static LawDescription Info() {
+    return {"test-p-type",
+            "u += gain e or gain G^T e, a choice and an alias",
+            {{"gain", "learning gain, N m per rad", {0.04}, 0.0, false},
+             {"signal",
+              "error: u += gain e; adjoint: u += gain G^T e",
+              {1.0},
+              -1e300,
+              false,
+              {"error", "adjoint"}}},
+            {"TEST-P"}};
+  }
+  std::vector<std::string> Reset(const LiftedModel& model) override {
+    model_ = &model;
+    return {};
+  }
+  Eigen::VectorXd Update(const Eigen::VectorXd& u,
+                         const Eigen::VectorXd& e) override {
+    return u + gain_ * (adjoint_ ? model_->Adjoint(e) : e);
+  }
+  hbird::LawForm form() const override { return hbird::LawForm::kFixedLinear; }
+
+ private:
+  double gain_;
+  bool adjoint_;
+  const LiftedModel* model_ = nullptr;
+};
+
+class TestQFilteredLaw final : public hbird::LearningLaw {
+ public:
+  explicit TestQFilteredLaw(const LawConfig& config)
+      : gain_(config.Number("gain")), q_(config.Number("q")) {}
+  static LawDescription Info() {
+    return {"test-q-filtered",
+            "u = q (u + gain e): a Q-filtered P-type law",
+            {{"gain", "learning gain, N m per rad", {0.5}, 0.0, false},
+             {"q", "filter factor, dimensionless", {0.9}, 0.0, false}}};
+  }
+  std::vector<std::string> Reset(const LiftedModel&) override { return {}; }
+  Eigen::VectorXd Update(const Eigen::VectorXd& u,
+                         const Eigen::VectorXd& e) override {
+    ++updates_;
+    __atomic_fetch_add(&hbird_test_q_filtered_updates, 1, __ATOMIC_RELAXED);
+    return q_ * (u + gain_ * e);
+  }
+  double last_gain() const override { return updates_; }
+
+ private:
+  double gain_;
+  double q_;
+  int updates_ = 0;
+};
+
 }  // namespace
 
-HBIRD_EXPORT_LAWS(TestGradientLaw, TestDenseGradientLaw, TestFaultyLaw)
+HBIRD_EXPORT_LAWS(TestGradientLaw, TestDenseGradientLaw, TestFaultyLaw,
+                  TestPTypeLaw, TestQFilteredLaw)
