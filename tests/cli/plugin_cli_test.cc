@@ -136,7 +136,15 @@ TEST_F(PluginCliTest, ASweepRunsAPluginLawInEveryCase) {
     // beta = 0.04 is inside the gradient law's monotone range on both
     // plants: the last trial's error is below the first's.
     EXPECT_LT(row["measured"]["final_ratio"].get<double>(), 1.0) << row.dump();
+    // test-gradient declares no form: no prediction, nothing to agree with.
+    EXPECT_TRUE(row["predicted"].contains("skipped")) << row.dump();
+    EXPECT_FALSE(row["predicted"].contains("final_ratio")) << row.dump();
+    EXPECT_FALSE(row.contains("agree")) << row.dump();
   }
+  EXPECT_NE(result.output.find("no predicted columns for 2 case(s): law "
+                               "'test-gradient' does not declare itself"),
+            std::string::npos)
+      << result.output;
 }
 
 TEST_F(PluginCliTest, BadPluginArgumentsExitOneWithOneLine) {
