@@ -270,15 +270,17 @@ TEST_F(PluginCliTest, AliasAndChoiceWordWorkInAScenario) {
     return FileText(root_ / name / "trials.csv");
   };
   const std::string by_alias =
-      run("alias", "{name: TEST-P, settings: {signal: error, gain: 0.3}}");
+      run("alias", "{name: TEST-P, settings: {signal: error, gain: 0.04}}");
   const std::string by_name = run(
-      "name", "{name: test-p-type, settings: {signal: error, gain: 0.3}}");
+      "name", "{name: test-p-type, settings: {signal: error, gain: 0.04}}");
   const std::string adjoint = run(
-      "adjoint", "{name: test-p-type, settings: {signal: adjoint, gain: 0.3}}");
+      "adjoint", "{name: test-p-type, settings: {signal: adjoint, gain: 0.04}}");
   EXPECT_EQ(by_alias, by_name);
   EXPECT_NE(by_alias, adjoint);
   const std::string resolved = FileText(root_ / "alias/scenario.yaml");
-  EXPECT_NE(resolved.find("name: test-p-type"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("name: \"test-p-type\""), std::string::npos)
+      << resolved;
+  EXPECT_EQ(resolved.find("TEST-P"), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("signal: error"), std::string::npos) << resolved;
   const Result again = RunHbirdShell(
       "run '" + (root_ / "alias/scenario.yaml").string() +
@@ -313,7 +315,7 @@ TEST_F(PluginCliTest, WrongChoiceWordIsTheBuiltInError) {
            {"norm-optimal", "test-p-type"},
            {"solver", "signal"},
            {"dense, riccati", "error, adjoint"},
-           {"'ricatti'", "'erorr'"},
+           {"got ricatti", "got erorr"},
            {"'riccati'", "'error'"}}) {
     expected = Replaced(expected, from, to);
   }

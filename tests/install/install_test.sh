@@ -43,7 +43,9 @@ EOF
     exit 1
   fi
 done
-grep -q "need the pkg-config modules osmesa" "$work/control/render.log" || {
+# (CMake wraps the message: joined into one line first.)
+tr -s '\n ' '  ' <"$work/control/render.log" |
+  grep -q "need the pkg-config modules osmesa, which were not found" || {
   cat "$work/control/render.log"
   exit 1
 }
