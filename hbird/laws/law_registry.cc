@@ -54,14 +54,13 @@ void LawRegistry::RegisterPlugin(PluginRecord record,
           (name == law.name ? "law '" : "law '" + law.name + "': alias '") +
           name + "'";
       if (const LawInfo* taken = Find(name)) {
-        throw ConfigError(record.path + ": " + what + " clashes with the " +
-                          (taken->origin == "built-in"
-                               ? std::string("built-in law ")
-                               : "law ") +
-                          "'" + taken->name + "'" +
-                          (taken->origin == "built-in"
-                               ? std::string()
-                               : " in " + taken->origin));
+        throw ConfigError(
+            record.path + ": " + what + " clashes with the " +
+            (taken->origin == "built-in" ? std::string("built-in law ")
+                                         : "law ") +
+            "'" + taken->name + "'" +
+            (taken->origin == "built-in" ? std::string()
+                                         : " in " + taken->origin));
       }
       if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
         throw ConfigError(record.path + ": registers the name '" + name +

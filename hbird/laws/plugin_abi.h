@@ -109,9 +109,9 @@ typedef struct hbird_lifted_model {
  * callbacks must stay valid while the library is loaded. Status results: 0
  * ok, anything else failed (then `error_message` says why). */
 typedef struct hbird_law {
-  size_t struct_size;  /* sizeof(hbird_law), set by the default */
-  const char* name;    /* as written in scenarios; unique */
-  const char* summary; /* one line */
+  size_t struct_size;                /* sizeof(hbird_law), set by the default */
+  const char* name;                  /* as written in scenarios; unique */
+  const char* summary;               /* one line */
   const hbird_law_setting* settings; /* all of one struct_size */
   int num_settings;
   int wants_dense_model; /* nonzero: reset gets dense G if it fits */

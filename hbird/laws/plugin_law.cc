@@ -165,10 +165,10 @@ LawForm PluginLaw::form() const {
   const int form = table_->callbacks.form(instance_);
   if (form == HBIRD_LAW_FORM_FIXED_LINEAR) return LawForm::kFixedLinear;
   if (form == HBIRD_LAW_FORM_OTHER) return LawForm::kOther;
-  Fail(fmt::format(
-      "form returned {}, expected HBIRD_LAW_FORM_OTHER ({}) or "
-      "HBIRD_LAW_FORM_FIXED_LINEAR ({})",
-      form, HBIRD_LAW_FORM_OTHER, HBIRD_LAW_FORM_FIXED_LINEAR));
+  Fail(
+      fmt::format("form returned {}, expected HBIRD_LAW_FORM_OTHER ({}) or "
+                  "HBIRD_LAW_FORM_FIXED_LINEAR ({})",
+                  form, HBIRD_LAW_FORM_OTHER, HBIRD_LAW_FORM_FIXED_LINEAR));
 }
 
 double PluginLaw::last_gain() const {

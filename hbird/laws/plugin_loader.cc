@@ -51,8 +51,8 @@ std::vector<std::string> Words(const char* const* texts, int count,
   for (int i = 0; i < count; ++i) {
     const std::string word = Text(texts[i]);
     if (!IsWord(word)) {
-      throw ConfigError(fmt::format(
-          "{}: {} {} is empty or has spaces ('{}')", where, what, i, word));
+      throw ConfigError(fmt::format("{}: {} {} is empty or has spaces ('{}')",
+                                    where, what, i, word));
     }
     if (std::find(words.begin(), words.end(), word) != words.end()) {
       throw ConfigError(
@@ -86,9 +86,9 @@ SettingSpec SpecFromSetting(const hbird_law_setting& s, int index,
   const std::string key = Text(s.key);
   if (!IsWord(key) || s.num_default_values < 0 || s.num_default_values > 1 ||
       (s.num_default_values == 1 && s.default_values == nullptr)) {
-    throw ConfigError(fmt::format(
-        "{}: setting {} needs a key and at most one default value", law_where,
-        index));
+    throw ConfigError(
+        fmt::format("{}: setting {} needs a key and at most one default value",
+                    law_where, index));
   }
   SettingSpec spec;
   spec.key = key;
@@ -233,7 +233,8 @@ AddedLaw ReadLaw(int plugin_abi_version, const hbird_law* law) {
                              fmt::format("law '{}'", name));
   if (std::find(added.info.aliases.begin(), added.info.aliases.end(), name) !=
       added.info.aliases.end()) {
-    throw ConfigError(fmt::format("law '{}' has its own name as an alias", name));
+    throw ConfigError(
+        fmt::format("law '{}' has its own name as an alias", name));
   }
   // Copied: none of the plugin's strings is read after this call.
   table.name = table.summary = nullptr;

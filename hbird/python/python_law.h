@@ -47,8 +47,9 @@ class LiftedModelHandle {
 // A Python object with reset(model) -> optional list of warnings and
 // update(u, e) -> u (numpy arrays, lifted), optionally last_gain() and a
 // law_form attribute: "fixed_linear" (u + L e with one L for every trial,
-// predicted as such) or "other" (the default when it is absent). Runs with the GIL taken per call; a
-// Python exception or a wrong result becomes a PluginError naming the law.
+// predicted as such) or "other" (the default when it is absent). Runs with the
+// GIL taken per call; a Python exception or a wrong result becomes a
+// PluginError naming the law.
 class PythonLaw final : public LearningLaw {
  public:
   explicit PythonLaw(PyObject* law);  // borrowed; the caller keeps it alive

@@ -93,8 +93,8 @@ Json Predict(const LawRegistry& registry, const Scenario& scenario,
   const double beta_1 = plan.first_gain;
   const bool fixed_map = !plan.frozen;
   const bool with_spectrum = g.output_size() <= max_dense_size;
-  const ContractionPrediction p = PredictContraction(
-      *plan.law, g_true, e1, scenario.trials, with_spectrum);
+  const ContractionPrediction p =
+      PredictContraction(*plan.law, g_true, e1, scenario.trials, with_spectrum);
   Json out = {{"final_ratio", JsonNumber<Json>(p.final_ratio)},
               {"rate", JsonNumber<Json>(p.rate)},
               {"monotone", p.monotone},
@@ -271,8 +271,8 @@ std::vector<std::string> WriteSweepTable(std::vector<Json> cases,
     }
   }
   if (skipped > 0) {
-    warnings.push_back(fmt::format(
-        "no predicted columns for {} case(s): {}", skipped, reason));
+    warnings.push_back(fmt::format("no predicted columns for {} case(s): {}",
+                                   skipped, reason));
   }
   if (auto warning =
           WriteRobustnessPlot(table, (dir / "robustness.png").string())) {

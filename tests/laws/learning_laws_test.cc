@@ -237,8 +237,8 @@ TEST_F(LawsOnStandTest, DeclaredFormsAreTrue) {
       const Eigen::VectorXd e = reference_ - plant_.Apply(u);
       const Eigen::VectorXd next = law->Update(u, e);
       const Eigen::VectorXd fixed_step = step_from_zero(e);
-      worst = std::max(worst,
-                       (next - u - fixed_step).norm() / fixed_step.norm());
+      worst =
+          std::max(worst, (next - u - fixed_step).norm() / fixed_step.norm());
       u = next;
     }
     // and whether L is linear: L(a + 2 b) = L a + 2 L b.
@@ -246,8 +246,7 @@ TEST_F(LawsOnStandTest, DeclaredFormsAreTrue) {
     const Eigen::VectorXd b = plant_.Apply(reference_).reverse();
     const Eigen::VectorXd sum = step_from_zero(a + 2.0 * b);
     const double nonlinearity =
-        (sum - step_from_zero(a) - 2.0 * step_from_zero(b)).norm() /
-        sum.norm();
+        (sum - step_from_zero(a) - 2.0 * step_from_zero(b)).norm() / sum.norm();
     if (c.form == LawForm::kFixedLinear) {
       EXPECT_LT(worst, 1e-9);
       EXPECT_LT(nonlinearity, 1e-9);

@@ -1,8 +1,8 @@
 // Law plugins: loading, the C boundary both ways (a plugin's law must give
 // what the same mathematics gives built in), and every way a plugin can be
 // broken, each a ConfigError or PluginError of one line.
-#include <gtest/gtest.h>
 #include <dlfcn.h>
+#include <gtest/gtest.h>
 #include <stdlib.h>
 
 #include <cmath>
@@ -371,8 +371,8 @@ TEST_F(PluginTest, CPluginFromTheDefaults) {
   EXPECT_TRUE(bare->aliases.empty());
   EXPECT_EQ(bare->summary, "");
   auto law = registry_.Create("c-bare", {}, 3);
-  EXPECT_EQ(law->form(), LawForm::kOther);       // no form callback
-  EXPECT_TRUE(std::isnan(law->last_gain()));     // no last_gain callback
+  EXPECT_EQ(law->form(), LawForm::kOther);    // no form callback
+  EXPECT_TRUE(std::isnan(law->last_gain()));  // no last_gain callback
 }
 
 TEST_F(PluginTest, TableNotFromTheDefaultsIsRefusedWithItsSize) {

@@ -57,11 +57,17 @@ HBIRD_PLUGIN_EXPORT int hbird_register_laws(
   static const hbird_law_setting settings[] = {
       {"k", "learning gain, N m per rad", &k_default, 1, 0.0, 0}};
   /* Built on the stack, as the v1 header allowed: hbird copies it. */
-  const hbird_law law = {"v1-scale", "u += k e, a version-1 plugin",
-                         settings,   1,
-                         0,          0,
-                         Create,     Reset,
-                         Update,     LastGain,
-                         ErrorMessage, Destroy};
+  const hbird_law law = {"v1-scale",
+                         "u += k e, a version-1 plugin",
+                         settings,
+                         1,
+                         0,
+                         0,
+                         Create,
+                         Reset,
+                         Update,
+                         LastGain,
+                         ErrorMessage,
+                         Destroy};
   return hbird_add_law(registrar, &law);
 }
