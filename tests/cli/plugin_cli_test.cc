@@ -263,18 +263,19 @@ TEST_F(PluginCliTest, AliasAndChoiceWordWorkInAScenario) {
   const auto run = [&](const std::string& name, const std::string& law) {
     const std::string scenario =
         Scenario(name, law, "plugins: [lib/laws.so]\n");
-    const Result result = RunHbirdShell("run '" + scenario +
-                                        "' -q --no-plots --out '" +
-                                        (root_ / name).string() + "'");
+    const Result result =
+        RunHbirdShell("run '" + scenario + "' -q --no-plots --out '" +
+                      (root_ / name).string() + "'");
     EXPECT_EQ(result.exit_code, 0) << result.output;
     return FileText(root_ / name / "trials.csv");
   };
   const std::string by_alias =
       run("alias", "{name: TEST-P, settings: {signal: error, gain: 0.04}}");
-  const std::string by_name = run(
-      "name", "{name: test-p-type, settings: {signal: error, gain: 0.04}}");
-  const std::string adjoint = run(
-      "adjoint", "{name: test-p-type, settings: {signal: adjoint, gain: 0.04}}");
+  const std::string by_name =
+      run("name", "{name: test-p-type, settings: {signal: error, gain: 0.04}}");
+  const std::string adjoint =
+      run("adjoint",
+          "{name: test-p-type, settings: {signal: adjoint, gain: 0.04}}");
   EXPECT_EQ(by_alias, by_name);
   EXPECT_NE(by_alias, adjoint);
   const std::string resolved = FileText(root_ / "alias/scenario.yaml");
@@ -328,8 +329,8 @@ TEST_F(PluginCliTest, WrongChoiceWordIsTheBuiltInError) {
 // validate says why a law of undeclared form gets no contraction prediction
 // (a Q-filtered P-type law is not u + L e), and warns nothing about it.
 TEST_F(PluginCliTest, ValidateNotesALawOfUndeclaredForm) {
-  const std::string scenario = Scenario(
-      "undeclared", "{name: test-q-filtered}", "plugins: [lib/laws.so]\n");
+  const std::string scenario = Scenario("undeclared", "{name: test-q-filtered}",
+                                        "plugins: [lib/laws.so]\n");
   const Result result = RunHbirdShell("validate '" + scenario + "'");
   EXPECT_EQ(result.exit_code, 0) << result.output;
   EXPECT_NE(result.output.find(
