@@ -67,9 +67,11 @@ void CheckPythonLaw(pybind11::handle law);
 
 // A Python object with reset(model) -> optional list of warnings and
 // update(u, e) -> u (numpy arrays, lifted), optionally last_gain() and a
-// gain_varies_per_trial attribute. Runs with the GIL taken per call; a
-// Python exception is stored in `pending` and thrown on as PythonRaised; a
-// wrong result becomes a PluginError naming the law.
+// law_form attribute: "fixed_linear" (u + L e with one L for every trial,
+// predicted as such) or "other" (the default when it is absent). Runs with
+// the GIL taken per call; a Python exception is stored in `pending` and
+// thrown on as PythonRaised; a wrong result becomes a PluginError naming
+// the law.
 class PythonLaw final : public LearningLaw {
  public:
   // `law` is borrowed; the caller keeps it alive.
@@ -80,7 +82,8 @@ class PythonLaw final : public LearningLaw {
   Eigen::VectorXd Update(const Eigen::VectorXd& input,
                          const Eigen::VectorXd& error) override;
   double last_gain() const override;
-  bool gain_varies_per_trial() const override;
+  // Throws PluginError if law_form is neither word.
+  LawForm form() const override;
 
  private:
   [[noreturn]] void Fail(const std::string& what) const;

@@ -45,7 +45,7 @@ class TrialCountingLaw final : public hbird::LearningLaw {
     return next;
   }
   double last_gain() const override { return beta_ / updates_; }
-  bool gain_varies_per_trial() const override { return true; }
+  LawForm form() const override { return LawForm::kOther; }  // has state
 
  private:
   double beta_;
