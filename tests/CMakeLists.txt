@@ -56,23 +56,28 @@ hbird_test_plugin(hbird_test_laws_plugin laws/plugins/test_laws_plugin.cc)
 hbird_test_plugin(hbird_test_no_symbol_plugin laws/plugins/no_symbol_plugin.cc)
 hbird_test_plugin(hbird_test_abi_mismatch_plugin laws/plugins/abi_mismatch_plugin.cc)
 hbird_test_plugin(hbird_test_builtin_clash_plugin laws/plugins/builtin_clash_plugin.cc)
+hbird_test_plugin(hbird_test_marker_plugin laws/plugins/marker_plugin.cc)
 set(HBIRD_TEST_PLUGIN_DEFINITIONS
   HBIRD_TEST_LAWS_PLUGIN="$<TARGET_FILE:hbird_test_laws_plugin>"
   HBIRD_TEST_NO_SYMBOL_PLUGIN="$<TARGET_FILE:hbird_test_no_symbol_plugin>"
   HBIRD_TEST_ABI_MISMATCH_PLUGIN="$<TARGET_FILE:hbird_test_abi_mismatch_plugin>"
-  HBIRD_TEST_BUILTIN_CLASH_PLUGIN="$<TARGET_FILE:hbird_test_builtin_clash_plugin>")
+  HBIRD_TEST_BUILTIN_CLASH_PLUGIN="$<TARGET_FILE:hbird_test_builtin_clash_plugin>"
+  HBIRD_TEST_MARKER_PLUGIN="$<TARGET_FILE:hbird_test_marker_plugin>")
 set(HBIRD_TEST_PLUGINS hbird_test_laws_plugin hbird_test_no_symbol_plugin
-    hbird_test_abi_mismatch_plugin hbird_test_builtin_clash_plugin)
+    hbird_test_abi_mismatch_plugin hbird_test_builtin_clash_plugin
+    hbird_test_marker_plugin)
 target_compile_definitions(hbird_laws_tests PRIVATE ${HBIRD_TEST_PLUGIN_DEFINITIONS})
 add_dependencies(hbird_laws_tests ${HBIRD_TEST_PLUGINS})
 hbird_part_tests(scenario SOURCES
   scenario/scenario_file_test.cc
   scenario/scenario_limits_test.cc
   scenario/scenario_schema_test.cc
+  scenario/yaml_document_test.cc
   scenario/stand_preset_test.cc
   LIBS hbird_scenario)
 hbird_part_tests(plant SOURCES
   plant/actuator_authority_test.cc
+  plant/mjcf_loader_test.cc
   plant/plant_linearisation_test.cc
   plant/plant_perturbation_test.cc
   plant/plant_test.cc
@@ -117,10 +122,12 @@ hbird_part_tests(render SOURCES
 hbird_part_tests(cli SOURCES
   cli/command_errors_test.cc
   cli/commands_test.cc
+  cli/file_bounds_test.cc
   cli/hbird_cli_test.cc
   cli/output_safety_test.cc
   cli/paper_report_test.cc
   cli/plugin_cli_test.cc
+  cli/plugin_consent_test.cc
   cli/render_command_test.cc
   cli/report_command_test.cc
   cli/rig_commands_test.cc
@@ -167,7 +174,7 @@ if(HBIRD_BUILD_PYTHON)
                    --set trials=4 --set timing.trial_length_s=2
                    --out ${CMAKE_CURRENT_BINARY_DIR}/convergence_python.png)
   set_tests_properties(python_module python_example PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HBIRD_SOURCE_DIR=${PROJECT_SOURCE_DIR};HBIRD_BINARY=$<TARGET_FILE:hbird_cli>;MPLBACKEND=Agg"
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HBIRD_SOURCE_DIR=${PROJECT_SOURCE_DIR};HBIRD_BINARY=$<TARGET_FILE:hbird_cli>;HBIRD_TEST_MARKER_PLUGIN=$<TARGET_FILE:hbird_test_marker_plugin>;MPLBACKEND=Agg"
     TIMEOUT 300)
 endif()
 

@@ -2,7 +2,7 @@
 # (paper_gilc's setting, 6 trials of 4 s). Run with the plugin the example
 # builds:  hbird run inverse_model.yaml --plugin build/inverse_model_law.so
 # (or list it here: plugins: [build/inverse_model_law.so], relative to this
-# file). With gain 0.5 theory says each trial halves the error, as long as
+# file, and run with --allow-plugins). With gain 0.5 theory says each trial halves the error, as long as
 # the linearised model matches the simulated stand; it does to 1% here
 # (ratios 0.503, 0.500, 0.500, ...). The amplitude is small because G^-1
 # asks for large torques where the sine switches on (its slope jumps): at

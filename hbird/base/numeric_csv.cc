@@ -36,13 +36,18 @@ std::vector<std::string_view> SplitCells(std::string_view line) {
   }
 }
 
-// At most 40 characters of a user's text, for a message.
-std::string Excerpt(std::string_view text) {
-  std::string out(text.substr(0, 40));
-  for (char& c : out) {
-    if (static_cast<unsigned char>(c) < 0x20) c = '?';
+// What a cell that is not a finite number holds, in words: never its
+// text, which may be a line of any file a scenario names (docs/trust.md).
+std::string Kind(std::string_view cell) {
+  if (cell.empty()) return "an empty cell";
+  double value = 0.0;
+  const auto [ptr, ec] =
+      std::from_chars(cell.data(), cell.data() + cell.size(), value);
+  if (ptr == cell.data() + cell.size()) {
+    return ec == std::errc::result_out_of_range ? "a number out of range"
+                                                : "a number that is not finite";
   }
-  return out;
+  return "text that is not a number";
 }
 
 }  // namespace
@@ -57,11 +62,11 @@ std::optional<std::size_t> NumericCsv::Find(const std::string& name) const {
 const std::vector<double>& NumericCsv::Column(const std::string& name) const {
   const std::optional<std::size_t> j = Find(name);
   if (!j) {
-    std::string names;
-    for (const std::string& h : header)
-      names += (names.empty() ? "" : ", ") + h;
-    throw CsvError(fmt::format("{}: expected a column named {} (columns: {})",
-                               source, name, names));
+    // The header's own names are not repeated: they are the file's text.
+    throw CsvError(fmt::format(
+        "{}:{}: expected a column named {} in the header ({} columns, none "
+        "of them {})",
+        source, header_line, name, header.size(), name));
   }
   return columns[*j];
 }
@@ -87,8 +92,9 @@ NumericCsv ParseNumericCsv(const std::string& text, const std::string& source) {
       for (std::string_view cell : cells) {
         if (cell.empty()) throw fail("expected a name for every column");
         const std::string name(cell);
-        if (csv.Find(name)) {
-          throw fail(fmt::format("column '{}' appears twice", Excerpt(cell)));
+        if (const std::optional<std::size_t> first = csv.Find(name)) {
+          throw fail(fmt::format("columns {} and {} have the same name",
+                                 *first + 1, csv.header.size() + 1));
         }
         csv.header.push_back(name);
       }
@@ -108,8 +114,8 @@ NumericCsv ParseNumericCsv(const std::string& text, const std::string& source) {
       const auto [ptr, ec] = std::from_chars(begin, end, value);
       if (cells[j].empty() || ec != std::errc() || ptr != end ||
           !std::isfinite(value)) {
-        throw fail(fmt::format("{}: expected a finite number, got '{}'",
-                               csv.header[j], Excerpt(cells[j])));
+        throw fail(fmt::format("column {}: expected a finite number, got {}",
+                               j + 1, Kind(cells[j])));
       }
       csv.columns[j].push_back(value);
     }

@@ -76,8 +76,10 @@ void PrintLaws(const LawRegistry& registry, std::ostream& out) {
 }
 
 std::optional<LawRegistry> LoadRegistry(const std::vector<std::string>& plugins,
+                                        PluginConsent consent,
                                         std::ostream& err) {
   LawRegistry registry = LawRegistry::Builtin();
+  registry.set_consent(std::move(consent));
   for (const std::string& plugin : plugins) {
     try {
       LoadLawPlugin(plugin, registry);
@@ -272,7 +274,7 @@ int RunCommand(const RunOptions& options, LawRegistry& registry,
     err << "hbird: warning: " << warning << "\n";
   }
   // From the files just written, as `hbird render` would read them.
-  if (options.plots) WriteRunPlotsOrWarn(writer->directory(), err);
+  if (options.plots) WriteRunPlotsOrWarn(writer->directory(), err, &registry);
   // The lock is held through `after_run` (render, told it is held) and the
   // report, so no other writer gets in between them and the run.
   const int after_run_code =

@@ -36,9 +36,11 @@ int ValidateCommand(const std::vector<std::string>& files,
                     std::ostream& err);
 
 // Builds the registry of a run: the built-in laws plus every `--plugin`
-// file, in order. On a bad plugin prints "hbird: error: <one line>" on
-// `err` and returns nullopt (exit kExitBadInput).
+// file, in order, with `consent` for the plugins files name (plugin_consent.h).
+// On a bad plugin prints "hbird: error: <one line>" on `err` and returns
+// nullopt (exit kExitBadInput).
 std::optional<LawRegistry> LoadRegistry(const std::vector<std::string>& plugins,
+                                        PluginConsent consent,
                                         std::ostream& err);
 
 struct RunOptions {

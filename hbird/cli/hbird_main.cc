@@ -67,15 +67,22 @@ int main(int argc, char** argv) {
       "Override a scenario setting, e.g. --set law.settings.beta=0.1 or "
       "--set plant.com_offset_m=[0,0,-0.01] (value is YAML; repeatable)";
 
-  // --plugin PATH on every subcommand that reads laws; repeatable.
+  // --plugin PATH on every subcommand that reads laws; repeatable. A
+  // plugin a file names (plugins:) is opened only with --allow-plugins
+  // (docs/trust.md).
   std::vector<std::string> plugin_files;
-  const auto add_plugin_option = [&plugin_files](CLI::App* command) {
+  bool allow_plugins = false;
+  const auto add_plugin_option = [&plugin_files,
+                                  &allow_plugins](CLI::App* command) {
     command
         ->add_option("--plugin", plugin_files,
                      "Load learning laws from a plugin shared library "
                      "(repeatable)")
         ->type_name("PATH")
         ->allow_extra_args(false);
+    command->add_flag("--allow-plugins", allow_plugins,
+                      "Open the law plugins the files name (plugins:); "
+                      "their code runs (docs/trust.md)");
   };
 
   CLI::App* laws =
@@ -168,6 +175,7 @@ int main(int argc, char** argv) {
 
   CLI::App* render = app.add_subcommand(
       "render", "Render videos of a run directory from its recorded states");
+  add_plugin_option(render);
   hbird::RenderOptions render_options;
   std::string render_layout;
   render
@@ -309,7 +317,7 @@ int main(int argc, char** argv) {
 
   // The one registry of this run: built-in laws and --plugin files.
   std::optional<hbird::LawRegistry> registry =
-      hbird::LoadRegistry(plugin_files, std::cerr);
+      hbird::LoadRegistry(plugin_files, {allow_plugins}, std::cerr);
   if (!registry) return hbird::kExitBadInput;
   return hbird::RunReportingErrors(
       std::cerr, hbird::kExitRuntimeFailure, [&]() -> int {
@@ -358,6 +366,7 @@ int main(int argc, char** argv) {
                                         ? hbird::RenderLayout::kSingle
                                         : hbird::RenderLayout::kSideBySide;
           }
+          render_options.laws = &*registry;
           const int code =
               hbird::RenderCommand(render_options, std::cout, std::cerr);
           // Videos written into the run directory: its page links them now.
@@ -372,10 +381,12 @@ int main(int argc, char** argv) {
         if (run_render) {
           // After the campaign, from the files it wrote: one replay path for
           // `run --render` and `render`.
-          run_options.after_run = [](const std::string& run_directory,
-                                     std::ostream& out, std::ostream& err) {
+          run_options.after_run = [&registry](const std::string& run_directory,
+                                              std::ostream& out,
+                                              std::ostream& err) {
             hbird::RenderOptions options;
             options.run_directory = run_directory;
+            options.laws = &*registry;
             options.directory_already_locked = true;  // RunCommand holds it
             return hbird::RenderCommand(options, out, err);
           };

@@ -17,7 +17,9 @@
 #include "hbird/cli/command_errors.h"
 #include "hbird/cli/commands.h"
 #include "hbird/output/run_directory.h"
+#include "hbird/plant/mjcf_loader.h"
 #include "hbird/plant/mujoco_handles.h"
+#include "hbird/plant/plant.h"
 #include "hbird/render/offscreen_context.h"
 #include "hbird/render/trial_video.h"
 #include "hbird/scenario/scenario_file.h"
@@ -27,13 +29,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Through plant's loader: every file the model names is bounded there.
 UniqueMjModel LoadModel(const std::string& path) {
-  char error[1000] = "";
-  UniqueMjModel model(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
-  if (!model) {
-    throw RenderError(fmt::format("cannot load model '{}': {}", path, error));
+  try {
+    return LoadMjcfModel(path);
+  } catch (const ModelError& error) {
+    throw RenderError(error.what());
   }
-  return model;
 }
 
 void CheckCamera(const mjModel* model, const std::string& camera) {
@@ -165,7 +167,8 @@ int RenderCommand(const RenderOptions& options, std::ostream& out,
   std::optional<DirectoryLock> lock;
   // This block only checks what the user asked for: any error is bad input.
   const int checked = RunReportingErrors(err, kExitBadInput, [&] {
-    run = ReadRunDirectory(options.run_directory, options.overrides);
+    run = ReadRunDirectory(options.run_directory, options.overrides,
+                           options.laws);
     if (run.trial_files.empty()) {
       throw RunDirectoryError(
           fmt::format("'{}': no trial time series to render "

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "hbird/laws/law_registry.h"
 #include "hbird/scenario/scenario.h"
 
 namespace hbird {
@@ -27,6 +28,9 @@ struct RenderOptions {
   // --render`), so that no other writer gets in between the run and its
   // videos; false: render takes the lock itself.
   bool directory_already_locked = false;
+  // The command's law registry (--plugin, --allow-plugins) for reading the
+  // directory's scenario.yaml; nullptr: built-in laws only (ReadRunDirectory).
+  const LawRegistry* laws = nullptr;
 };
 
 // Parses "1,16,last" against a run of `trials` trials (kLastTrial resolved).

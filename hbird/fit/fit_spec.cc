@@ -12,6 +12,7 @@
 #include "hbird/base/text_file.h"
 #include "hbird/fit/fit_target.h"
 #include "hbird/scenario/scenario_file.h"
+#include "hbird/scenario/yaml_document.h"
 #include "hbird/scenario/yaml_scalars.h"
 
 namespace hbird {
@@ -212,7 +213,8 @@ std::string FitParameter::Override(double value) const {
 bool IsFitFile(const std::string& path) {
   try {
     const YAML::Node root =
-        YAML::Load(ReadTextFile(path, kMaxScenarioFileBytes, "fit file"));
+        LoadYamlDocument(
+            ReadTextFile(path, kMaxScenarioFileBytes, "fit file"), path);
     return root.IsMap() && root["fit"] && !root["fit"].IsNull();
   } catch (const std::exception&) {
     return false;
@@ -237,7 +239,7 @@ FitSpec LoadFitSpec(const std::string& path,
   spec.text = ReadTextFile(path, kMaxScenarioFileBytes, "fit file");
   const Scenario base = ParseScenario(spec.text, path, registry, overrides);
   spec.scenario_trials = base.trials;
-  YAML::Node root = YAML::Load(spec.text);
+  YAML::Node root = LoadYamlDocument(spec.text, path);
   for (const std::string& o : overrides) ApplyOverride(root, o);  // fit.* too
   const FitReader reader(path);
   const YAML::Node fit = root["fit"];

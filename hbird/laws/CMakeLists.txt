@@ -37,6 +37,7 @@ hbird_install_part(laws HEADERS
   pd_type_law.h
   plugin_abi.h
   plugin_adapter.h
+  plugin_consent.h
   plugin_law.h
   plugin_loader.h
   predicted_convergence.h

@@ -9,11 +9,13 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hbird/laws/law_config.h"
 #include "hbird/laws/law_description.h"
 #include "hbird/laws/learning_law.h"
+#include "hbird/laws/plugin_consent.h"
 
 namespace hbird {
 
@@ -62,8 +64,13 @@ class LawRegistry {
       int num_channels) const;
   const std::vector<LawInfo>& laws() const { return laws_; }
   const std::vector<PluginRecord>& plugins() const { return plugins_; }
+  // Whether plugins a file names may be loaded into this registry (the
+  // scenario reader asks before it opens any); refused unless set.
+  const PluginConsent& consent() const { return consent_; }
+  void set_consent(PluginConsent consent) { consent_ = std::move(consent); }
 
  private:
+  PluginConsent consent_;
   std::vector<LawInfo> laws_;
   std::vector<PluginRecord> plugins_;
 };

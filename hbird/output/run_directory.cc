@@ -36,6 +36,12 @@ std::vector<TrialMetrics> ReadSummary(const fs::path& path) {
   nlohmann::json summary;
   try {
     summary = nlohmann::json::parse(ReadText(path));
+  } catch (const nlohmann::json::parse_error& error) {
+    // Not error.what(): it quotes the text last read, and the file may be
+    // anything a downloaded directory links to.
+    throw RunDirectoryError(fmt::format(
+        "'{}': not valid JSON (syntax error at byte {})", path.string(),
+        error.byte));
   } catch (const nlohmann::json::exception& error) {
     throw RunDirectoryError(
         fmt::format("'{}': not valid JSON: {}", path.string(), error.what()));
@@ -76,7 +82,8 @@ std::vector<std::string_view> SplitCommas(std::string_view line) {
 }  // namespace
 
 RunDirectory ReadRunDirectory(const std::string& path,
-                              const std::vector<std::string>& overrides) {
+                              const std::vector<std::string>& overrides,
+                              const LawRegistry* laws) {
   std::error_code error;
   if (!fs::is_directory(path, error)) {
     throw RunDirectoryError(
@@ -89,9 +96,10 @@ RunDirectory ReadRunDirectory(const std::string& path,
     throw RunDirectoryError(
         fmt::format("'{}': no scenario.yaml (not a run directory?)", path));
   }
-  // A finished run's scenario.yaml lists the plugins it used (plugins:),
-  // so the built-in laws plus those read it again.
-  LawRegistry registry = LawRegistry::Builtin();
+  // A finished run's scenario.yaml lists the plugins it used (plugins:):
+  // opened only with the command's consent (a run directory may come from
+  // anyone).
+  LawRegistry registry = laws != nullptr ? *laws : LawRegistry::Builtin();
   run.scenario = LoadScenarioFile(scenario_file.string(), registry, overrides);
   run.trials = ReadSummary(fs::path(path) / "summary.json");
   static const std::regex kTrialFile(R"(trial_([0-9]+)\.csv)");

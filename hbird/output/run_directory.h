@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "hbird/laws/law_registry.h"
 #include "hbird/scenario/scenario.h"
 #include "hbird/trial/campaign.h"
 #include "hbird/trial/trial_record.h"
@@ -30,9 +31,13 @@ struct RunDirectory {
 };
 
 // Reads scenario.yaml (applying `overrides`, e.g. "render.fps=60"),
-// summary.json and the names of the trial files present.
+// summary.json and the names of the trial files present. The scenario is
+// read with a copy of `laws` (the command's registry: its --plugin laws and
+// its consent for the plugins scenario.yaml names); nullptr: the built-in
+// laws only, and a scenario.yaml that names a plugin is refused.
 RunDirectory ReadRunDirectory(const std::string& path,
-                              const std::vector<std::string>& overrides = {});
+                              const std::vector<std::string>& overrides = {},
+                              const LawRegistry* laws = nullptr);
 
 // One trial_NNN.csv as the record it was written from (measured angles,
 // wrench and qpos included; saturation and divergence are in summary.json,

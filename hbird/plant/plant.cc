@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <limits>
 
+#include "hbird/plant/mjcf_loader.h"
+
 namespace hbird {
 namespace {
 
@@ -57,12 +59,8 @@ Plant Plant::Load(const PlantSettings& settings) {
     throw ModelError(
         fmt::format("{}: model file not found (plant.model_file)", file));
   }
-  char error[1000] = "";
-  UniqueMjModel model(mj_loadXML(file.c_str(), nullptr, error, sizeof(error)));
-  if (!model) {
-    throw ModelError(fmt::format("{}: cannot load MJCF: {}", file,
-                                 error[0] ? error : "unknown error"));
-  }
+  // Every file the model names read through the bounded reader first.
+  UniqueMjModel model = LoadMjcfModel(file);
   mjModel* m = model.get();
 
   Plant plant;

@@ -278,8 +278,9 @@ std::string RunPlotScript(const RunDirectory& run, bool time_series) {
 }
 
 std::vector<std::string> WriteRunPlots(const std::string& run_directory,
-                                       std::vector<std::string>* notes) {
-  const RunDirectory run = ReadRunDirectory(run_directory);
+                                       std::vector<std::string>* notes,
+                                       const LawRegistry* laws) {
+  const RunDirectory run = ReadRunDirectory(run_directory, {}, laws);
   const bool time_series = !run.trial_files.empty();
   const PlotWorkspace workspace(run_directory);
   workspace.Write(kRunScriptName, RunPlotScript(run, time_series));
@@ -300,10 +301,11 @@ std::vector<std::string> WriteRunPlots(const std::string& run_directory,
   return written;
 }
 
-void WriteRunPlotsOrWarn(const std::string& run_directory, std::ostream& err) {
+void WriteRunPlotsOrWarn(const std::string& run_directory, std::ostream& err,
+                         const LawRegistry* laws) {
   try {
     std::vector<std::string> notes;
-    WriteRunPlots(run_directory, &notes);
+    WriteRunPlots(run_directory, &notes, laws);
     for (const std::string& note : notes)
       err << "hbird: note: " << note << "\n";
   } catch (const std::exception& error) {

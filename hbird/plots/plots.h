@@ -40,13 +40,17 @@ std::string RunPlotScript(const RunDirectory& run, bool time_series);
 // A run without time series (output.time_series: false) gets
 // convergence.png only, and a note saying so in `notes`. Throws
 // PlotToolMissing, RunDirectoryError, or PlotError with gnuplot's message.
+// `laws`: the registry the directory's scenario.yaml is read with
+// (ReadRunDirectory).
 std::vector<std::string> WriteRunPlots(
     const std::string& run_directory,
-    std::vector<std::string>* notes = nullptr);
+    std::vector<std::string>* notes = nullptr,
+    const LawRegistry* laws = nullptr);
 
 // The same for `hbird run`: a failure is one "hbird: warning: ..." line on
 // `err`, never an error of the run.
-void WriteRunPlotsOrWarn(const std::string& run_directory, std::ostream& err);
+void WriteRunPlotsOrWarn(const std::string& run_directory, std::ostream& err,
+                         const LawRegistry* laws = nullptr);
 
 }  // namespace hbird
 

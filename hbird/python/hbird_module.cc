@@ -36,17 +36,23 @@ struct PyScenario {
   std::shared_ptr<LawRegistry> registry;
 };
 
+// `plugins` are the caller's own (consented); those the scenario names are
+// opened only with `allow_plugins` (docs/trust.md).
 std::shared_ptr<LawRegistry> RegistryWith(
-    const std::vector<std::string>& plugins) {
+    const std::vector<std::string>& plugins, bool allow_plugins = false) {
   auto registry = std::make_shared<LawRegistry>(LawRegistry::Builtin());
+  registry->set_consent(
+      {allow_plugins,
+       "pass allow_plugins=True, or load it yourself with plugins=[PATH]"});
   for (const std::string& plugin : plugins) LoadLawPlugin(plugin, *registry);
   return registry;
 }
 
 PyScenario LoadScenario(const std::string& path,
                         const std::vector<std::string>& overrides,
-                        const std::vector<std::string>& plugins) {
-  PyScenario result{{}, RegistryWith(plugins)};
+                        const std::vector<std::string>& plugins,
+                        bool allow_plugins) {
+  PyScenario result{{}, RegistryWith(plugins, allow_plugins)};
   result.scenario = LoadScenarioFile(path, *result.registry, overrides);
   return result;
 }
@@ -54,8 +60,9 @@ PyScenario LoadScenario(const std::string& path,
 PyScenario ParseScenarioText(const std::string& text,
                              const std::string& source_name,
                              const std::vector<std::string>& overrides,
-                             const std::vector<std::string>& plugins) {
-  PyScenario result{{}, RegistryWith(plugins)};
+                             const std::vector<std::string>& plugins,
+                             bool allow_plugins) {
+  PyScenario result{{}, RegistryWith(plugins, allow_plugins)};
   result.scenario =
       ParseScenario(text, source_name, *result.registry, overrides);
   return result;
@@ -242,12 +249,16 @@ PYBIND11_MODULE(hbird, m) {
   m.def("load_scenario", &LoadScenario, py::arg("path"),
         py::arg("overrides") = std::vector<std::string>{},
         py::arg("plugins") = std::vector<std::string>{},
+        py::arg("allow_plugins") = false,
         "Reads and validates a scenario file; overrides as for --set, "
-        "plugins as for --plugin. Raises hbird.InputError.");
+        "plugins as for --plugin, allow_plugins as for --allow-plugins (the "
+        "file's own plugins: are refused without it). Raises "
+        "hbird.InputError.");
   m.def("parse_scenario", &ParseScenarioText, py::arg("text"),
         py::arg("source_name") = "<string>.yaml",
         py::arg("overrides") = std::vector<std::string>{},
         py::arg("plugins") = std::vector<std::string>{},
+        py::arg("allow_plugins") = false,
         "The same for YAML text (source_name's directory resolves paths)");
   m.def("controller_model", &ControllerModel, py::arg("scenario"),
         "The controller's lifted model of the scenario, as a campaign builds "

@@ -20,9 +20,7 @@ ReferenceCsv FromTable(const NumericCsv& table) {
   const int header_line = table.header_line;
   if (table.header[0] != "t_s" && table.header[0] != "time_s") {
     throw fail(header_line,
-               fmt::format("expected a header whose first column is t_s or "
-                           "time_s, got '{}'",
-                           table.header[0].substr(0, 40)));
+               "column 1: expected the name t_s or time_s in the header");
   }
   if (table.header.size() < 2) {
     throw fail(header_line,
@@ -46,13 +44,15 @@ ReferenceCsv FromTable(const NumericCsv& table) {
     } else if (!EndsWith(name, "_rad")) {
       throw fail(header_line,
                  fmt::format("column {}: expected a name ending in _rad or "
-                             "_deg, got '{}'",
-                             j + 1, name.substr(0, 40)));
+                             "_deg in the header",
+                             j + 1));
     }
     const std::string channel = name.substr(0, name.size() - 4);
     if (csv.columns_rad.count(channel) != 0) {
       throw fail(header_line,
-                 fmt::format("column {}: '{}' appears twice", j + 1, channel));
+                 fmt::format("column {}: expected a channel no earlier column "
+                             "has (the same name with _rad and _deg?)",
+                             j + 1));
     }
     std::vector<double>& values = csv.columns_rad[channel];
     for (double v : table.columns[j]) values.push_back(v * scale);

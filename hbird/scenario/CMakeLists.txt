@@ -14,6 +14,7 @@ add_library(hbird_scenario STATIC
   scenario_reader.cc
   stand_preset.cc
   yaml_context.cc
+  yaml_document.cc
   yaml_scalars.cc
 )
 target_link_libraries(hbird_scenario PUBLIC hbird_base hbird_laws hbird_reference yaml-cpp)

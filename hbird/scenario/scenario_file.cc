@@ -1,90 +1,22 @@
 #include "hbird/scenario/scenario_file.h"
 
 #include <fmt/format.h>
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
-
-#include <sstream>
 
 #include "hbird/base/text_file.h"
 #include "hbird/laws/law_registry.h"
 #include "hbird/scenario/scenario_events.h"
 #include "hbird/scenario/scenario_reader.h"
 #include "hbird/scenario/yaml_context.h"
+#include "hbird/scenario/yaml_document.h"
 #include "hbird/scenario/yaml_scalars.h"
 
 namespace hbird {
-namespace {
-
-// Where each document of a YAML stream starts, from the parser's events.
-class DocumentStarts : public YAML::EventHandler {
- public:
-  void OnDocumentStart(const YAML::Mark& mark) override {
-    marks.push_back(mark);
-  }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-
-  std::vector<YAML::Mark> marks;
-};
-
-// The first document of `yaml_text`; throws if there is more than one.
-// Not YAML::LoadAll: in yaml-cpp 0.7 it never returns on some malformed
-// streams (a lone ","), whose parser keeps reporting a document without
-// reading on. A document that starts where the last one did ends the count.
-YAML::Node LoadOneDocument(const std::string& yaml_text,
-                           const std::string& source_name) {
-  constexpr int kMostDocumentsCounted = 100;
-  std::istringstream stream(yaml_text);
-  YAML::Parser parser(stream);
-  DocumentStarts starts;
-  int documents = 0;
-  while (documents < kMostDocumentsCounted &&
-         parser.HandleNextDocument(starts)) {
-    ++documents;
-    const std::size_t n = starts.marks.size();
-    if (n >= 2 && starts.marks[n - 1].pos == starts.marks[n - 2].pos) {
-      const YAML::Mark& mark = starts.marks.back();
-      throw ScenarioError(fmt::format(
-          "{}:{}:{}: YAML syntax error: no document can be read from here",
-          source_name, mark.line + 1, mark.column + 1));
-    }
-  }
-  if (documents > 1) {
-    const YAML::Mark& mark = starts.marks[1];
-    throw ScenarioError(
-        fmt::format("{}:{}:{}: expected one YAML document, got {}{}",
-                    source_name, mark.line + 1, mark.column + 1, documents,
-                    documents == kMostDocumentsCounted ? " or more" : ""));
-  }
-  return documents == 0 ? YAML::Node() : YAML::Load(yaml_text);
-}
-
-}  // namespace
 
 Scenario ParseScenario(const std::string& yaml_text,
                        const std::string& source_name, LawRegistry& registry,
                        const std::vector<std::string>& overrides) {
-  YAML::Node root;
-  try {
-    root = LoadOneDocument(yaml_text, source_name);
-  } catch (const YAML::ParserException& error) {
-    throw ScenarioError(fmt::format("{}:{}:{}: YAML syntax error: {}",
-                                    source_name, error.mark.line + 1,
-                                    error.mark.column + 1, error.msg));
-  } catch (const YAML::Exception& error) {
-    throw ScenarioError(
-        fmt::format("{}: YAML syntax error: {}", source_name, error.msg));
-  }
+  YAML::Node root = LoadYamlDocument(yaml_text, source_name);
   if (!root.IsMap()) {
     const YAML::Mark mark = root.Mark();
     throw ScenarioError(fmt::format(

@@ -8,6 +8,7 @@
 #include "hbird/scenario/scenario.h"
 #include "hbird/scenario/scenario_error.h"
 #include "hbird/scenario/yaml_context.h"
+#include "hbird/scenario/yaml_document.h"
 #include "hbird/scenario/yaml_scalars.h"
 
 namespace hbird {
@@ -99,6 +100,7 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment) {
     throw ScenarioError(fmt::format("--set {}: YAML syntax error in value: {}",
                                     assignment, error.msg));
   }
+  value = LoadYamlDocument(value_text, "--set " + assignment);  // aliases
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   // reset() rebinds `node` while walking; `=` would overwrite the tree.
   YAML::Node node;

@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <limits>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "hbird/laws/law_config.h"
 #include "hbird/laws/plugin_loader.h"
@@ -214,6 +216,9 @@ void ReadTrialList(const Checker& c, const NodeRef& ref, int trials,
 // Each path (relative to the scenario file) loaded into the registry before
 // the law is read; the value becomes every plugin the registry then holds
 // (--plugin ones too), so the resolved scenario runs again on its own.
+// Opening a library runs its code: unless the registry's consent allows
+// plugins named by files, each entry must already be loaded (--plugin),
+// and every entry is checked before any is opened.
 void Read(Checker& c, const NodeRef& ref, PluginListRule,
           std::vector<std::string>* value) {
   if (ref.present && !ref.node.IsNull()) {
@@ -221,6 +226,7 @@ void Read(Checker& c, const NodeRef& ref, PluginListRule,
       c.Fail(ref,
              "expected a list of plugin file paths, got " + Describe(ref.node));
     }
+    std::vector<std::pair<NodeRef, std::string>> entries;
     for (std::size_t i = 0; i < ref.node.size(); ++i) {
       const NodeRef entry{true, ref.node[i], ref.node,
                           fmt::format("{}[{}]", ref.path, i)};
@@ -231,13 +237,23 @@ void Read(Checker& c, const NodeRef& ref, PluginListRule,
       const fs::path text(entry.node.Scalar());
       const fs::path path =
           text.is_absolute() ? text : fs::absolute(c.scenario_dir() / text);
-      const std::string normal = path.lexically_normal().string();
+      entries.emplace_back(entry, path.lexically_normal().string());
+    }
+    for (const auto& [entry, normal] : entries) {
+      if (c.registry().FindPlugin(normal) != nullptr) continue;
       if (c.plugin_loader() == nullptr) {
-        if (c.registry().FindPlugin(normal) == nullptr) {
-          c.Fail(entry, normal + ": plugin not loaded");
-        }
-        continue;
+        c.Fail(entry, normal + ": plugin not loaded");
       }
+      const PluginConsent& consent = c.plugin_loader()->consent();
+      if (!consent.allow_named_by_files) {
+        c.Fail(entry, fmt::format("{}: this file names a law plugin, a "
+                                  "library whose code would run; not opened "
+                                  "without your consent ({})",
+                                  normal, consent.how_to_allow));
+      }
+    }
+    for (const auto& [entry, normal] : entries) {
+      if (c.plugin_loader() == nullptr) continue;
       try {
         LoadLawPlugin(normal, *c.plugin_loader());
       } catch (const std::exception& error) {
@@ -522,14 +538,12 @@ class ReadArchive {
       }
       const auto column = csv.columns_rad.find(term.column);
       if (column == csv.columns_rad.end()) {
-        std::vector<std::string> names;
-        for (const auto& [name, values] : csv.columns_rad)
-          names.push_back(name);
+        // Its own column names are not repeated: they are the file's text.
         checker_->Fail(at(term.column == channel ? "file" : "column"),
                        fmt::format("expected a column {}_rad or {}_deg in {} "
-                                   "(it has {})",
+                                   "(it has {} angle columns, none of them {})",
                                    term.column, term.column, file.string(),
-                                   JoinNames(names)));
+                                   csv.columns_rad.size(), term.column));
       }
       term.file = file.lexically_normal().string();
       term.file_sha256 = csv.sha256;

@@ -13,6 +13,7 @@
 #include "hbird/base/splitmix64.h"
 #include "hbird/base/text_file.h"
 #include "hbird/scenario/scenario_file.h"
+#include "hbird/scenario/yaml_document.h"
 #include "hbird/scenario/yaml_scalars.h"
 
 namespace hbird {
@@ -298,7 +299,8 @@ int PositiveInt(const SpecReader& reader, const YAML::Node& node,
 bool IsSweepFile(const std::string& path) {
   try {
     const YAML::Node root =
-        YAML::Load(ReadTextFile(path, kMaxScenarioFileBytes, "sweep file"));
+        LoadYamlDocument(
+            ReadTextFile(path, kMaxScenarioFileBytes, "sweep file"), path);
     return root.IsMap() && root["sweep"] && !root["sweep"].IsNull();
   } catch (const std::exception&) {
     return false;
@@ -334,7 +336,7 @@ SweepSpec LoadSweepSpec(const std::string& path,
   spec.id = Sha256Hex(identity);
 
   const SpecReader reader(path);
-  YAML::Node root = YAML::Load(spec.text);
+  YAML::Node root = LoadYamlDocument(spec.text, path);
   for (const std::string& o : overrides) ApplyOverride(root, o);  // sweep.* too
   const YAML::Node sweep = root["sweep"];
   if (!sweep || !sweep.IsMap()) {

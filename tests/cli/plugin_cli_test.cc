@@ -92,8 +92,9 @@ TEST_F(PluginCliTest, ScenarioPluginListRunsAndIsRecordedInProvenance) {
       Scenario("relative", "{name: test-gradient, settings: {beta: 0.04}}",
                "plugins: [lib/laws.so]\n");
   const fs::path out = root_ / "run";
-  const Result result = RunHbirdShell(
-      "run '" + scenario + "' -q --no-plots --out '" + out.string() + "'");
+  const Result result =
+      RunHbirdShell("run '" + scenario + "' --allow-plugins -q --no-plots --out '" +
+                    out.string() + "'");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const nlohmann::json summary =
       nlohmann::json::parse(FileText(out / "summary.json"));
@@ -110,8 +111,9 @@ TEST_F(PluginCliTest, ScenarioPluginListRunsAndIsRecordedInProvenance) {
   }
 
   const Result again = RunHbirdShell(
-      "run '" + (out / "scenario.yaml").string() + "' -q --no-plots --out '" +
-      (root_ / "again").string() + "'");
+      "run '" + (out / "scenario.yaml").string() +
+      "' --allow-plugins -q --no-plots --out '" + (root_ / "again").string() +
+      "'");
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_EQ(FileText(root_ / "again/trials.csv"), FileText(out / "trials.csv"));
 }
@@ -124,8 +126,9 @@ TEST_F(PluginCliTest, ASweepRunsAPluginLawInEveryCase) {
                "sweep:\n  grid:\n    perturbation.inertia_scale: "
                "{linspace: [1.0, 1.5, 2], format: \"[{}, {}, 1]\"}\n");
   const fs::path out = root_ / "sweep";
-  const Result result = RunHbirdShell("sweep '" + scenario +
-                                      "' -q -j 2 --out '" + out.string() + "'");
+  const Result result =
+      RunHbirdShell("sweep '" + scenario + "' --allow-plugins -q -j 2 --out '" +
+                    out.string() + "'");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const nlohmann::json table =
       nlohmann::json::parse(FileText(out / "sweep.json"));
@@ -164,7 +167,8 @@ TEST_F(PluginCliTest, BadPluginArgumentsExitOneWithOneLine) {
 TEST_F(PluginCliTest, ScenarioPluginErrorsAreLocatedInTheFile) {
   const std::string scenario =
       Scenario("located", "{name: norm-optimal}", "plugins: [lib/absent.so]\n");
-  const Result result = RunHbirdShell("validate '" + scenario + "'");
+  const Result result =
+      RunHbirdShell("validate --allow-plugins '" + scenario + "'");
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_EQ(result.output, "hbird: error: " + scenario + ":8:11: plugins[0]: " +
                                (root_ / "lib/absent.so").string() +
@@ -175,7 +179,8 @@ TEST_F(PluginCliTest, RejectedSettingExitsOneNamingTheKey) {
   const std::string scenario =
       Scenario("rejected", "{name: test-gradient, settings: {beta: 1.0e7}}",
                "plugins: [lib/laws.so]\n");
-  const Result result = RunHbirdShell("run '" + scenario + "' -q --no-plots");
+  const Result result =
+      RunHbirdShell("run '" + scenario + "' --allow-plugins -q --no-plots");
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_EQ(result.output, "hbird: error: " + scenario +
                                ":7:39: law.settings.beta: expected a step "
@@ -192,8 +197,9 @@ TEST_F(PluginCliTest, FailingPluginUpdateExitsTwoKeepingFinishedTrials) {
                      ", fault_trial: 2}}",
                  "plugins: [lib/laws.so]\n");
     const fs::path out = root_ / (std::string("out") + fault);
-    const Result result = RunHbirdShell(
-        "run '" + scenario + "' -q --no-plots --out '" + out.string() + "'");
+    const Result result =
+        RunHbirdShell("run '" + scenario + "' --allow-plugins -q --no-plots --out '" +
+                      out.string() + "'");
     EXPECT_EQ(result.exit_code, 2) << result.output;
     EXPECT_EQ(ErrorLines(result.output), 1) << result.output;
     EXPECT_NE(result.output.find("hbird: error: plugin law 'test-faulty' (" +

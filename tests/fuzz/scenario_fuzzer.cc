@@ -71,12 +71,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data,
   const FuzzInput input =
       Split(std::string_view(reinterpret_cast<const char*>(data), size));
   const std::string source = HBIRD_FUZZ_SCENARIO_DIR "/fuzz_input.yaml";
-  // `plugins:` would dlopen whatever file an input names: not the parser's
-  // business, and not something a fuzzer may do to the machine.
-  if (std::string_view(reinterpret_cast<const char*>(data), size)
-          .find("plugins") != std::string_view::npos) {
-    return -1;
-  }
+  // A registry without consent (plugin_consent.h): an input's `plugins:`
+  // is refused before any library is opened, so the fuzzer exercises that
+  // refusal instead of opening whatever file an input names.
   hbird::LawRegistry registry = hbird::LawRegistry::Builtin();
 
   std::string resolved;

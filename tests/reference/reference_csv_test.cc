@@ -33,25 +33,61 @@ void ExpectError(const std::string& text, const std::string& message) {
 
 TEST(ReferenceCsvTest, BadFilesGiveOneLocatedLine) {
   ExpectError("roll_rad,t_s\n0,0\n",
-              "ref.csv:1: expected a header whose first column is t_s or "
-              "time_s, got 'roll_rad'");
+              "ref.csv:1: column 1: expected the name t_s or time_s in the "
+              "header");
   ExpectError("t_s,roll\n0,0\n",
-              "ref.csv:1: column 2: expected a name ending in _rad or _deg, "
-              "got 'roll'");
+              "ref.csv:1: column 2: expected a name ending in _rad or _deg in "
+              "the header");
   ExpectError("t_s,roll_rad\n0,0\n1\n", "ref.csv:3: expected 2 cells, got 1");
   ExpectError("t_s,roll_rad\n0,0\n1,x\n",
-              "ref.csv:3: roll_rad: expected a finite number, got 'x'");
+              "ref.csv:3: column 2: expected a finite number, got text that "
+              "is not a number");
   ExpectError("t_s,roll_rad\n0,0\n0,1\n",
               "ref.csv:3: expected increasing times, got 0 after 0");
   ExpectError("t_s,roll_rad\n0,nan\n",
-              "ref.csv:2: roll_rad: expected a finite number, got 'nan'");
+              "ref.csv:2: column 2: expected a finite number, got a number "
+              "that is not finite");
   ExpectError("t_s,roll_rad\n",
               "ref.csv: expected at least one row after "
               "the header");
   ExpectError("t_s,roll_rad,roll_deg\n0,0,0\n",
-              "ref.csv:1: column 3: 'roll' appears twice");
+              "ref.csv:1: column 3: expected a channel no earlier column has "
+              "(the same name with _rad and _deg?)");
   ExpectError("t_s,roll_rad,roll_rad\n0,0,0\n",
-              "ref.csv:1: column 'roll_rad' appears twice");
+              "ref.csv:1: columns 2 and 3 have the same name");
+  ExpectError("t_s,roll_rad\n0,1e999\n",
+              "ref.csv:2: column 2: expected a finite number, got a number "
+              "out of range");
+  ExpectError("t_s,roll_rad\n0,\n",
+              "ref.csv:2: column 2: expected a finite number, got an empty "
+              "cell");
+}
+
+// A reference file may be any file a scenario names (a system file, a
+// colleague's secret): no message quotes a line of it, whatever line the
+// parse stops at (header, cell, count, order).
+TEST(ReferenceCsvTest, MessagesNeverQuoteTheFile) {
+  const std::string secret = "SECRET_MARKER_8ce1";
+  for (const std::string& text : {
+           secret + "\n0\n",
+           "root:x:0:0:" + secret + ":/root:/bin/bash\n",
+           "t_s," + secret + "\n0,0\n",
+           "t_s,roll_rad\n0," + secret + "\n",
+           "t_s,roll_rad\n0,1" + secret + "\n",
+           "t_s," + secret + "_rad," + secret + "_deg\n0,0,0\n",
+           "t_s," + secret + "_rad," + secret + "_rad\n0,0,0\n",
+       }) {
+    try {
+      ParseReferenceCsv(text, "ref.csv");
+      FAIL() << "accepted: " << text;
+    } catch (const CsvError& error) {
+      const std::string message = error.what();
+      EXPECT_EQ(message.find("SECRET"), std::string::npos) << message;
+      EXPECT_EQ(message.find("root"), std::string::npos) << message;
+      EXPECT_EQ(message.rfind("ref.csv:", 0), 0u) << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+  }
 }
 
 TEST(ReferenceCsvTest, MissingAndNonRegularFilesAreRefused) {

@@ -79,8 +79,8 @@ TEST_F(RigFilesTest, BadLogsGiveOneLocatedLine) {
                 "got 1");
   EXPECT_EQ(ErrorOf("t_s,roll_rad,pitch_rad,yaw_rad\n0,0,0,0\n", 1),
             dir_.path().string() +
-                "/log.csv: expected a column named tau_roll_nm (columns: t_s, "
-                "roll_rad, pitch_rad, yaw_rad)");
+                "/log.csv:1: expected a column named tau_roll_nm in the header "
+                "(4 columns, none of them tau_roll_nm)");
   // A log cut mid-row.
   EXPECT_EQ(ErrorOf(header + "0,0,0,0,0,0,0\n0.01,0,0\n", 2),
             dir_.path().string() + "/log.csv:3: expected 7 cells, got 3");

@@ -1,0 +1,2 @@
+trials: &t [2, *t]
+name: &n {a: *n}
