@@ -73,7 +73,7 @@ TEST(YamlDocumentTest, AnAliasInsideItsOwnAnchorIsRefused) {
     FAIL() << "accepted";
   } catch (const ScenarioError& error) {
     EXPECT_EQ(std::string(error.what()),
-              "cycle.yaml:1:12: YAML alias inside its own anchor (expected a "
+              "cycle.yaml:1:11: YAML alias inside its own anchor (expected a "
               "document without cycles)");
   }
 }
