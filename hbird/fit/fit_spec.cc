@@ -212,9 +212,8 @@ std::string FitParameter::Override(double value) const {
 
 bool IsFitFile(const std::string& path) {
   try {
-    const YAML::Node root =
-        LoadYamlDocument(
-            ReadTextFile(path, kMaxScenarioFileBytes, "fit file"), path);
+    const YAML::Node root = LoadYamlDocument(
+        ReadTextFile(path, kMaxScenarioFileBytes, "fit file"), path);
     return root.IsMap() && root["fit"] && !root["fit"].IsNull();
   } catch (const std::exception&) {
     return false;

@@ -39,9 +39,9 @@ std::vector<TrialMetrics> ReadSummary(const fs::path& path) {
   } catch (const nlohmann::json::parse_error& error) {
     // Not error.what(): it quotes the text last read, and the file may be
     // anything a downloaded directory links to.
-    throw RunDirectoryError(fmt::format(
-        "'{}': not valid JSON (syntax error at byte {})", path.string(),
-        error.byte));
+    throw RunDirectoryError(
+        fmt::format("'{}': not valid JSON (syntax error at byte {})",
+                    path.string(), error.byte));
   } catch (const nlohmann::json::exception& error) {
     throw RunDirectoryError(
         fmt::format("'{}': not valid JSON: {}", path.string(), error.what()));

@@ -119,7 +119,8 @@ class XmlScanner {
   }
   std::size_t Past(std::size_t pos, std::string_view end, const char* what) {
     const std::size_t at = text_.find(end, pos);
-    if (at == std::string::npos) Fail(pos, fmt::format("a {} that does not end", what));
+    if (at == std::string::npos)
+      Fail(pos, fmt::format("a {} that does not end", what));
     return at + end.size();
   }
   static bool Space(char c) {
@@ -150,15 +151,19 @@ class XmlScanner {
         Fail(pos, "an '&' without ';' in an attribute value");
       }
       const std::string_view entity = value.substr(i + 1, semicolon - i - 1);
-      static const std::map<std::string_view, char> kNamed = {
-          {"lt", '<'}, {"gt", '>'}, {"amp", '&'}, {"quot", '"'}, {"apos", '\''}};
+      static const std::map<std::string_view, char> kNamed = {{"lt", '<'},
+                                                              {"gt", '>'},
+                                                              {"amp", '&'},
+                                                              {"quot", '"'},
+                                                              {"apos", '\''}};
       if (const auto it = kNamed.find(entity); it != kNamed.end()) {
         out += it->second;
       } else if (entity.size() >= 2 && entity[0] == '#') {
         const bool hex = entity[1] == 'x' || entity[1] == 'X';
         const std::string digits(entity.substr(hex ? 2 : 1));
         char* end = nullptr;
-        const unsigned long code = std::strtoul(digits.c_str(), &end, hex ? 16 : 10);
+        const unsigned long code =
+            std::strtoul(digits.c_str(), &end, hex ? 16 : 10);
         if (digits.empty() || *end != '\0' || code == 0 || code > 0x7f) {
           // Outside ASCII a file name's bytes would depend on the encoding.
           Fail(pos, "a character reference outside ASCII in an attribute");
@@ -194,7 +199,8 @@ class XmlScanner {
       attribute.name = Name(pos);
       SkipSpace(pos);
       if (pos >= text_.size() || text_[pos] != '=') {
-        Fail(pos, fmt::format("expected '=' after attribute {}", attribute.name));
+        Fail(pos,
+             fmt::format("expected '=' after attribute {}", attribute.name));
       }
       ++pos;
       SkipSpace(pos);
@@ -204,7 +210,8 @@ class XmlScanner {
       }
       const char quote = text_[pos];
       const std::size_t end = text_.find(quote, pos + 1);
-      if (end == std::string::npos) Fail(pos, "a quoted value that does not end");
+      if (end == std::string::npos)
+        Fail(pos, "a quoted value that does not end");
       attribute.value =
           Decode(std::string_view(text_).substr(pos + 1, end - pos - 1), pos);
       pos = end + 1;
@@ -231,7 +238,7 @@ struct Scan {
     std::string named_by;
   };
   std::vector<Asset> assets;
-  std::vector<MjcfFileReference> files;  // model and includes, in order
+  std::vector<MjcfFileReference> files;      // model and includes, in order
   std::map<std::string, std::string> texts;  // path -> contents read
   std::size_t total_bytes = 0;
 };
@@ -252,16 +259,16 @@ const std::string& ReadModelFile(Scan& scan,
   try {
     text = ReadTextFile(reference.path, kMaxModelFileBytes, "model file");
   } catch (const TextFileError& error) {
-    throw ModelError(reference.named_by.empty()
-                         ? std::string(error.what())
-                         : fmt::format("{}: {}", reference.named_by,
-                                       error.what()));
+    throw ModelError(
+        reference.named_by.empty()
+            ? std::string(error.what())
+            : fmt::format("{}: {}", reference.named_by, error.what()));
   }
   scan.total_bytes += text.size();
   if (scan.total_bytes > kMaxModelTotalBytes) {
-    throw ModelError(fmt::format(
-        "{}: the model's files are more than {} bytes together",
-        reference.path, kMaxModelTotalBytes));
+    throw ModelError(
+        fmt::format("{}: the model's files are more than {} bytes together",
+                    reference.path, kMaxModelTotalBytes));
   }
   return scan.texts.emplace(reference.path, std::move(text)).first->second;
 }
@@ -270,13 +277,13 @@ void ScanDocument(Scan& scan, const MjcfFileReference& document, int depth) {
   // MuJoCo refuses a file included twice; this stops a cycle before that.
   for (const MjcfFileReference& seen : scan.files) {
     if (Lower(seen.path) == Lower(document.path)) {
-      throw ModelError(fmt::format("{}: {} is included twice", document.named_by,
-                                   document.path));
+      throw ModelError(fmt::format("{}: {} is included twice",
+                                   document.named_by, document.path));
     }
   }
   if (depth > 32) {
-    throw ModelError(fmt::format("{}: includes nested deeper than 32",
-                                 document.named_by));
+    throw ModelError(
+        fmt::format("{}: includes nested deeper than 32", document.named_by));
   }
   scan.files.push_back(document);
   const std::string text = ReadModelFile(scan, document);
@@ -350,8 +357,7 @@ UniqueMjModel LoadMjcfModel(const std::string& model_path) {
     const std::string& text = ReadModelFile(scan, file);
     const std::string name = Lower(BaseName(file.path));
     const std::string where = file.named_by.empty() ? file.path : file.named_by;
-    if (name.empty() ||
-        name.size() >= static_cast<std::size_t>(mjMAXVFSNAME)) {
+    if (name.empty() || name.size() >= static_cast<std::size_t>(mjMAXVFSNAME)) {
       throw ModelError(fmt::format(
           "{}: expected a file name of 1 to {} characters after its "
           "directory",
@@ -382,8 +388,9 @@ UniqueMjModel LoadMjcfModel(const std::string& model_path) {
   UniqueMjModel model(
       mj_loadXML(model_path.c_str(), vfs.get(), error, sizeof(error)));
   if (!model) {
-    throw ModelError(fmt::format("{}: cannot load MJCF: {}", model_path,
-                                 SingleLine(error[0] ? error : "unknown error")));
+    throw ModelError(
+        fmt::format("{}: cannot load MJCF: {}", model_path,
+                    SingleLine(error[0] ? error : "unknown error")));
   }
   return model;
 }

@@ -43,8 +43,7 @@ std::string RunPlotScript(const RunDirectory& run, bool time_series);
 // `laws`: the registry the directory's scenario.yaml is read with
 // (ReadRunDirectory).
 std::vector<std::string> WriteRunPlots(
-    const std::string& run_directory,
-    std::vector<std::string>* notes = nullptr,
+    const std::string& run_directory, std::vector<std::string>* notes = nullptr,
     const LawRegistry* laws = nullptr);
 
 // The same for `hbird run`: a failure is one "hbird: warning: ..." line on

@@ -298,9 +298,8 @@ int PositiveInt(const SpecReader& reader, const YAML::Node& node,
 
 bool IsSweepFile(const std::string& path) {
   try {
-    const YAML::Node root =
-        LoadYamlDocument(
-            ReadTextFile(path, kMaxScenarioFileBytes, "sweep file"), path);
+    const YAML::Node root = LoadYamlDocument(
+        ReadTextFile(path, kMaxScenarioFileBytes, "sweep file"), path);
     return root.IsMap() && root["sweep"] && !root["sweep"].IsNull();
   } catch (const std::exception&) {
     return false;

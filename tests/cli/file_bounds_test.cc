@@ -86,19 +86,22 @@ class FileBoundsTest : public ::testing::Test {
 TEST_F(FileBoundsTest, AFifoTextureIsOneLineAndNoHang) {
   ASSERT_EQ(::mkfifo((root() / "fifo.png").c_str(), 0600), 0);
   const std::string model = ModelWithTexture("fifo.png");
-  const ProcessResult result = RunBounded("validate " + Quoted(Scenario("", model)));
+  const ProcessResult result =
+      RunBounded("validate " + Quoted(Scenario("", model)));
   EXPECT_EQ(result.exit_code, 1) << result.output;
   EXPECT_EQ(Lines(result.output), 1) << result.output;
-  EXPECT_NE(result.output.find(model + ":"), std::string::npos) << result.output;
-  EXPECT_NE(result.output.find("<texture file>: " + (root() / "fifo.png").string() +
-                               ": cannot read model file: expected a regular "
-                               "file, got a FIFO"),
-            std::string::npos)
+  EXPECT_NE(result.output.find(model + ":"), std::string::npos)
+      << result.output;
+  EXPECT_NE(
+      result.output.find("<texture file>: " + (root() / "fifo.png").string() +
+                         ": cannot read model file: expected a regular "
+                         "file, got a FIFO"),
+      std::string::npos)
       << result.output;
   // The same model through --set plant.model_file.
-  const ProcessResult set = RunBounded(
-      "validate " + Quoted(Scenario("")) + " --set " +
-      Quoted("plant.model_file=" + model));
+  const ProcessResult set =
+      RunBounded("validate " + Quoted(Scenario("")) + " --set " +
+                 Quoted("plant.model_file=" + model));
   EXPECT_EQ(set.exit_code, 1) << set.output;
   EXPECT_NE(set.output.find("got a FIFO"), std::string::npos) << set.output;
 }
@@ -124,8 +127,8 @@ TEST_F(FileBoundsTest, AReferenceCsvIsNeverQuoted) {
   const std::string secret(kSecret);
   for (const std::string& text :
        {"root:" + secret + ":19000:0:99999:7:::\nbin:*:19000:0:99999:7:::\n",
-        "t_s,roll_rad\n0," + secret + "\n",
-        "t_s," + secret + "\n0,0\n", std::string("t_s,pitch_rad\n0,0\n1,0\n"),
+        "t_s,roll_rad\n0," + secret + "\n", "t_s," + secret + "\n0,0\n",
+        std::string("t_s,pitch_rad\n0,0\n1,0\n"),
         "t_s,roll_rad," + secret + "_rad\n0,0\n"}) {
     const std::string csv = Write("shadow", text);
     const ProcessResult result = RunBounded(
@@ -138,9 +141,10 @@ TEST_F(FileBoundsTest, AReferenceCsvIsNeverQuoted) {
   }
   // The real one, if this machine has it: no line of it in the message.
   if (fs::exists("/etc/passwd")) {
-    const ProcessResult result = RunBounded(
-        "validate " + Quoted(Scenario(
-                          "reference: {roll: {type: csv, file: /etc/passwd}}\n")));
+    const ProcessResult result =
+        RunBounded("validate " +
+                   Quoted(Scenario(
+                       "reference: {roll: {type: csv, file: /etc/passwd}}\n")));
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_EQ(result.output.find("root:"), std::string::npos) << result.output;
     EXPECT_EQ(result.output.find("/bin/"), std::string::npos) << result.output;
@@ -155,9 +159,10 @@ TEST_F(FileBoundsTest, AFitTargetCsvIsNeverQuoted) {
         "trial,error_2norm_pitch\n1," + secret + "\n"}) {
     Write("target", text);
     const ProcessResult result = RunBounded(
-        "fit " + Quoted(Scenario(
-                     "law: {name: norm-optimal}\nfit:\n  parameters:\n    law.settings.r: {range: [1, 10]}\n"
-                     "  target: {csv: target, channel: pitch}\n")) +
+        "fit " +
+        Quoted(Scenario("law: {name: norm-optimal}\nfit:\n  parameters:\n    "
+                        "law.settings.r: {range: [1, 10]}\n"
+                        "  target: {csv: target, channel: pitch}\n")) +
         " --out " + Quoted((root() / "fit").string()));
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_EQ(Lines(result.output), 1) << result.output;
@@ -182,7 +187,8 @@ std::string BillionLaughs() {
 TEST_F(FileBoundsTest, BillionLaughsIsRefusedEverywhereYamlIsRead) {
   const std::string laughs = BillionLaughs();
   ASSERT_LT(laughs.size(), 1024u);
-  const std::string scenario = Write("laughs.yaml", laughs + "description: *a8\n");
+  const std::string scenario =
+      Write("laughs.yaml", laughs + "description: *a8\n");
   const ProcessResult validate = RunBounded("validate " + Quoted(scenario));
   EXPECT_EQ(validate.exit_code, 1) << validate.output;
   EXPECT_EQ(validate.output, "hbird: error: " + scenario +

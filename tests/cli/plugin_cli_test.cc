@@ -92,9 +92,9 @@ TEST_F(PluginCliTest, ScenarioPluginListRunsAndIsRecordedInProvenance) {
       Scenario("relative", "{name: test-gradient, settings: {beta: 0.04}}",
                "plugins: [lib/laws.so]\n");
   const fs::path out = root_ / "run";
-  const Result result =
-      RunHbirdShell("run '" + scenario + "' --allow-plugins -q --no-plots --out '" +
-                    out.string() + "'");
+  const Result result = RunHbirdShell(
+      "run '" + scenario + "' --allow-plugins -q --no-plots --out '" +
+      out.string() + "'");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const nlohmann::json summary =
       nlohmann::json::parse(FileText(out / "summary.json"));
@@ -110,10 +110,10 @@ TEST_F(PluginCliTest, ScenarioPluginListRunsAndIsRecordedInProvenance) {
               summary["trials"][k - 1]["error_2norm"]["roll"].get<double>());
   }
 
-  const Result again = RunHbirdShell(
-      "run '" + (out / "scenario.yaml").string() +
-      "' --allow-plugins -q --no-plots --out '" + (root_ / "again").string() +
-      "'");
+  const Result again =
+      RunHbirdShell("run '" + (out / "scenario.yaml").string() +
+                    "' --allow-plugins -q --no-plots --out '" +
+                    (root_ / "again").string() + "'");
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_EQ(FileText(root_ / "again/trials.csv"), FileText(out / "trials.csv"));
 }
@@ -197,9 +197,9 @@ TEST_F(PluginCliTest, FailingPluginUpdateExitsTwoKeepingFinishedTrials) {
                      ", fault_trial: 2}}",
                  "plugins: [lib/laws.so]\n");
     const fs::path out = root_ / (std::string("out") + fault);
-    const Result result =
-        RunHbirdShell("run '" + scenario + "' --allow-plugins -q --no-plots --out '" +
-                      out.string() + "'");
+    const Result result = RunHbirdShell(
+        "run '" + scenario + "' --allow-plugins -q --no-plots --out '" +
+        out.string() + "'");
     EXPECT_EQ(result.exit_code, 2) << result.output;
     EXPECT_EQ(ErrorLines(result.output), 1) << result.output;
     EXPECT_NE(result.output.find("hbird: error: plugin law 'test-faulty' (" +

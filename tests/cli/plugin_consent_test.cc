@@ -64,26 +64,25 @@ class PluginConsentTest : public ::testing::Test {
   testing::TemporaryDirectory dir_{"hbird_plugin_consent_"};
 };
 
-std::string Quoted(const std::string& text) { return "'" + text + "'"; }
+std::string Arg(const std::string& text) { return "'" + text + "'"; }
 
 // validate, run, learn, replay, sweep and fit all read the scenario the same
 // way: refused before the library is opened, one line naming the file, its
 // line and column, the library and both ways to allow it.
 TEST_F(PluginConsentTest, EveryCommandRefusesAFileNamedPluginBeforeOpening) {
-  const std::string scenario =
-      Scenario("named", "plugins: [lib/marker.so]\n");
+  const std::string scenario = Scenario("named", "plugins: [lib/marker.so]\n");
   const std::string out = (root() / "out").string();
   const std::vector<std::string> commands = {
-      "validate " + Quoted(scenario),
-      "run " + Quoted(scenario) + " -q --no-plots --out " + Quoted(out),
-      "sweep " + Quoted(scenario) + " -q --out " + Quoted(out),
-      "fit " + Quoted(scenario) + " --out " + Quoted(out),
-      "learn " + Quoted(scenario) + " --state " +
-          Quoted((root() / "state.json").string()) + " --out " +
-          Quoted((root() / "u.csv").string()),
-      "replay " + Quoted(scenario) + " --input " +
-          Quoted((root() / "u.csv").string()) + " --out " +
-          Quoted((root() / "log.csv").string()),
+      "validate " + Arg(scenario),
+      "run " + Arg(scenario) + " -q --no-plots --out " + Arg(out),
+      "sweep " + Arg(scenario) + " -q --out " + Arg(out),
+      "fit " + Arg(scenario) + " --out " + Arg(out),
+      "learn " + Arg(scenario) + " --state " +
+          Arg((root() / "state.json").string()) + " --out " +
+          Arg((root() / "u.csv").string()),
+      "replay " + Arg(scenario) + " --input " +
+          Arg((root() / "u.csv").string()) + " --out " +
+          Arg((root() / "log.csv").string()),
   };
   for (const std::string& command : commands) {
     const ProcessResult result = RunHbirdShell(command);
@@ -102,8 +101,8 @@ TEST_F(PluginConsentTest, NoEntryIsOpenedWhenALaterOneIsRefused) {
   const std::string scenario =
       Scenario("two", "plugins: [lib/laws.so, lib/marker.so]\n");
   const ProcessResult result = RunHbirdShell(
-      "validate --plugin " + Quoted((root() / "lib/laws.so").string()) + " " +
-      Quoted(scenario));
+      "validate --plugin " + Arg((root() / "lib/laws.so").string()) + " " +
+      Arg(scenario));
   EXPECT_EQ(result.exit_code, 1) << result.output;
   EXPECT_NE(result.output.find("plugins[1]: " + library().string() +
                                ": this file names a law plugin"),
@@ -116,18 +115,16 @@ TEST_F(PluginConsentTest, AllowPluginsOpensTheLibrary) {
   const std::string scenario =
       Scenario("allowed", "plugins: [lib/marker.so]\n");
   const ProcessResult result =
-      RunHbirdShell("validate --allow-plugins " + Quoted(scenario));
+      RunHbirdShell("validate --allow-plugins " + Arg(scenario));
   EXPECT_EQ(result.exit_code, 0) << result.output;
   EXPECT_TRUE(Opened());
 }
 
 // --plugin PATH is consent for that library: the file naming it reads.
 TEST_F(PluginConsentTest, PluginOnTheCommandLineIsConsentForThatLibrary) {
-  const std::string scenario =
-      Scenario("given", "plugins: [lib/marker.so]\n");
+  const std::string scenario = Scenario("given", "plugins: [lib/marker.so]\n");
   const ProcessResult result = RunHbirdShell(
-      "validate --plugin " + Quoted(library().string()) + " " +
-      Quoted(scenario));
+      "validate --plugin " + Arg(library().string()) + " " + Arg(scenario));
   EXPECT_EQ(result.exit_code, 0) << result.output;
   EXPECT_TRUE(Opened());
 }
@@ -137,8 +134,8 @@ TEST_F(PluginConsentTest, PluginOnTheCommandLineIsConsentForThatLibrary) {
 TEST_F(PluginConsentTest, SetPluginsNeedsConsentToo) {
   const std::string scenario = Scenario("set", "");
   const std::string assignment = "plugins=[" + library().string() + "]";
-  const ProcessResult refused = RunHbirdShell(
-      "validate " + Quoted(scenario) + " --set " + Quoted(assignment));
+  const ProcessResult refused =
+      RunHbirdShell("validate " + Arg(scenario) + " --set " + Arg(assignment));
   EXPECT_EQ(refused.exit_code, 1) << refused.output;
   EXPECT_NE(refused.output.find("--set " + assignment), std::string::npos)
       << refused.output;
@@ -147,8 +144,8 @@ TEST_F(PluginConsentTest, SetPluginsNeedsConsentToo) {
       << refused.output;
   EXPECT_FALSE(Opened());
   const ProcessResult allowed =
-      RunHbirdShell("validate --allow-plugins " + Quoted(scenario) +
-                    " --set " + Quoted(assignment));
+      RunHbirdShell("validate --allow-plugins " + Arg(scenario) + " --set " +
+                    Arg(assignment));
   EXPECT_EQ(allowed.exit_code, 0) << allowed.output;
   EXPECT_TRUE(Opened());
 }
@@ -161,7 +158,7 @@ TEST_F(PluginConsentTest, ASweepGridOverPluginsIsRefusedWithoutConsent) {
       "sweep:\n  grid:\n    plugins: [['" + library().string() + "']]\n");
   const std::string out = (root() / "sweep").string();
   const ProcessResult refused =
-      RunHbirdShell("sweep " + Quoted(scenario) + " -q --out " + Quoted(out));
+      RunHbirdShell("sweep " + Arg(scenario) + " -q --out " + Arg(out));
   EXPECT_NE(refused.exit_code, 0) << refused.output;
   EXPECT_NE(refused.output.find("not opened without your consent"),
             std::string::npos)
@@ -176,16 +173,17 @@ TEST_F(PluginConsentTest, RenderOfARunDirectoryNeedsConsent) {
   const std::string scenario =
       Scenario("to_render", "plugins: [lib/marker.so]\n");
   const fs::path run = root() / "run";
-  const ProcessResult ran =
-      RunHbirdShell("run " + Quoted(scenario) + " --allow-plugins -q "
-                    "--no-plots --out " + Quoted(run.string()));
+  const ProcessResult ran = RunHbirdShell("run " + Arg(scenario) +
+                                          " --allow-plugins -q "
+                                          "--no-plots --out " +
+                                          Arg(run.string()));
   ASSERT_EQ(ran.exit_code, 0) << ran.output;
   ASSERT_TRUE(Opened());
   fs::remove(marker());
 
   const std::string still = (root() / "frame.png").string();
   const ProcessResult refused = RunHbirdShell(
-      "render " + Quoted(run.string()) + " --still 0.5 --out " + Quoted(still));
+      "render " + Arg(run.string()) + " --still 0.5 --out " + Arg(still));
   EXPECT_EQ(refused.exit_code, 1) << refused.output;
   EXPECT_NE(refused.output.find((run / "scenario.yaml").string()),
             std::string::npos)
@@ -198,8 +196,8 @@ TEST_F(PluginConsentTest, RenderOfARunDirectoryNeedsConsent) {
   EXPECT_FALSE(fs::exists(still));
 
   const ProcessResult allowed =
-      RunHbirdShell("render " + Quoted(run.string()) +
-                    " --allow-plugins --still 0.5 --out " + Quoted(still));
+      RunHbirdShell("render " + Arg(run.string()) +
+                    " --allow-plugins --still 0.5 --out " + Arg(still));
   EXPECT_EQ(allowed.exit_code, 0) << allowed.output;
   EXPECT_TRUE(Opened());
   EXPECT_TRUE(fs::exists(still));

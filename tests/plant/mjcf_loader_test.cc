@@ -144,13 +144,12 @@ TEST_F(MjcfLoaderTest, ListsEveryFileTheModelNames) {
     files.push_back(fs::path(file.path).lexically_normal().string());
   }
   const std::string r = root().string();
-  EXPECT_EQ(files,
-            (std::vector<std::string>{
-                r + "/model.xml", r + "/parts/body.xml",
-                r + "/meshes/wedge.obj", r + "/textures/plate.tex",
-                r + "/textures/right.tex", r + "/textures/left.tex",
-                r + "/textures/up.tex", r + "/textures/down.tex",
-                r + "/textures/front.tex", r + "/textures/back.tex"}));
+  EXPECT_EQ(files, (std::vector<std::string>{
+                       r + "/model.xml", r + "/parts/body.xml",
+                       r + "/meshes/wedge.obj", r + "/textures/plate.tex",
+                       r + "/textures/right.tex", r + "/textures/left.tex",
+                       r + "/textures/up.tex", r + "/textures/down.tex",
+                       r + "/textures/front.tex", r + "/textures/back.tex"}));
 }
 
 TEST_F(MjcfLoaderTest, AFifoTextureIsRefusedWithoutBlocking) {
@@ -180,8 +179,9 @@ TEST_F(MjcfLoaderTest, AHugeSparseTextureIsRefusedBySize) {
   std::ofstream(huge).close();
   fs::resize_file(huge, std::uintmax_t{2} << 30);
   const std::string message = ErrorOf(Model("huge.tex"));
-  EXPECT_EQ(message, root().string() + "/model.xml:7: <texture file>: " +
-                         huge.string() + ": model file is 2147483648 bytes, "
+  EXPECT_EQ(message, root().string() +
+                         "/model.xml:7: <texture file>: " + huge.string() +
+                         ": model file is 2147483648 bytes, "
                          "expected at most 134217728 (128 MiB)");
 }
 
@@ -225,9 +225,9 @@ TEST_F(MjcfLoaderTest, AnIncludeCycleIsRefused) {
 TEST_F(MjcfLoaderTest, AmbiguousOrUnknownFileReferencesAreRefused) {
   fs::create_directories(root() / "other");
   WriteCustomTexture(root() / "other/plate.tex", 4, 2, 99);
-  const std::string twice =
-      ErrorOf(Model("plate.tex", "    <texture name='p2' type='2d' "
-                                 "file='../other/plate.tex'/>\n"));
+  const std::string twice = ErrorOf(Model("plate.tex",
+                                          "    <texture name='p2' type='2d' "
+                                          "file='../other/plate.tex'/>\n"));
   EXPECT_NE(twice.find("have the same file name"), std::string::npos) << twice;
   const std::string unknown = ErrorOf(
       Model("plate.tex", "    <numeric name='n' data='1' file='x'/>\n"));
@@ -242,12 +242,14 @@ TEST_F(MjcfLoaderTest, DeclarationsAndUnknownEntitiesAreRefused) {
   std::ofstream(path) << "<!DOCTYPE x [<!ENTITY e SYSTEM '/etc/passwd'>]>\n"
                          "<mujoco/>\n";
   EXPECT_EQ(ErrorOf(path.string()),
-            path.string() + ":1: cannot read the MJCF: a declaration "
-                            "(<!DOCTYPE ...>) is not read");
+            path.string() +
+                ":1: cannot read the MJCF: a declaration "
+                "(<!DOCTYPE ...>) is not read");
   std::ofstream(path) << "<mujoco><asset><mesh file='&e;'/></asset></mujoco>\n";
   EXPECT_EQ(ErrorOf(path.string()),
-            path.string() + ":1: cannot read the MJCF: an unknown entity in "
-                            "an attribute value");
+            path.string() +
+                ":1: cannot read the MJCF: an unknown entity in "
+                "an attribute value");
 }
 
 // The shipped stand still loads through Plant::Load (which uses this).

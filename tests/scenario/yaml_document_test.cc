@@ -49,14 +49,14 @@ TEST(YamlDocumentTest, EveryScenarioEntryPointIsBounded) {
   EXPECT_THROW(ParseScenario(BillionLaughs(), "s.yaml", registry),
                ScenarioError);
   // One --set value of 10 aliases of 10 aliases of ... (flow style).
-  const std::string value = "{a: &a [x, x, x, x, x, x, x, x, x, x], b: &b [*a, *a, *a, *a, *a, "
-          "*a, *a, *a, *a, *a], c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, "
-          "*b], d: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c], e: &e [*d, *d, "
-          "*d, *d, *d, *d, *d, *d, *d, *d], f: [*e, *e, *e, *e, *e, *e, *e, "
-          "*e, *e, *e, *e]}";
+  const std::string value =
+      "{a: &a [x, x, x, x, x, x, x, x, x, x], b: &b [*a, *a, *a, *a, *a, "
+      "*a, *a, *a, *a, *a], c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, "
+      "*b], d: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c], e: &e [*d, *d, "
+      "*d, *d, *d, *d, *d, *d, *d, *d], f: [*e, *e, *e, *e, *e, *e, *e, "
+      "*e, *e, *e, *e]}";
   try {
-    ParseScenario("trials: 2\n", "s.yaml", registry,
-                  {"description=" + value});
+    ParseScenario("trials: 2\n", "s.yaml", registry, {"description=" + value});
     FAIL() << "accepted";
   } catch (const ScenarioError& error) {
     EXPECT_EQ(std::string(error.what()).rfind("--set description=", 0), 0u)
