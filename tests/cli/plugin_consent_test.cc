@@ -41,14 +41,15 @@ class PluginConsentTest : public ::testing::Test {
 
   // A 1 s, 2-trial scenario flying the plugin's law; `extra` is appended.
   std::string Scenario(const std::string& name, const std::string& plugins,
-                       const std::string& extra = "") const {
+                       const std::string& extra = "",
+                       const std::string& law = "test-marker") const {
     const std::string path = (root() / (name + ".yaml")).string();
     std::ofstream(path) << "plant: {model_file: '" << HBIRD_SOURCE_DIR
                         << "/models/hummingbird_stand.xml'}\n"
                         << "trials: 2\ntiming: {trial_length_s: 1}\n"
                         << "reference: {roll: {type: sine, amplitude_rad: "
                            "0.05, start_s: 0.1, period_s: 0.8}}\n"
-                        << "law: {name: test-marker}\n"
+                        << "law: {name: " << law << "}\n"
                         << plugins << extra;
     return path;
   }
@@ -151,11 +152,13 @@ TEST_F(PluginConsentTest, SetPluginsNeedsConsentToo) {
 }
 
 // A sweep grid whose cases name the plugin: the sweep file itself does not,
-// so the base reads; every case is refused before the library opens.
+// so the base (a built-in law) reads; the case is refused before the
+// library opens.
 TEST_F(PluginConsentTest, ASweepGridOverPluginsIsRefusedWithoutConsent) {
   const std::string scenario = Scenario(
       "grid", "",
-      "sweep:\n  grid:\n    plugins: [['" + library().string() + "']]\n");
+      "sweep:\n  grid:\n    plugins: [['" + library().string() + "']]\n",
+      "norm-optimal");
   const std::string out = (root() / "sweep").string();
   const ProcessResult refused =
       RunHbirdShell("sweep " + Arg(scenario) + " -q --out " + Arg(out));
@@ -164,6 +167,11 @@ TEST_F(PluginConsentTest, ASweepGridOverPluginsIsRefusedWithoutConsent) {
             std::string::npos)
       << refused.output;
   EXPECT_FALSE(Opened());
+  const ProcessResult allowed =
+      RunHbirdShell("sweep " + Arg(scenario) + " --allow-plugins -q --out " +
+                    Arg(out + "_allowed"));
+  EXPECT_EQ(allowed.exit_code, 0) << allowed.output;
+  EXPECT_TRUE(Opened());
 }
 
 // A run directory (downloaded, or re-read later) lists its plugins in
