@@ -33,6 +33,7 @@ nav:
       - The run directory: reference/run-directory.md
       - Rig files and state: rig.md
       - Errors and exit codes: errors.md
+      - Files from others (trust): trust.md
       - Plugin ABI: plugins.md
   - Explanation:
       - Learning laws: explanation/learning-laws.md

@@ -70,6 +70,7 @@ hbird_test_plugin(hbird_test_trial_counter_plugin laws/plugins/trial_counter_plu
 hbird_test_plugin(hbird_test_v1_plugin laws/plugins/v1_scale_plugin.c)
 hbird_test_plugin(hbird_test_c_v2_plugin laws/plugins/c_v2_plugin.c)
 hbird_test_plugin(hbird_test_bad_table_plugin laws/plugins/bad_table_plugin.c)
+hbird_test_plugin(hbird_test_marker_plugin laws/plugins/marker_plugin.cc)
 set(HBIRD_TEST_PLUGIN_DEFINITIONS
   HBIRD_TEST_LAWS_PLUGIN="$<TARGET_FILE:hbird_test_laws_plugin>"
   HBIRD_TEST_NO_SYMBOL_PLUGIN="$<TARGET_FILE:hbird_test_no_symbol_plugin>"
@@ -78,11 +79,12 @@ set(HBIRD_TEST_PLUGIN_DEFINITIONS
   HBIRD_TEST_TRIAL_COUNTER_PLUGIN="$<TARGET_FILE:hbird_test_trial_counter_plugin>"
   HBIRD_TEST_V1_PLUGIN="$<TARGET_FILE:hbird_test_v1_plugin>"
   HBIRD_TEST_C_V2_PLUGIN="$<TARGET_FILE:hbird_test_c_v2_plugin>"
-  HBIRD_TEST_BAD_TABLE_PLUGIN="$<TARGET_FILE:hbird_test_bad_table_plugin>")
+  HBIRD_TEST_BAD_TABLE_PLUGIN="$<TARGET_FILE:hbird_test_bad_table_plugin>"
+  HBIRD_TEST_MARKER_PLUGIN="$<TARGET_FILE:hbird_test_marker_plugin>")
 set(HBIRD_TEST_PLUGINS hbird_test_laws_plugin hbird_test_no_symbol_plugin
     hbird_test_abi_mismatch_plugin hbird_test_builtin_clash_plugin
     hbird_test_trial_counter_plugin hbird_test_v1_plugin hbird_test_c_v2_plugin
-    hbird_test_bad_table_plugin)
+    hbird_test_bad_table_plugin hbird_test_marker_plugin)
 target_compile_definitions(hbird_laws_tests PRIVATE ${HBIRD_TEST_PLUGIN_DEFINITIONS})
 add_dependencies(hbird_laws_tests ${HBIRD_TEST_PLUGINS})
 hbird_part_tests(scenario SOURCES
@@ -90,11 +92,13 @@ hbird_part_tests(scenario SOURCES
   scenario/scenario_file_test.cc
   scenario/scenario_limits_test.cc
   scenario/scenario_schema_test.cc
+  scenario/yaml_document_test.cc
   scenario/stand_preset_test.cc
   scenario/resolved_round_trip_test.cc
   LIBS hbird_scenario)
 hbird_part_tests(plant SOURCES
   plant/actuator_authority_test.cc
+  plant/mjcf_loader_test.cc
   plant/plant_linearisation_test.cc
   plant/plant_perturbation_test.cc
   plant/plant_test.cc
@@ -139,11 +143,13 @@ hbird_part_tests(render SOURCES
 hbird_part_tests(cli SOURCES
   cli/command_errors_test.cc
   cli/commands_test.cc
+  cli/file_bounds_test.cc
   cli/hbird_cli_test.cc
   cli/new_command_test.cc
   cli/output_safety_test.cc
   cli/paper_report_test.cc
   cli/plugin_cli_test.cc
+  cli/plugin_consent_test.cc
   cli/render_command_test.cc
   cli/report_command_test.cc
   cli/rig_commands_test.cc
@@ -210,7 +216,7 @@ if(HBIRD_BUILD_PYTHON)
                    ${PROJECT_SOURCE_DIR}/examples/python/walkthrough.py
                    --trials 4 --out ${CMAKE_CURRENT_BINARY_DIR}/walkthrough)
   set_tests_properties(python_module python_example python_walkthrough PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HBIRD_SOURCE_DIR=${PROJECT_SOURCE_DIR};HBIRD_BINARY=$<TARGET_FILE:hbird_cli>;MPLBACKEND=Agg"
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HBIRD_SOURCE_DIR=${PROJECT_SOURCE_DIR};HBIRD_BINARY=$<TARGET_FILE:hbird_cli>;HBIRD_TEST_MARKER_PLUGIN=$<TARGET_FILE:hbird_test_marker_plugin>;MPLBACKEND=Agg"
     TIMEOUT 300)
 endif()
 
