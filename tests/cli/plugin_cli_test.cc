@@ -269,9 +269,9 @@ TEST_F(PluginCliTest, AliasAndChoiceWordWorkInAScenario) {
   const auto run = [&](const std::string& name, const std::string& law) {
     const std::string scenario =
         Scenario(name, law, "plugins: [lib/laws.so]\n");
-    const Result result =
-        RunHbirdShell("run '" + scenario + "' -q --no-plots --out '" +
-                      (root_ / name).string() + "'");
+    const Result result = RunHbirdShell(
+        "run '" + scenario + "' --allow-plugins -q --no-plots --out '" +
+        (root_ / name).string() + "'");
     EXPECT_EQ(result.exit_code, 0) << result.output;
     return FileText(root_ / name / "trials.csv");
   };
@@ -289,9 +289,10 @@ TEST_F(PluginCliTest, AliasAndChoiceWordWorkInAScenario) {
       << resolved;
   EXPECT_EQ(resolved.find("TEST-P"), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("signal: error"), std::string::npos) << resolved;
-  const Result again = RunHbirdShell(
-      "run '" + (root_ / "alias/scenario.yaml").string() +
-      "' -q --no-plots --out '" + (root_ / "again").string() + "'");
+  const Result again =
+      RunHbirdShell("run '" + (root_ / "alias/scenario.yaml").string() +
+                    "' --allow-plugins -q --no-plots --out '" +
+                    (root_ / "again").string() + "'");
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_EQ(FileText(root_ / "again/trials.csv"), by_alias);
 }
@@ -310,7 +311,8 @@ TEST_F(PluginCliTest, WrongChoiceWordIsTheBuiltInError) {
   const auto at = [](const std::string& law, const std::string& word) {
     return ":7:" + std::to_string(6 + law.find(word)) + ": ";
   };
-  const Result plugin = RunHbirdShell("validate '" + plugin_file + "'");
+  const Result plugin =
+      RunHbirdShell("validate --allow-plugins '" + plugin_file + "'");
   EXPECT_EQ(built_in.exit_code, 1) << built_in.output;
   EXPECT_EQ(plugin.exit_code, 1) << plugin.output;
   EXPECT_EQ(ErrorLines(plugin.output), 1) << plugin.output;
@@ -337,7 +339,8 @@ TEST_F(PluginCliTest, WrongChoiceWordIsTheBuiltInError) {
 TEST_F(PluginCliTest, ValidateNotesALawOfUndeclaredForm) {
   const std::string scenario = Scenario("undeclared", "{name: test-q-filtered}",
                                         "plugins: [lib/laws.so]\n");
-  const Result result = RunHbirdShell("validate '" + scenario + "'");
+  const Result result =
+      RunHbirdShell("validate --allow-plugins '" + scenario + "'");
   EXPECT_EQ(result.exit_code, 0) << result.output;
   EXPECT_NE(result.output.find(
                 "  no contraction prediction: law 'test-q-filtered' does not "
