@@ -40,3 +40,18 @@ if ((${#missing[@]})); then
 else
   echo "setup: all packages present" >&2
 fi
+
+# The report's 3D replay inlines three.js, from npm at the version pinned in
+# third_party/replay/package-lock.json, into third_party/replay/node_modules
+# (ignored by git; the build embeds it). npm is Debian's unless one is on PATH.
+if ! command -v npm >/dev/null 2>&1; then
+  echo "setup: installing npm" >&2
+  if [[ $(id -u) -ne 0 ]]; then sudo=sudo; else sudo=; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get install -y -qq --no-install-recommends npm >/dev/null
+fi
+replay_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/third_party/replay"
+if [[ ! -f "$replay_dir/node_modules/three/build/three.module.min.js" ]]; then
+  echo "setup: npm ci in $replay_dir (three.js for the report's replay)" >&2
+  (cd "$replay_dir" && npm ci --no-audit --no-fund --ignore-scripts >/dev/null)
+fi

@@ -73,6 +73,7 @@ hbird_part_tests(scenario SOURCES
   LIBS hbird_scenario)
 hbird_part_tests(plant SOURCES
   plant/actuator_authority_test.cc
+  plant/model_geometry_test.cc
   plant/plant_linearisation_test.cc
   plant/plant_perturbation_test.cc
   plant/plant_test.cc

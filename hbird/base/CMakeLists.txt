@@ -29,11 +29,14 @@ hbird_install_part(base HEADERS
   interrupt_watch.h
   json_number.h
   numeric_csv.h
+  round_off.h
+  series_colours.h
   sha256.h
   single_line.h
   shell_quote.h
   splitmix64.h
   text_file.h
+  time_plot_frame.h
   vec3.h
 )
 install(FILES ${HBIRD_GENERATED_DIR}/hbird/base/version.h

@@ -18,6 +18,7 @@
 #include "hbird/laws/law_config.h"
 #include "hbird/laws/plugin_loader.h"
 #include "hbird/output/run_writer.h"
+#include "hbird/plant/model_geometry.h"
 #include "hbird/plant/plant.h"
 #include "hbird/plots/plots.h"
 #include "hbird/scenario/scenario_file.h"
@@ -270,6 +271,19 @@ int RunCommand(const RunOptions& options, LawRegistry& registry,
 
   for (const std::string& warning : result.warnings) {
     err << "hbird: warning: " << warning << "\n";
+  }
+  // The model's geometry beside the states, for the report's 3D replay
+  // (the report reads files, never MuJoCo).
+  try {
+    const Plant plant = Plant::Load(scenario.plant);
+    WriteFileAtomically(
+        (std::filesystem::path(writer->directory()) / kModelGeometryFile)
+            .string(),
+        ModelGeometryJson(*plant.model()));
+  } catch (const std::exception& error) {
+    err << "hbird: warning: " << kModelGeometryFile
+        << " not written, the report has no 3D replay: " << error.what()
+        << "\n";
   }
   // From the files just written, as `hbird render` would read them.
   if (options.plots) WriteRunPlotsOrWarn(writer->directory(), err);

@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
                 "Also render videos of render.trials when the run is written");
   bool run_no_plots = false;
   run->add_flag("--no-plots", run_no_plots,
-                "Skip convergence.png, tracking.png, input.png");
+                "Skip the plots (convergence, tracking, error, input)");
 
   run->add_flag("--mat", run_options.mat,
                 "Also write run.mat (MATLAB/Octave) into the run directory");

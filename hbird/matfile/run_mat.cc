@@ -42,7 +42,22 @@ MatVariable EigenMatrix(std::string_view name, const Eigen::MatrixXd& m) {
                    std::vector<double>(m.data(), m.data() + m.size()));
 }
 
-MatVariable TrialsStruct(const Json& trials) {
+// The events covering each trial ("gust; heavy"), "" where none: a K x 1
+// cell, present when the run has events (summary.json's "events").
+std::vector<std::string> EventNames(const Json& trials) {
+  std::vector<std::string> names;
+  for (const Json& trial : trials) {
+    std::string joined;
+    for (const Json& name : trial.value("events", Json::array())) {
+      joined += (joined.empty() ? "" : "; ") +
+                (name.is_string() ? name.get<std::string>() : name.dump());
+    }
+    names.push_back(joined);
+  }
+  return names;
+}
+
+MatVariable TrialsStruct(const Json& trials, bool events) {
   std::vector<bool> diverged;
   for (const Json& trial : trials)
     diverged.push_back(trial.value("diverged", false));
@@ -58,6 +73,9 @@ MatVariable TrialsStruct(const Json& trials) {
       MatColumn("saturated_samples", Column(trials, "saturated_samples")));
   fields.push_back(MatLogicalColumn("diverged", diverged));
   fields.push_back(MatColumn("law_gain", Column(trials, "law_gain")));
+  if (events) {
+    fields.push_back(MatStringCell("events", k, 1, EventNames(trials)));
+  }
   return MatStruct("trials", std::move(fields));
 }
 
@@ -102,6 +120,7 @@ MatVariable Units() {
            {"input_2norm_nm", "N m (2-norm of the lifted ILC input)"},
            {"saturated_samples", "ILC samples with a rotor clipped"},
            {"law_gain", "the law's own (e.g. beta_k)"},
+           {"events", "names of the events covering the trial, ; between"},
            {"t_s", "s"},
            {"reference_rad", "rad (columns roll, pitch, yaw; ZYX Euler)"},
            {"output_rad", "rad"},
@@ -139,7 +158,7 @@ std::string WriteRunMat(const std::string& directory) {
       MatFromJson("scenario", summary.value("scenario", Json(""))));
   fields.push_back(MatFromJson("law", summary.value("law", Json(""))));
   fields.push_back(MatStringCell("channels", 1, 3, {"roll", "pitch", "yaw"}));
-  fields.push_back(TrialsStruct(trials));
+  fields.push_back(TrialsStruct(trials, summary.contains("events")));
   fields.push_back(TimeSeries(directory));
   fields.push_back(Units());
   fields.push_back(MatString(

@@ -2,6 +2,7 @@
 # controller's model of it (analytic or linearised).
 add_library(hbird_plant STATIC
   controller_model.cc
+  model_geometry.cc
   mujoco_handles.cc
   plant.cc
   plant_linearisation.cc
@@ -14,6 +15,7 @@ target_compile_options(hbird_plant PRIVATE ${HBIRD_WARNINGS})
 # Installed as hbird::plant (hbirdConfig.cmake), headers under include/hbird/plant.
 hbird_install_part(plant HEADERS
   controller_model.h
+  model_geometry.h
   mujoco_handles.h
   plant.h
   plant_linearisation.h

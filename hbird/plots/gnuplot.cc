@@ -162,4 +162,34 @@ void PlotWorkspace::InstallPng(const std::string& name,
   }
 }
 
+void PlotWorkspace::InstallSvg(const std::string& name,
+                               const std::string& destination) const {
+  const std::string from = (fs::path(path_) / name).string();
+  constexpr std::size_t kMaxSvgBytes = std::size_t{64} << 20;
+  std::string text;
+  try {
+    text = ReadTextFile(from, kMaxSvgBytes, "SVG plot");
+  } catch (const TextFileError& error) {
+    throw PlotError(
+        fmt::format("{} not written: {}", destination, error.what()));
+  }
+  const std::size_t end = text.rfind("</svg>");
+  if (text.rfind("<svg", 0) == std::string::npos &&
+      text.find("<svg") == std::string::npos) {
+    throw PlotError(
+        fmt::format("{} not written: no <svg> element", destination));
+  }
+  if (end == std::string::npos ||
+      text.find_first_not_of(" \t\r\n", end + 6) != std::string::npos) {
+    throw PlotError(fmt::format(
+        "{} not written: incomplete (no closing </svg>)", destination));
+  }
+  std::error_code error;
+  fs::rename(from, destination, error);
+  if (error) {
+    throw PlotError(
+        fmt::format("cannot write '{}': {}", destination, error.message()));
+  }
+}
+
 }  // namespace hbird

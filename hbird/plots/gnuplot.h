@@ -58,6 +58,9 @@ class PlotWorkspace {
   // it to `destination`. Throws PlotError naming the file.
   void InstallPng(const std::string& name,
                   const std::string& destination) const;
+  // The same for an SVG: complete when it ends with its closing </svg>.
+  void InstallSvg(const std::string& name,
+                  const std::string& destination) const;
 
  private:
   std::string path_;

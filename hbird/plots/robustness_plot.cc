@@ -9,6 +9,7 @@
 #include <set>
 #include <vector>
 
+#include "hbird/base/series_colours.h"
 #include "hbird/plots/gnuplot.h"
 
 namespace hbird {
@@ -224,14 +225,14 @@ RobustnessScript RobustnessPlotScript(const Json& table) {
       std::string plot = "plot ";
       int index = 0;
       for (const auto& [group, rows_text] : groups) {
-        const int colour = index + 1;
+        const char* colour = kSeriesColours[index % kSeriesColours.size()];
         // One group (nothing else swept): no group name in the key.
         const std::string prefix = groups.size() == 1 ? "" : group + ": ";
         plot += fmt::format(
-            "{} index {} using {}:{} with {} pt 7 ps 1 lw 2 lc {} "
+            "{} index {} using {}:{} with {} pt 7 ps 1 lw 2 lc rgb '{}' "
             "title {}, \\\n"
             "  '' index {} using {}:{} with {} pt 6 ps 1.6 lw 1.5 dt 2 "
-            "lc {} title {}, \\\n  ",
+            "lc rgb '{}' title {}, \\\n  ",
             data_path, index, axis + 1, measured_column,
             grid ? "linespoints" : "points", colour,
             Quoted(prefix + "measured"), index, axis + 1, predicted_column,

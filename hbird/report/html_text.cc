@@ -74,7 +74,7 @@ std::string Base64(std::string_view bytes) {
 }
 
 std::string FormatNumber(double value) {
-  if (std::isnan(value)) return "nan";
+  if (std::isnan(value)) return "";
   return fmt::format("{:.4g}", value);
 }
 

@@ -23,7 +23,8 @@ std::string UrlPathEscape(std::string_view path);
 // Standard base64 (RFC 4648, with padding).
 std::string Base64(std::string_view bytes);
 
-// A number as a table shows it (4 significant digits; NaN as "nan").
+// A number as a table shows it: 4 significant digits; NaN (no value) as an
+// empty string, never "nan".
 std::string FormatNumber(double value);
 
 }  // namespace hbird

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 
+#include "hbird/base/series_colours.h"
 #include "hbird/report/html_text.h"
 
 namespace hbird {
@@ -13,14 +14,13 @@ namespace {
 
 constexpr double kWidthPx = 480, kHeightPx = 400;
 constexpr double kLeftPx = 60, kRightPx = 150, kTopPx = 20, kBottomPx = 50;
-constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c",
-                                    "#9467bd", "#ff7f0e", "#8c564b"};
 
 bool Drawable(double ratio) { return std::isfinite(ratio) && ratio > 0; }
 
 }  // namespace
 
-std::string PredictedVsMeasuredSvg(const std::vector<RatioPoint>& points) {
+std::string PredictedVsMeasuredSvg(const std::vector<RatioPoint>& points,
+                                   int* left_out_count) {
   double lo = INFINITY, hi = -INFINITY;
   int left_out = 0;
   for (const RatioPoint& p : points) {
@@ -33,6 +33,7 @@ std::string PredictedVsMeasuredSvg(const std::vector<RatioPoint>& points) {
       hi = std::max(hi, std::ceil(std::log10(v)));
     }
   }
+  if (left_out_count != nullptr) *left_out_count = left_out;
   if (!(lo <= hi)) return "";
   if (hi - lo < 1) hi = lo + 1;
   const double plot_w = kWidthPx - kLeftPx - kRightPx;
@@ -70,28 +71,38 @@ std::string PredictedVsMeasuredSvg(const std::vector<RatioPoint>& points) {
       "stroke=\"#888\" stroke-dasharray=\"4 3\"/>\n",
       x_of(std::pow(10.0, lo)), y_of(std::pow(10.0, lo)),
       x_of(std::pow(10.0, hi)), y_of(std::pow(10.0, hi)));
+  // Sorted names, as robustness.png's groups (a std::map there too).
   std::map<std::string, std::size_t> colour_of;
-  for (const RatioPoint& p : points) {
-    if (!colour_of.contains(p.series)) {
-      const std::size_t next = colour_of.size();
-      colour_of[p.series] = next;
-    }
-  }
+  for (const RatioPoint& p : points) colour_of[p.series] = 0;
+  std::size_t next = 0;
+  for (auto& [series, colour] : colour_of) colour = next++;
   for (const RatioPoint& p : points) {
     if (!Drawable(p.predicted) || !Drawable(p.measured)) continue;
     svg += fmt::format(
         "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"{}\" "
         "fill-opacity=\"0.7\"/>\n",
         x_of(p.predicted), y_of(p.measured),
-        kColours[colour_of[p.series] % std::size(kColours)]);
+        kSeriesColours[colour_of[p.series] % kSeriesColours.size()]);
   }
   double legend_y = kTopPx + 10;
   for (const auto& [series, colour] : colour_of) {
+    // The legend column holds about 20 characters: a longer name is cut
+    // with an ellipsis and given whole as the entry's tooltip.
+    constexpr std::size_t kLegendChars = 20;
+    std::size_t cut = std::min(series.size(), kLegendChars - 1);
+    while (cut > 0 && cut < series.size() &&
+           (static_cast<unsigned char>(series[cut]) & 0xC0) == 0x80) {
+      --cut;  // not inside a UTF-8 sequence
+    }
+    const std::string shown = series.size() <= kLegendChars
+                                  ? series
+                                  : series.substr(0, cut) + "\u2026";
     svg += fmt::format(
-        "<circle cx=\"{0}\" cy=\"{1}\" r=\"4\" fill=\"{2}\"/><text x=\"{3}\" "
-        "y=\"{4}\">{5}</text>\n",
-        kLeftPx + plot_w + 12, legend_y, kColours[colour % std::size(kColours)],
-        kLeftPx + plot_w + 20, legend_y + 4, HtmlEscape(series));
+        "<g><title>{6}</title><circle cx=\"{0}\" cy=\"{1}\" r=\"4\" "
+        "fill=\"{2}\"/><text x=\"{3}\" y=\"{4}\">{5}</text></g>\n",
+        kLeftPx + plot_w + 12, legend_y,
+        kSeriesColours[colour % kSeriesColours.size()], kLeftPx + plot_w + 20,
+        legend_y + 4, HtmlEscape(shown), HtmlEscape(series));
     legend_y += 16;
   }
   svg += fmt::format(
@@ -100,12 +111,6 @@ std::string PredictedVsMeasuredSvg(const std::vector<RatioPoint>& points) {
       "transform=\"rotate(-90 14 {})\">measured final ratio</text>\n",
       kLeftPx + plot_w / 2, kHeightPx - 8, kTopPx + plot_h / 2,
       kTopPx + plot_h / 2);
-  if (left_out > 0) {
-    svg += fmt::format(
-        "<text x=\"{}\" y=\"{}\">{} case(s) not drawn (diverged, failed or "
-        "no prediction)</text>\n",
-        kLeftPx + plot_w + 12, legend_y + 10, left_out);
-  }
   return svg + "</svg>\n";
 }
 

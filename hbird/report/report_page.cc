@@ -22,6 +22,10 @@ th{background:#eee;cursor:pointer;user-select:none}
 th.sorted-asc::after{content:" \25B2"}th.sorted-desc::after{content:" \25BC"}
 td.text{text-align:left}td.bad{background:#fdd}td.warn{background:#ffe8c0}
 td.paper{background:#eef4ff}
+.wide{overflow-x:auto;max-width:100%}
+td.cmd{min-width:26em;max-width:40em;white-space:normal;overflow-wrap:anywhere;font-size:.85em}
+abbr.no-ratio{text-decoration:underline dotted;cursor:help}
+figcaption{max-width:60em}
 dl{display:grid;grid-template-columns:max-content auto;gap:.2em 1em}dt{font-weight:bold}dd{margin:0}
 figure{display:inline-block;margin:.5em}img,video{max-width:100%;border:1px solid #ddd}
 pre{background:#f6f6f6;padding:.8em;overflow:auto;font-size:.85em}
@@ -83,15 +87,17 @@ std::string PageEnd() {
   return fmt::format("{}\n</body>\n</html>\n", kSortScript);
 }
 
-std::string EmbeddedPngFigure(const std::string& path,
-                              std::string_view caption) {
+std::string EmbeddedPngFigure(const std::string& path, std::string_view caption,
+                              std::string_view image_attributes) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) return "";
   const std::string name = std::filesystem::path(path).filename().string();
   return fmt::format(
       "<figure><img src=\"data:image/png;base64,{}\" alt=\"{}\" "
-      "title=\"{}\"><figcaption>{} (<code>{}</code>)</figcaption></figure>\n",
+      "title=\"{}\"{}{}><figcaption>{} (<code>{}</code>)</figcaption>"
+      "</figure>\n",
       Base64(ReadBinary(path)), HtmlEscape(caption), HtmlEscape(name),
+      image_attributes.empty() ? "" : " ", image_attributes,
       HtmlEscape(caption), HtmlEscape(name));
 }
 
@@ -104,11 +110,16 @@ std::string VideoFigure(const std::string& file_name) {
 
 std::string SortableTable(std::string_view id,
                           const std::vector<std::string>& headings,
-                          const std::vector<std::vector<TableCell>>& rows) {
+                          const std::vector<std::vector<TableCell>>& rows,
+                          const std::vector<std::string>& tooltips) {
   std::string html = fmt::format(
       "<table class=\"sortable\" id=\"{}\">\n<thead><tr>", HtmlEscape(id));
-  for (const std::string& heading : headings) {
-    html += "<th title=\"click to sort\">" + HtmlEscape(heading) + "</th>";
+  for (std::size_t i = 0; i < headings.size(); ++i) {
+    const std::string tip = i < tooltips.size() && !tooltips[i].empty()
+                                ? tooltips[i] + " (click to sort)"
+                                : "click to sort";
+    html += "<th title=\"" + HtmlEscape(tip) + "\">" + HtmlEscape(headings[i]) +
+            "</th>";
   }
   html += "</tr></thead>\n<tbody>\n";
   for (const std::vector<TableCell>& row : rows) {

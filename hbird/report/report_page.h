@@ -19,8 +19,9 @@ std::string PageEnd();
 
 // The PNG at `path` as a <figure> with an embedded data: URI, so the page
 // needs no file beside it; empty when the file does not exist.
-std::string EmbeddedPngFigure(const std::string& path,
-                              std::string_view caption);
+// `image_attributes` (HTML, escaped by the caller) go on the <img>.
+std::string EmbeddedPngFigure(const std::string& path, std::string_view caption,
+                              std::string_view image_attributes = "");
 
 // A <video controls> of `file_name`, relative to the page's directory (videos
 // are too large to embed).
@@ -33,13 +34,15 @@ struct TableCell {
 };
 
 // A table the reader sorts by clicking any heading (numbers numerically,
-// NaN last; text alphabetically). `headings` are text.
+// NaN last; text alphabetically). `headings` are text; `tooltips` (text,
+// by column, may be shorter) say what a column holds, on hover.
 std::string SortableTable(std::string_view id,
                           const std::vector<std::string>& headings,
-                          const std::vector<std::vector<TableCell>>& rows);
+                          const std::vector<std::vector<TableCell>>& rows,
+                          const std::vector<std::string>& tooltips = {});
 
 TableCell TextCell(std::string_view text);
-TableCell NumberCell(double value);  // NaN sorts last, shows "nan"
+TableCell NumberCell(double value);  // NaN sorts last, shows empty
 TableCell EmptyCell();
 
 }  // namespace hbird

@@ -10,8 +10,12 @@
 
 #include "hbird/base/atomic_file.h"
 #include "hbird/base/channels.h"
+#include "hbird/base/round_off.h"
 #include "hbird/base/sha256.h"
+#include "hbird/base/time_plot_frame.h"
 #include "hbird/report/html_text.h"
+#include "hbird/report/replay_data.h"
+#include "hbird/report/replay_section.h"
 #include "hbird/report/report_directory.h"
 #include "hbird/report/report_page.h"
 
@@ -110,19 +114,37 @@ std::string DefinitionList(
   return html + "</dl>\n";
 }
 
-std::string ChannelRatios(const Json& trials) {
+}  // namespace
+
+std::string ChannelRatiosHtml(const Json& trials) {
   if (trials.size() < 2) return "(one trial)";
-  std::string text;
+  std::string html;
   for (const char* channel : kChannelNames) {
     const double first =
         NumberOf(trials.front().value("error_2norm", Json()), channel);
     const double last =
         NumberOf(trials.back().value("error_2norm", Json()), channel);
-    text += fmt::format("{}{} {}", text.empty() ? "" : ", ", channel,
-                        first > 0 ? FormatNumber(last / first) : "n/a");
+    // A ratio over round-off (yaw under a roll/pitch reference: 1e-15 over
+    // 1e-15) or over nothing is no result: a dash, and why, on hover.
+    std::string value;
+    if (!std::isfinite(first) || !std::isfinite(last)) {
+      value =
+          "<abbr class=\"no-ratio\" title=\"no error norm recorded "
+          "(diverged trial?)\">&ndash;</abbr>";
+    } else if (first < kRoundOffErrorRad) {
+      value = fmt::format(
+          "<abbr class=\"no-ratio\" title=\"trial 1's error ({}) is "
+          "below {:g} rad, round-off: no meaningful ratio\">&ndash;</abbr>",
+          HtmlEscape(fmt::format("{:.3g} rad", first)), kRoundOffErrorRad);
+    } else {
+      value = HtmlEscape(FormatNumber(last / first));
+    }
+    html += fmt::format("{}{} {}", html.empty() ? "" : ", ", channel, value);
   }
-  return text;
+  return html;
 }
+
+namespace {
 
 std::string StatusSection(const RunSummary& summary) {
   const Json& json = summary.json;
@@ -178,15 +200,18 @@ std::string StatusSection(const RunSummary& summary) {
 
 std::string TrialsSection(const RunSummary& summary, int paper_table,
                           const std::optional<PaperReference>& paper) {
-  std::vector<std::string> headings = {"trial"};
+  const bool events = summary.json.contains("events");
+  std::vector<std::string> headings = {"trial (k)"};
   for (const char* channel : kChannelNames) {
     headings.push_back(fmt::format("error 2-norm {} (rad)", channel));
   }
   for (const char* channel : kChannelNames) {
     headings.push_back(fmt::format("RMS {} (rad)", channel));
   }
-  headings.insert(headings.end(), {"input 2-norm", "saturated samples",
-                                   "diverged", "law gain"});
+  headings.insert(headings.end(),
+                  {"input 2-norm (N m)", "saturated samples (samples)",
+                   "diverged (yes/no)", "law gain (the law's unit)"});
+  if (events) headings.push_back("events (covering the trial)");
   if (paper) {
     for (const PaperReference::Column& column : paper->columns) {
       headings.push_back(
@@ -212,6 +237,14 @@ std::string TrialsSection(const RunSummary& summary, int paper_table,
     if (diverged) diverged_cell.css_class = "text bad";
     row.push_back(diverged_cell);
     row.push_back(NumberCell(NumberOf(trial, "law_gain")));
+    if (events) {
+      std::string names;
+      for (const Json& name : trial.value("events", Json::array())) {
+        names += (names.empty() ? "" : "; ") +
+                 (name.is_string() ? name.get<std::string>() : name.dump());
+      }
+      row.push_back(TextCell(names));
+    }
     if (paper) {
       for (const PaperReference::Column& column : paper->columns) {
         TableCell cell = EmptyCell();
@@ -242,18 +275,49 @@ std::string TrialsSection(const RunSummary& summary, int paper_table,
         paper_table, HtmlEscape(summary.law));
   }
   html += "<p>Click a heading to sort.</p>\n";
-  return html + SortableTable("trials-table", headings, rows);
+  std::vector<std::string> tooltips = {"trial number, 1-based"};
+  for (const char* channel : kChannelNames) {
+    tooltips.push_back(fmt::format(
+        "2-norm of the {} tracking error r - y over the trial", channel));
+  }
+  for (const char* channel : kChannelNames) {
+    tooltips.push_back(fmt::format("root mean square {} error", channel));
+  }
+  tooltips.insert(tooltips.end(),
+                  {"2-norm of the lifted ILC input u_k",
+                   "ILC samples in which a rotor command was clipped",
+                   "the trial left the stand's limits or went non-finite",
+                   "the law's own gain (e.g. beta_k), empty if it has none"});
+  if (events) tooltips.push_back("the scenario's events flown in this trial");
+  return html + SortableTable("trials-table", headings, rows, tooltips);
 }
 
-std::string PlotsSection(const std::string& directory) {
+// The time plots carry their time axis (t0 t1 left right, the last two as
+// fractions of the width, base/time_plot_frame.h) for the replay's cursor.
+std::string PlotsSection(const std::string& directory,
+                         const ReplayData& replay) {
+  std::string time_axis;
+  if (!replay.json.is_null()) {
+    const nlohmann::json& first = replay.json["trials"][0];
+    const double t0 = first["t0"].get<double>();
+    const double t1 =
+        t0 + first["dt"].get<double>() * (first["samples"].get<double>() - 1);
+    time_axis = fmt::format("data-time-axis=\"{} {} {} {}\"", t0, t1,
+                            kTimeAxisLeftFraction, kTimeAxisRightFraction);
+  }
   std::string figures;
   for (const auto& [file, caption] :
        std::vector<std::pair<const char*, const char*>>{
            {"convergence.png", "Convergence: error 2-norm per trial"},
+           {"convergence_relative.png",
+            "Convergence relative to trial 1: e_k / e_1"},
            {"tracking.png", "Tracking: reference and output"},
+           {"error.png", "Tracking error r - y of the same trials"},
            {"input.png", "Input: 2-norm per trial and the ILC input"}}) {
-    figures +=
-        EmbeddedPngFigure((fs::path(directory) / file).string(), caption);
+    const bool time_plot = std::string_view(file) == "tracking.png" ||
+                           std::string_view(file) == "error.png";
+    figures += EmbeddedPngFigure((fs::path(directory) / file).string(), caption,
+                                 time_plot ? time_axis : "");
   }
   if (figures.empty()) {
     figures =
@@ -336,11 +400,18 @@ std::string RunReportHtml(const std::string& directory,
                           : HtmlEscape(summary.json.value("finished", false)
                                            ? "finished"
                                            : "not finished")},
-      {"last / first error 2-norm", HtmlEscape(ChannelRatios(summary.trials))},
+      {"last / first error 2-norm", ChannelRatiosHtml(summary.trials)},
   });
   html += StatusSection(summary);
   html += TrialsSection(summary, paper_table, reference);
-  html += PlotsSection(directory);
+  ReplayData replay;
+  try {
+    replay = ReadReplayData(directory, summary.json);
+  } catch (const std::exception& error) {
+    replay = ReplayData{nlohmann::json(), error.what(), {}};
+  }
+  html += ReplaySection(replay);
+  html += PlotsSection(directory, replay);
   html += VideosSection(directory);
   html += ProvenanceSection(summary, scenario_text);
   html +=

@@ -8,11 +8,17 @@
 #ifndef HBIRD_REPORT_RUN_REPORT_H_
 #define HBIRD_REPORT_RUN_REPORT_H_
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "hbird/report/paper_reference.h"
 
 namespace hbird {
+
+// "roll 0.1234, pitch 0.1234, yaw <dash>": the last trial's error 2-norm
+// over the first's per channel; a dash whose tooltip says why where the
+// first is round-off (base/round_off.h) or either is missing. HTML.
+std::string ChannelRatiosHtml(const nlohmann::json& trials);
 
 // The page's HTML. Throws ReportInputError if `directory` is not a run
 // directory or its summary.json is malformed.

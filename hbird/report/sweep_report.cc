@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <regex>
+#include <set>
 
 #include "hbird/base/atomic_file.h"
 #include "hbird/report/html_text.h"
@@ -44,12 +47,33 @@ std::string YesNo(const Json& object, const char* key) {
   return object[key].get<bool>() ? "yes" : "no";
 }
 
+// A swept value's label as the table shows it: a number, or a [list] of
+// numbers, to 4 significant digits (sweep.json keeps them whole); anything
+// else (a law's name) as written.
+std::string ParameterLabel(const Json& parameter) {
+  const std::string label = TextOf(parameter, "label");
+  static const std::regex kNumber(
+      R"([-+]?[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)");
+  static const std::regex kNumbers(
+      R"(\[?\s*[-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?(?:\s*,\s*[-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?)*\s*\]?)");
+  if (!std::regex_match(label, kNumbers)) return label;
+  std::string shown;
+  std::size_t from = 0;
+  for (auto m = std::sregex_iterator(label.begin(), label.end(), kNumber);
+       m != std::sregex_iterator(); ++m) {
+    shown += label.substr(from, m->position() - from);
+    shown += FormatNumber(std::strtod(m->str().c_str(), nullptr));
+    from = m->position() + m->length();
+  }
+  return shown + label.substr(from);
+}
+
 // "case 3 (inertia x2.0, norm-optimal)".
 std::string CaseName(const Json& c) {
   std::string labels;
   for (const Json& p : c.value("parameters", Json::array())) {
     labels += (labels.empty() ? "" : ", ") + TextOf(p, "key") + " = " +
-              TextOf(p, "label");
+              ParameterLabel(p);
   }
   bool law_is_a_key = false;
   for (const Json& p : c.value("parameters", Json::array())) {
@@ -86,6 +110,32 @@ double Badness(const Json& c) {
   if (measured.value("diverged", false)) return 2e300;
   const double ratio = NumberOrFlag(measured, "final_ratio");
   return std::isnan(ratio) ? 1e300 : ratio;
+}
+
+// What robustness.png groups a case under: the labels of the swept settings
+// that are not numbers and take more than one value, or "" (one group).
+std::vector<std::string> SeriesOfCases(const Json& cases,
+                                       std::size_t num_keys) {
+  std::vector<bool> numeric(num_keys, true);
+  std::vector<std::set<std::string>> labels(num_keys);
+  for (const Json& c : cases) {
+    const Json parameters = c.value("parameters", Json::array());
+    for (std::size_t a = 0; a < num_keys && a < parameters.size(); ++a) {
+      if (!parameters[a].value("value", Json()).is_number()) numeric[a] = false;
+      labels[a].insert(TextOf(parameters[a], "label"));
+    }
+  }
+  std::vector<std::string> series;
+  for (const Json& c : cases) {
+    const Json parameters = c.value("parameters", Json::array());
+    std::string group;
+    for (std::size_t a = 0; a < num_keys && a < parameters.size(); ++a) {
+      if (numeric[a] || labels[a].size() < 2) continue;
+      group += (group.empty() ? "" : ", ") + TextOf(parameters[a], "label");
+    }
+    series.push_back(group);
+  }
+  return series;
 }
 
 }  // namespace
@@ -146,16 +196,26 @@ std::string SweepReportHtml(const std::string& directory,
   html += figure.empty() ? "<p>No robustness.png (gnuplot missing?).</p>\n"
                          : figure;
   std::vector<RatioPoint> points;
-  for (const Json& c : cases) {
-    points.push_back({TextOf(c, "law"),
+  const std::vector<std::string> series = SeriesOfCases(cases, keys.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const Json& c = cases[i];
+    points.push_back({series[i].empty() ? TextOf(c, "law") : series[i],
                       NumberOrFlag(Section(c, "predicted"), "final_ratio"),
                       NumberOrFlag(Section(c, "measured"), "final_ratio")});
   }
-  const std::string chart = PredictedVsMeasuredSvg(points);
+  int left_out = 0;
+  const std::string chart = PredictedVsMeasuredSvg(points, &left_out);
   if (!chart.empty()) {
     html += "<figure>" + chart +
-            "<figcaption>Predicted against measured final ratio, a point per "
-            "case (on the dashed diagonal they agree)</figcaption></figure>\n";
+            "<figcaption id=\"ratio-chart-caption\">Predicted against "
+            "measured final ratio, a point per case, coloured as in "
+            "robustness.png (on the dashed diagonal they agree)." +
+            (left_out > 0
+                 ? fmt::format(" {} case(s) not drawn (diverged, failed or no "
+                               "prediction).",
+                               left_out)
+                 : std::string()) +
+            "</figcaption></figure>\n";
   }
 
   std::vector<const Json*> ranked;
@@ -206,7 +266,7 @@ std::string SweepReportHtml(const std::string& directory,
         row.push_back(EmptyCell());
         continue;
       }
-      TableCell cell = TextCell(TextOf(parameters[i], "label"));
+      TableCell cell = TextCell(ParameterLabel(parameters[i]));
       const double value = NumberOrFlag(parameters[i], "value");
       if (!std::isnan(value)) cell.sort_value = value;
       row.push_back(cell);
@@ -233,15 +293,48 @@ std::string SweepReportHtml(const std::string& directory,
     TableCell error = TextCell(TextOf(c, "error"));
     if (!error.html.empty()) error.css_class = "text bad";
     row.push_back(error);
-    row.push_back(
-        {"<code>" + HtmlEscape(RerunCommand(c, directory, source)) + "</code>",
-         std::nullopt, "text"});
+    // A case re-run with its command has its own page (with the replay).
+    const std::string case_page =
+        fmt::format("case_{:05}_run/report.html", c.value("case", -1));
+    std::error_code missing;
+    const std::string link =
+        fs::is_regular_file(fs::path(directory) / case_page, missing)
+            ? "<br><a class=\"case-report\" href=\"" +
+                  HtmlEscape(UrlPathEscape(case_page)) +
+                  "\">its report and 3D replay</a>"
+            : "";
+    row.push_back({"<code>" + HtmlEscape(RerunCommand(c, directory, source)) +
+                       "</code>" + link,
+                   std::nullopt, "text cmd"});
     rows.push_back(std::move(row));
   }
   html +=
       "<h2 id=\"cases\">Cases</h2>\n<p>Click a heading to sort. Ratios "
       "are ||e_K|| / ||e_1|| (all channels); red: not below 1.</p>\n";
-  html += SortableTable("cases-table", headings, rows);
+  std::vector<std::string> tooltips = {"case number in sweep.json"};
+  for (const std::string& key : keys) {
+    tooltips.push_back("the swept value of " + key +
+                       " (4 significant digits; sweep.json has it whole)");
+  }
+  if (law_column) tooltips.push_back("the law the case ran");
+  tooltips.insert(
+      tooltips.end(),
+      {"a trial left the stand's limits or went non-finite",
+       "every trial's error 2-norm below the one before",
+       "||e_K|| / ||e_1||, last trial over first, all channels",
+       "mean contraction per trial, (||e_K|| / ||e_1||)^(1/(K-1))",
+       "the last trial's error over the one before it",
+       "the first trial whose error is below 10% of trial 1's",
+       "the first trial whose error is below 1% of trial 1's",
+       "final ratio the lifted model predicts (before running)",
+       "contraction per trial the model predicts",
+       "spectral radius of the model's error map E (below 1: converges)",
+       "2-norm of E (below 1: monotone convergence)",
+       "prediction and measurement agree on convergence",
+       "why the case could not run",
+       "the shell command that re-runs this case and renders its videos"});
+  html += "<div class=\"wide\">\n" +
+          SortableTable("cases-table", headings, rows, tooltips) + "</div>\n";
   return html + PageEnd();
 }
 

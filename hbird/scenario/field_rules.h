@@ -99,8 +99,11 @@ struct ModelFileRule {
   const char* default_relative;
 };
 
-// Trial numbers in [1, trials] or "last" (kLastTrial).
-struct TrialListRule {};
+// Trial numbers in [1, trials] or "last" (kLastTrial); with `events`, also
+// "events" (kEventTrials: the first trial of every event).
+struct TrialListRule {
+  bool events = false;
+};
 
 // Law plugins: shared-library paths, relative to the scenario file, loaded
 // into the registry as they are read.

@@ -198,6 +198,8 @@ struct MeasurementSettings {
 // shows and how it is encoded. Frames are sampled on simulation time.
 enum class RenderLayout { kSingle, kSideBySide };
 inline constexpr int kLastTrial = -1;  // "last" in render.trials
+// "events" in output.tracking_trials: every event's first trial.
+inline constexpr int kEventTrials = -2;
 struct RenderSettings {
   int width_px = 640;  // whole frame (side-by-side: two panes of half width)
   int height_px = 480;
@@ -214,6 +216,8 @@ struct RenderSettings {
 struct OutputSettings {
   std::string directory;  // default: runs/<scenario name>
   bool time_series = true;
+  // Trials tracking.png and error.png draw: 1-based, kLastTrial, kEventTrials.
+  std::vector<int> tracking_trials = {1, kEventTrials, kLastTrial};
 
   bool operator==(const OutputSettings&) const = default;
 };

@@ -212,8 +212,9 @@ void WriteValue(YAML::Emitter* out, TrialListRule,
                 const std::vector<int>& value) {
   *out << YAML::Flow << YAML::BeginSeq;
   for (int trial : value) {
-    *out << (trial == kLastTrial ? std::string("last")
-                                 : fmt::format("{}", trial));
+    *out << (trial == kLastTrial     ? std::string("last")
+             : trial == kEventTrials ? std::string("events")
+                                     : fmt::format("{}", trial));
   }
   *out << YAML::EndSeq;
 }

@@ -53,8 +53,10 @@ TypeAndRule TypeOf(const NameChoiceRule& rule, const std::string*) {
 TypeAndRule TypeOf(const ModelFileRule&, const std::string*) {
   return {"file name", "an existing file"};
 }
-TypeAndRule TypeOf(TrialListRule, const std::vector<int>*) {
-  return {"list of trials", "trial numbers in [1, trials] or last"};
+TypeAndRule TypeOf(TrialListRule rule, const std::vector<int>*) {
+  return {"list of trials", rule.events
+                                ? "trial numbers in [1, trials], last or events"
+                                : "trial numbers in [1, trials] or last"};
 }
 TypeAndRule TypeOf(PluginListRule, const std::vector<std::string>*) {
   return {"list of file names",

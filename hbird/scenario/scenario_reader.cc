@@ -186,7 +186,7 @@ void Read(const Checker& c, const NodeRef& ref, const ModelFileRule& rule,
 }
 
 void ReadTrialList(const Checker& c, const NodeRef& ref, int trials,
-                   std::vector<int>* value) {
+                   TrialListRule rule, std::vector<int>* value) {
   if (!ref.present) return;
   if (!ref.node.IsSequence() || ref.node.size() == 0) {
     c.Fail(ref, "expected a list of trial numbers (or last), got " +
@@ -201,11 +201,17 @@ void ReadTrialList(const Checker& c, const NodeRef& ref, int trials,
       continue;
     }
     const auto trial = ParseInteger<long long>(element);
+    if (rule.events && element.IsScalar() && !IsQuoted(element) &&
+        element.Scalar() == "events") {
+      value->push_back(kEventTrials);
+      continue;
+    }
     if (!trial || *trial < 1 || *trial > trials) {
       c.Fail(
           NodeRef{true, element, ref.node, fmt::format("{}[{}]", ref.path, i)},
-          fmt::format("expected a trial number in [1, {}] or last, got {}",
-                      trials, Describe(element)));
+          fmt::format("expected a trial number in [1, {}]{}, got {}", trials,
+                      rule.events ? ", last or events" : " or last",
+                      Describe(element)));
     }
     value->push_back(static_cast<int>(*trial));
   }
@@ -347,7 +353,7 @@ class ReadArchive {
     Read(*checker_, Lookup(field.name), field.rule, field.value);
   }
   void Visit(const FieldSpec<std::vector<int>, TrialListRule>& field) {
-    ReadTrialList(*checker_, Lookup(field.name), scenario_->trials,
+    ReadTrialList(*checker_, Lookup(field.name), scenario_->trials, field.rule,
                   field.value);
   }
 

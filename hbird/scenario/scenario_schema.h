@@ -354,6 +354,9 @@ void Serialize(Archive* a, OutputSettings* s) {
                  "run directory"));
   a->Visit(Field("time_series", &s->time_series, FlagRule{}, "",
                  "write trial_NNN.csv"));
+  a->Visit(Field("tracking_trials", &s->tracking_trials,
+                 TrialListRule{/*events=*/true}, "",
+                 "trials tracking.png and error.png draw, or last, events"));
 }
 
 template <typename Archive>

@@ -169,6 +169,31 @@ TEST_F(MatFileTest, RunMatAgreesWithSummaryJsonAndTrialFiles) {
   EXPECT_FALSE(fs::exists(dir / "run.mat.tmp"));
 }
 
+// run.mat says which events each trial flew, as summary.json does; a
+// trial with none has an empty string.
+TEST_F(MatFileTest, RunMatNamesEachTrialsEvents) {
+  const fs::path dir = root_ / "run";
+  const testing::ProcessResult run = testing::RunProcess(
+      {HBIRD_TEST_BINARY, "run",
+       std::string(HBIRD_SOURCE_DIR) + "/scenarios/events_gust.yaml", "--out",
+       dir.string(), "--set", "trials=6", "--set", "timing.trial_length_s=1",
+       "--set", "output.time_series=false", "--no-plots", "-q", "--mat"});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto run_var = ReadVariable(dir / "run.mat", "run");
+  ASSERT_NE(run_var, nullptr);
+  matvar_t* events = Field(Field(run_var.get(), "trials"), "events");
+  ASSERT_NE(events, nullptr);
+  ASSERT_EQ(events->class_type, MAT_C_CELL);
+  ASSERT_EQ(events->dims[0], 6u);
+  for (int k = 0; k < 6; ++k) {
+    matvar_t* cell = Mat_VarGetCell(events, k);
+    ASSERT_NE(cell, nullptr);
+    const std::string text = cell->nbytes == 0 ? "" : Text(cell);
+    // The gust covers trials 5 onwards (events_gust.yaml).
+    EXPECT_EQ(text, k + 1 >= 5 ? "gust" : "") << "trial " << k + 1;
+  }
+}
+
 TEST_F(MatFileTest, SweepMatAgreesWithSweepJson) {
   const fs::path dir = root_ / "sweep";
   fs::create_directories(dir);

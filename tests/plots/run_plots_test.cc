@@ -46,7 +46,12 @@ TEST(RunPlotsTest, PaperMarkersFollowTheDeclaredTableNotTheName) {
   // (1.92, 1.38, 0.532, 0.309 at trials 1, 3, 6, 16 for pitch).
   const std::string script =
       RunPlotScript(ThreeTrials("my_study", "gradient-optimal", 3), false);
-  EXPECT_TRUE(ContainsText(script, "paper, G-ILC (without disturbance)"));
+  EXPECT_TRUE(
+      ContainsText(script, "paper, G-ILC (without disturbance): pitch"));
+  EXPECT_TRUE(ContainsText(script, "paper, G-ILC (without disturbance): roll"));
+  // The paper's headings say theta/phi for pitch/roll: one name per curve.
+  EXPECT_FALSE(ContainsText(script, "theta"));
+  EXPECT_FALSE(ContainsText(script, "phi"));
   EXPECT_TRUE(ContainsText(script, "16 0.309\n"));
   EXPECT_TRUE(ContainsText(script, "6 0.532\n"));
   // Table 4 for NO-ILC: its yaw column (e_psi) ends at 0.446 at trial 10.
@@ -93,6 +98,114 @@ TEST(RunPlotsTest, CoincidingChannelsDifferInPointDashAndSize) {
   }
 }
 
+// The text between "set output 'NAME'" and the next "set output".
+std::string FigureCommands(const std::string& script, const std::string& name) {
+  const std::string start = "set output '" + name + "'\n";
+  const std::size_t from = script.find(start);
+  if (from == std::string::npos) return "";
+  const std::size_t to = script.find("set output\n", from + start.size());
+  return script.substr(from, to - from);
+}
+
+// Yaw under a roll/pitch reference: 1e-15 rad at trial 1 (round-off),
+// real errors after it (the other channels' motion couples in).
+TEST(RunPlotsTest, PointsAtRoundOffAreLeftOutWithANote) {
+  RunDirectory run = ThreeTrials("x", "p-type", 0);
+  run.trials[0].error_2norm[2] = 1.2e-15;
+  run.trials[1].error_2norm[2] = 3e-3;
+  run.trials[2].error_2norm[2] = 2e-3;
+  const std::string script = RunPlotScript(run, false);
+  // No data point at round-off: the log axis keeps the real decades.
+  EXPECT_FALSE(ContainsText(script, "e-15"));
+  EXPECT_TRUE(ContainsText(script, "2 0.003\n3 0.002\n"));
+  for (const char* file : {"convergence.png", "convergence_relative.png"}) {
+    const std::string figure = FigureCommands(script, file);
+    ASSERT_FALSE(figure.empty()) << file;
+    EXPECT_TRUE(ContainsText(
+        figure,
+        "yaw not drawn at trial 1: error 2-norm below 1e-09 rad, round-off"))
+        << file;
+  }
+  // No e_k / e_1 over a round-off first trial: yaw has no relative curve.
+  EXPECT_TRUE(
+      ContainsText(FigureCommands(script, "convergence.png"), "title 'yaw'"));
+  EXPECT_FALSE(ContainsText(FigureCommands(script, "convergence_relative.png"),
+                            "title 'yaw'"));
+
+  // Every trial at round-off: the note says so.
+  for (TrialMetrics& m : run.trials) m.error_2norm[2] = 1e-16;
+  EXPECT_TRUE(
+      ContainsText(RunPlotScript(run, false), "yaw not drawn in every trial"));
+
+  // A tiny error on a channel whose recorded reference is not zero is
+  // tracking, not round-off.
+  TrialRecord record;
+  record.reference_rad = Eigen::MatrixXd::Zero(4, 3);
+  EXPECT_EQ(TrialsAtRoundOff(run, &record)[2], (std::vector<int>{1, 2, 3}));
+  EXPECT_TRUE(TrialsAtRoundOff(run, &record)[0].empty());
+  record.reference_rad(2, 2) = 0.1;
+  EXPECT_TRUE(TrialsAtRoundOff(run, &record)[2].empty());
+}
+
+// Outside the axes, below them: the curves keep the plot's whole width.
+TEST(RunPlotsTest, TheLegendIsOutsideTheAxes) {
+  const std::string script =
+      RunPlotScript(ThreeTrials("x", "gradient-optimal", 3), false);
+  for (const char* file :
+       {"convergence.png", "convergence.svg", "convergence_relative.png"}) {
+    const std::string figure = FigureCommands(script, file);
+    EXPECT_TRUE(ContainsText(figure, "set key outside below")) << file;
+    EXPECT_FALSE(ContainsText(figure, "set key top right")) << file;
+    EXPECT_FALSE(ContainsText(figure, "set key inside")) << file;
+  }
+}
+
+TEST(RunPlotsTest, EveryPngHasAnSvgTwinDrawnTheSame) {
+  const std::string script =
+      RunPlotScript(ThreeTrials("x", "gradient-optimal", 3), false);
+  const std::vector<std::string> files = RunPlotFiles(false);
+  ASSERT_EQ(files.size(), 4u);
+  for (const std::string& stem : {"convergence", "convergence_relative"}) {
+    const std::string png = FigureCommands(script, stem + ".png");
+    const std::string svg = FigureCommands(script, stem + ".svg");
+    ASSERT_FALSE(png.empty());
+    // The same commands after the output line.
+    EXPECT_EQ(png.substr(png.find('\n')), svg.substr(svg.find('\n'))) << stem;
+  }
+  EXPECT_EQ(RunPlotFiles(true).size(), 10u);
+}
+
+TEST(RunPlotsTest, RelativeConvergenceDividesByTrialOne) {
+  const std::string figure =
+      FigureCommands(RunPlotScript(ThreeTrials("x", "p-type", 0), false),
+                     "convergence_relative.png");
+  ASSERT_FALSE(figure.empty());
+  EXPECT_TRUE(ContainsText(figure, "e\\_k / e\\_1"));
+  // Norms 1.92 / k: the ratios are 1, 1/2, 1/3 (data blocks precede the
+  // figures, so look for them in the whole script).
+  const std::string script =
+      RunPlotScript(ThreeTrials("x", "p-type", 0), false);
+  EXPECT_TRUE(ContainsText(script, "1 1\n2 0.5\n3 0.333"));
+}
+
+TEST(RunPlotsTest, TrackingTrialsFollowTheKeyAndEvents) {
+  RunDirectory run = ThreeTrials("x", "p-type", 0);
+  for (int k = 1; k <= 9; ++k) run.trial_files[k] = "unused";
+  EventSettings gust;
+  gust.name = "gust";
+  gust.from_trial = 4;
+  run.scenario.events = {gust};
+  // Default: first, every event's first trial, last.
+  EXPECT_EQ(TrackingTrials(run), (std::vector<int>{1, 4, 9}));
+  run.scenario.output.tracking_trials = {kLastTrial, 2};
+  EXPECT_EQ(TrackingTrials(run), (std::vector<int>{2, 9}));
+  // A trial without time series is not drawn.
+  run.trial_files.erase(2);
+  EXPECT_EQ(TrackingTrials(run), (std::vector<int>{9}));
+  run.trial_files.clear();
+  EXPECT_TRUE(TrackingTrials(run).empty());
+}
+
 TEST(RunPlotsTest, GnuplotDrawsTheScriptWithMarkersAndDivergence) {
   std::string pattern =
       (fs::temp_directory_path() / "hbird_run_plots_XXXXXX").string();
@@ -109,10 +222,17 @@ TEST(RunPlotsTest, GnuplotDrawsTheScriptWithMarkersAndDivergence) {
       fs::remove_all(pattern);
       GTEST_SKIP() << "no gnuplot";
     }
-    workspace.InstallPng("convergence.png",
-                         (fs::path(pattern) / "convergence.png").string());
+    for (const std::string& file : RunPlotFiles(false)) {
+      const std::string to = (fs::path(pattern) / file).string();
+      if (fs::path(file).extension() == ".svg") {
+        workspace.InstallSvg(file, to);
+      } else {
+        workspace.InstallPng(file, to);
+      }
+    }
   }
   EXPECT_TRUE(fs::file_size(fs::path(pattern) / "convergence.png") > 1000);
+  EXPECT_TRUE(fs::file_size(fs::path(pattern) / "convergence.svg") > 1000);
   fs::remove_all(pattern);
 }
 

@@ -17,6 +17,7 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -177,8 +178,8 @@ class ReportBrowserTest : public ::testing::Test {
 
   // Loads the probe copy of directory/report.html; returns the probe's JSON
   // and appends Chromium's log to `log`.
-  Json Probe(const fs::path& directory, int sort_column,
-             std::string* log) const {
+  Json Probe(const fs::path& directory, int sort_column, std::string* log,
+             const char* tail = kProbeTail) const {
     std::string html = ReadFile(directory / "report.html");
     EXPECT_FALSE(html.empty()) << directory;
     const std::size_t head = html.find("<head>");
@@ -188,7 +189,7 @@ class ReportBrowserTest : public ::testing::Test {
         end == std::string::npos) {
       return Json();
     }
-    html.insert(end, kProbeTail);
+    html.insert(end, tail);
     html.replace(
         body, 6,
         "<body data-sort-column=\"" + std::to_string(sort_column) + "\">");
@@ -352,17 +353,177 @@ TEST_F(ReportBrowserTest, RunPageLoadsPlotsAndVideoWithoutInjection) {
   std::string log;
   // Column 2: error 2-norm pitch, which falls trial by trial.
   const Json probe = Probe(run, 2, &log);
-  ExpectEverythingLoaded(probe, log, 3, 1);
+  // Five plots: convergence, e_k / e_1, tracking, error, input.
+  ExpectEverythingLoaded(probe, log, 5, 1);
   // The hostile name and description are text, not elements.
   EXPECT_EQ(probe["heading"], kHostileName);
   EXPECT_EQ(probe["description"], kHostileDescription);
   EXPECT_EQ(probe["injected"], 0);
-  EXPECT_EQ(probe["scripts"], 3);  // the page's sort script and the two probes
+  // The page's sort script, the replay's data and player, the two probes.
+  EXPECT_EQ(probe["scripts"], 5);
   EXPECT_EQ(probe["bold"], 0);
   EXPECT_EQ(probe["xImages"], 0);
   // Sorting by the pitch error: ascending puts the last trial first.
   EXPECT_EQ(probe["firstRow"], Json({"1", "3", "1"}));
   ExpectPlotOnScreen(run, probe["plotRect"], run / "convergence.png");
+}
+
+// The replay's probe: once the page has loaded, it draws the last trial at
+// two times and compares the canvas's pixels, reads the pose the player
+// shows for trials 1 and 3 at one time, and lists every resource the page
+// fetched (none: it is one file).
+constexpr const char* kReplayProbeTail = R"(<script>
+window.addEventListener('load', function () {
+  var out = {errors: window.probeErrors, resources: [], ready: false};
+  try {
+    var r = window.hbirdReplay;
+    var c = document.getElementById('replay-canvas');
+    function pixels() {
+      var off = document.createElement('canvas');
+      off.width = c.width; off.height = c.height;
+      var g = off.getContext('2d');
+      g.drawImage(c, 0, 0);
+      return g.getImageData(0, 0, c.width, c.height).data;
+    }
+    function nonBackground(p) {
+      var n = 0;
+      for (var i = 0; i < p.length; i += 4) {
+        if (Math.abs(p[i] - 232) + Math.abs(p[i + 1] - 236) + Math.abs(p[i + 2] - 240) > 24) ++n;
+      }
+      return n / (p.length / 4);
+    }
+    function changed(a, b) {
+      var n = 0;
+      for (var i = 0; i < a.length; i += 4) {
+        if (Math.abs(a[i] - b[i]) + Math.abs(a[i + 1] - b[i + 1]) + Math.abs(a[i + 2] - b[i + 2]) > 24) ++n;
+      }
+      return n / (a.length / 4);
+    }
+    var last = r.trials[r.trials.length - 1];
+    r.selectTrial(last);
+    r.seek(0.1);
+    var early = pixels();
+    r.seek(1.9);
+    var late = pixels();
+    out.nonBackground = nonBackground(late);
+    out.scrubChanged = changed(early, late);
+    r.setGhost(null);
+    r.selectTrial(1);
+    r.seek(1.9);
+    out.first = r.state();
+    r.selectTrial(last);
+    out.last = r.state();
+    out.trialSelectOptions = Array.prototype.map.call(
+        document.getElementById('replay-trial').options, function (o) { return o.textContent; });
+    out.cursors = document.querySelectorAll('.time-cursor').length;
+    out.ready = true;
+  } catch (e) {
+    out.exception = String(e && e.stack || e);
+  }
+  out.resources = performance.getEntriesByType('resource').map(function (e) { return e.name; });
+  out.injected = window.injected || 0;
+  var pre = document.createElement('pre');
+  pre.id = 'probe';
+  pre.textContent = JSON.stringify(out);
+  document.body.appendChild(pre);
+});
+</script>)";
+
+// qpos of `trial`'s CSV at time `t_s`, interpolated between its samples as
+// the player does.
+std::vector<double> QposAt(const fs::path& csv, double t_s) {
+  std::ifstream in(csv);
+  std::string header_line;
+  std::getline(in, header_line);
+  std::vector<std::string> header;
+  std::stringstream names(header_line);
+  for (std::string name; std::getline(names, name, ',');)
+    header.push_back(name);
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<double> row;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) {
+      row.push_back(cell.empty() ? std::nan("") : std::stod(cell));
+    }
+    rows.push_back(row);
+  }
+  std::vector<std::size_t> qpos;
+  for (std::size_t j = 0; j < header.size(); ++j) {
+    if (header[j].rfind("qpos_", 0) == 0) qpos.push_back(j);
+  }
+  for (std::size_t n = 0; n + 1 < rows.size(); ++n) {
+    const double t0 = rows[n][0], t1 = rows[n + 1][0];
+    if (t_s >= t0 && t_s <= t1) {
+      const double f = (t_s - t0) / (t1 - t0);
+      std::vector<double> q;
+      for (std::size_t j : qpos)
+        q.push_back(rows[n][j] + f * (rows[n + 1][j] - rows[n][j]));
+      return q;
+    }
+  }
+  return {};
+}
+
+TEST_F(ReportBrowserTest, ReplayDrawsScrubsAndShowsTheRecordedPose) {
+  ASSERT_FALSE(Chromium().empty()) << "chromium missing: run scripts/setup.sh";
+  const fs::path dir = root_ / "replay";
+  const testing::ProcessResult run = testing::RunProcess(
+      {HBIRD_TEST_BINARY, "run", Scenario("paper_gilc.yaml"), "--out",
+       dir.string(), "-q", "--set", "trials=3", "--set",
+       "timing.trial_length_s=2", "--set",
+       std::string("name=") + Json(kHostileName).dump()});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string html = ReadFile(dir / "report.html");
+  // Nothing to fetch: no URL in any src or href.
+  EXPECT_EQ(html.find("src=\"http"), std::string::npos);
+  EXPECT_EQ(html.find("href=\"http"), std::string::npos);
+  std::string log;
+  const Json probe = Probe(dir, 1, &log, kReplayProbeTail);
+  ASSERT_TRUE(probe.is_object()) << log;
+  ASSERT_TRUE(probe.value("ready", false)) << probe.dump();
+  EXPECT_TRUE(probe["errors"].empty()) << probe.dump();
+  EXPECT_TRUE(ConsoleLines(log).empty()) << log;
+  EXPECT_TRUE(probe["resources"].empty()) << probe.dump();
+  EXPECT_EQ(probe["injected"], 0);
+  // The stand covers a good part of the view; moving the time moves it.
+  EXPECT_GT(probe["nonBackground"].get<double>(), 0.02) << probe.dump();
+  EXPECT_GT(probe["scrubChanged"].get<double>(), 0.0005) << probe.dump();
+  // Both time plots carry the replay's cursor.
+  EXPECT_EQ(probe["cursors"], 2);
+  EXPECT_EQ(probe["trialSelectOptions"],
+            Json({"trial 1", "trial 2", "trial 3"}));
+  // The pose shown is the recorded one: qpos interpolated from the CSV to
+  // the 16-bit storage's precision, and the body's drawn orientation is
+  // that quaternion (up to sign).
+  for (const auto& [key, csv] :
+       std::vector<std::pair<const char*, const char*>>{
+           {"first", "trial_001.csv"}, {"last", "trial_003.csv"}}) {
+    const Json& state = probe[key];
+    const double t = state["time"].get<double>();
+    EXPECT_NEAR(t, 1.9, 1e-9);
+    const std::vector<double> expected = QposAt(dir / csv, t);
+    ASSERT_EQ(expected.size(), 4u);
+    ASSERT_EQ(state["qpos"].size(), 4u);
+    const double sign =
+        state["bodyQuat"][0].get<double>() * expected[0] < 0 ? -1.0 : 1.0;
+    for (std::size_t j = 0; j < 4; ++j) {
+      EXPECT_NEAR(state["qpos"][j].get<double>(), expected[j], 1e-4) << key;
+      EXPECT_NEAR(sign * state["bodyQuat"][j].get<double>(), expected[j], 1e-4)
+          << key;
+    }
+  }
+  // Trials 1 and 3 differ there (learning), and the player shows it.
+  const std::vector<double> q1 = QposAt(dir / "trial_001.csv", 1.9);
+  const std::vector<double> q3 = QposAt(dir / "trial_003.csv", 1.9);
+  double recorded = 0, shown = 0;
+  for (std::size_t j = 0; j < 4; ++j) {
+    recorded = std::max(recorded, std::abs(q1[j] - q3[j]));
+    shown = std::max(shown, std::abs(probe["first"]["qpos"][j].get<double>() -
+                                     probe["last"]["qpos"][j].get<double>()));
+  }
+  EXPECT_GT(recorded, 1e-3);
+  EXPECT_NEAR(shown, recorded, 2e-4);
 }
 
 TEST_F(ReportBrowserTest, SweepPageLoadsRobustnessMapAndSorts) {

@@ -262,6 +262,121 @@ TEST_F(ReportTest, SweepPageNamesWorstCasesFirstWithRerunCommands) {
             std::string::npos);
 }
 
+// The cells of the table with `id`, row by row (the heading row first, its
+// <th> contents), markup removed.
+std::vector<std::vector<std::string>> TableCells(const std::string& html,
+                                                 const std::string& id) {
+  const std::size_t from = html.find("id=\"" + id + "\"");
+  const std::size_t to = html.find("</table>", from);
+  const std::string table = html.substr(from, to - from);
+  std::vector<std::vector<std::string>> rows;
+  const std::regex row("<tr>(.*?)</tr>");
+  const std::regex cell("<t[hd][^>]*>(.*?)</t[hd]>");
+  const std::regex tag("<[^>]*>");
+  for (auto r = std::sregex_iterator(table.begin(), table.end(), row);
+       r != std::sregex_iterator(); ++r) {
+    const std::string cells = (*r)[1];
+    std::vector<std::string> texts;
+    for (auto c = std::sregex_iterator(cells.begin(), cells.end(), cell);
+         c != std::sregex_iterator(); ++c) {
+      texts.push_back(std::regex_replace(std::string((*c)[1]), tag, ""));
+    }
+    rows.push_back(texts);
+  }
+  return rows;
+}
+
+// Yaw's first error is exactly zero in WriteRun and 1e-15 here: no ratio
+// over it, a dash saying why; a real first error keeps its ratio.
+TEST_F(ReportTest, NoRatioOverRoundOff) {
+  const std::string html = RunReportHtml(WriteRun("plain", "d").string());
+  EXPECT_NE(html.find("roll 0.5, pitch 0.5, yaw <abbr class=\"no-ratio\" "
+                      "title=\"trial 1's error (0 rad) is below 1e-09 rad, "
+                      "round-off: no meaningful ratio\">&ndash;</abbr>"),
+            std::string::npos)
+      << html;
+  Json trials = Json::array();
+  trials.push_back(
+      {{"error_2norm", {{"roll", 2e-15}, {"pitch", 1e-3}, {"yaw", 1.0}}}});
+  trials.push_back(
+      {{"error_2norm", {{"roll", 1e-3}, {"pitch", 1e-4}, {"yaw", nullptr}}}});
+  const std::string ratios = ChannelRatiosHtml(trials);
+  // 1e-3 / 2e-15 would read 5e+11: a dash.
+  EXPECT_EQ(ratios.find("5e+11"), std::string::npos);
+  EXPECT_NE(ratios.find("roll <abbr"), std::string::npos);
+  EXPECT_NE(ratios.find("pitch 0.1,"), std::string::npos);
+  EXPECT_NE(ratios.find("yaw <abbr class=\"no-ratio\" title=\"no error norm"),
+            std::string::npos);
+}
+
+// Every column of the run's table names its unit; a missing value is an
+// empty cell, never "nan"; a run with events says which cover each trial.
+TEST_F(ReportTest, TrialTableHasUnitsEmptyCellsAndEvents) {
+  const fs::path dir = WriteRun("plain", "d");
+  std::ifstream in(dir / "summary.json");
+  Json summary = Json::parse(in);
+  in.close();
+  summary["events"] = {{{"name", "gust <1>"}, {"from_trial", 2}}};
+  summary["trials"][0]["events"] = Json::array();
+  summary["trials"][1]["events"] = {"gust <1>"};
+  summary["trials"][1]["law_gain"] = nullptr;
+  std::ofstream(dir / "summary.json") << summary.dump();
+  const std::string html = RunReportHtml(dir.string());
+  const auto rows = TableCells(html, "trials-table");
+  ASSERT_EQ(rows.size(), 3u);
+  const std::vector<std::string>& headings = rows[0];
+  for (const std::string& heading : headings) {
+    EXPECT_NE(heading.find(" ("), std::string::npos) << "no unit: " << heading;
+  }
+  EXPECT_EQ(headings[7], "input 2-norm (N m)");
+  ASSERT_EQ(headings.back(), "events (covering the trial)");
+  EXPECT_EQ(rows[1].back(), "");
+  EXPECT_EQ(rows[2].back(), "gust &lt;1&gt;");
+  EXPECT_EQ(rows[1][6], "");   // yaw RMS null: empty
+  EXPECT_EQ(rows[2][10], "");  // law gain null: empty
+  EXPECT_EQ(rows[1][10], "12.5");
+  const std::regex nan(">\\s*nan\\s*<", std::regex::icase);
+  EXPECT_FALSE(std::regex_search(html, nan));
+  // Every heading says what it holds on hover.
+  EXPECT_EQ(html.find("<th title=\"click to sort\">"), std::string::npos);
+}
+
+TEST_F(ReportTest, SweepTableIsReadableAndShortensNumbers) {
+  const fs::path dir = root_ / "sweep";
+  fs::create_directories(dir);
+  Json odd = SweepCase(3, 0.300000000000004, 0.5, false);
+  odd["parameters"][0]["label"] = "0.300000000000004";
+  odd["measured"]["rate"] = nullptr;
+  const Json table = {{"name", "s"},
+                      {"mode", "grid"},
+                      {"keys", {"perturbation.inertia_scale"}},
+                      {"total_cases", 2},
+                      {"cases", {SweepCase(0, 2.0, 0.4, false), odd}}};
+  std::ofstream(dir / "sweep.json") << table.dump();
+  const std::string html = SweepReportHtml(dir.string(), {});
+  const auto rows = TableCells(html, "cases-table");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1][1], "[2, 1, 1]");  // "[2.000000, 1, 1]" in sweep.json
+  EXPECT_EQ(rows[2][1], "0.3");
+  EXPECT_EQ(html.find("0.300000000000004<"), std::string::npos);
+  EXPECT_EQ(rows[2][6], "");  // rate null: empty, not nan
+  const std::regex nan(">\\s*nan\\s*<", std::regex::icase);
+  EXPECT_FALSE(std::regex_search(html, nan));
+  // Tooltips on every heading; the re-run command wraps in a column of its
+  // own width; the table scrolls sideways rather than squeezing it.
+  const std::regex tooltip("<th title=\"[^\"]+ \\(click to sort\\)\">");
+  EXPECT_EQ(
+      std::distance(std::sregex_iterator(html.begin(), html.end(), tooltip),
+                    std::sregex_iterator()),
+      static_cast<long>(rows[0].size()));
+  EXPECT_NE(html.find("<td class=\"text cmd\"><code>hbird run"),
+            std::string::npos);
+  EXPECT_NE(html.find("td.cmd{min-width:26em"), std::string::npos);
+  EXPECT_NE(html.find("<div class=\"wide\">\n<table class=\"sortable\" "
+                      "id=\"cases-table\">"),
+            std::string::npos);
+}
+
 TEST_F(ReportTest, NotARunOrSweepDirectoryIsOneLineInputError) {
   const auto message = [](const std::string& directory) {
     try {
@@ -332,8 +447,35 @@ TEST(RatioChartTest, AgreeingPointsLieOnTheDiagonalAndSeriesAreEscaped) {
   EXPECT_NE(svg.find("&lt;law&gt;"), std::string::npos);
   EXPECT_NE(svg.find("b&amp;c"), std::string::npos);
   EXPECT_EQ(svg.find("<law>"), std::string::npos);
-  EXPECT_NE(svg.find("1 case(s) not drawn"), std::string::npos);
+  int left_out = 0;
+  PredictedVsMeasuredSvg(
+      {{"<law>", 0.1, 0.1}, {"b&c", 0.01, 0.5}, {"<law>", NAN, 0.2}},
+      &left_out);
+  EXPECT_EQ(left_out, 1);  // said in the caption, where nothing cuts it
   EXPECT_EQ(PredictedVsMeasuredSvg({{"x", NAN, 1.0}}), "");
+}
+
+// Series take robustness.png's colours in the order of their sorted names
+// (gnuplot's line types 1, 2, ...), whatever order the cases come in.
+TEST(RatioChartTest, SeriesColoursFollowRobustnessPlotOrder) {
+  const std::string svg =
+      PredictedVsMeasuredSvg({{"zeta", 0.1, 0.1}, {"alpha", 0.2, 0.2}});
+  const std::regex circle(
+      "<circle cx=\"([-0-9.]+)\" cy=\"[-0-9.]+\" r=\"4\" fill=\"([^\"]*)\" "
+      "fill-opacity");
+  std::vector<std::pair<double, std::string>> points;
+  for (auto c = std::sregex_iterator(svg.begin(), svg.end(), circle);
+       c != std::sregex_iterator(); ++c) {
+    points.emplace_back(std::stod((*c)[1]), (*c)[2]);
+  }
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0].second, "#009e73");  // zeta: second sorted, line type 2
+  EXPECT_EQ(points[1].second, "#9400d3");  // alpha: first, line type 1
+  // A long series name is cut in the legend and whole in its tooltip.
+  const std::string long_name(40, 'x');
+  const std::string chart = PredictedVsMeasuredSvg({{long_name, 0.1, 0.1}});
+  EXPECT_NE(chart.find("<title>" + long_name + "</title>"), std::string::npos);
+  EXPECT_EQ(chart.find(">" + long_name + "</text>"), std::string::npos);
 }
 
 }  // namespace
