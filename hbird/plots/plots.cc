@@ -484,8 +484,8 @@ std::vector<std::string> WriteRunPlots(const std::string& run_directory,
   }
   if (!time_series && notes != nullptr) {
     notes->push_back(
-        "tracking, error and input plots skipped: the run has no time series "
-        "(output.time_series is false)");
+        "tracking.png and input.png skipped, error.png too (and their "
+        "SVGs): the run has no time series (output.time_series is false)");
   }
   return written;
 }

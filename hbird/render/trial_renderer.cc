@@ -26,6 +26,8 @@ constexpr double kArrowWidthM = 0.012;
 // tracking is perfect; no more, or its rim alone would look like an error.
 constexpr double kGhostScale = 1.0;
 constexpr double kGhostMarginM = 0.0005;
+constexpr int kFontCharPx = 8;      // mjFONT_NORMAL at font scale 100, about
+constexpr int kTitleHeightPx = 34;  // a line of mjFONT_BIG and its margin
 
 // q = Rz(yaw) Ry(pitch) Rx(roll), MuJoCo's (w, x, y, z).
 void ZyxEulerToQuat(const std::array<double, 3>& rpy, mjtNum quat[4]) {
@@ -320,20 +322,45 @@ void TrialRenderer::DrawPlot(const TrialReplay& pane, std::size_t last_sample,
   }
 }
 
+namespace {
+
+// "trial 1 (before learning)", "trial 16 (after learning)".
+std::string PaneTitle(int trial) {
+  return trial == 1 ? std::string("trial 1 (before learning)")
+                    : fmt::format("trial {} (after learning)", trial);
+}
+
+std::string FitText(const std::string& text, std::size_t max_chars) {
+  if (text.size() <= max_chars) return text;
+  std::size_t cut = max_chars > 3 ? max_chars - 3 : 0;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) {
+    --cut;  // not inside a UTF-8 sequence
+  }
+  return text.substr(0, cut) + "...";
+}
+
+}  // namespace
+
 void TrialRenderer::DrawText(const TrialReplay::Sample& sample,
                              const TrialReplay& pane, double time_s,
                              const mjrRect& viewport,
                              const std::vector<int>& channels) {
   // The running 2-norm is sqrt(sum of e^2 over the samples so far), not the
-  // error now: both are shown, each named for what it is. Few lines, so the
-  // text leaves the vehicle in view.
-  std::string names = "scenario\ntrial, time";
-  std::string values =
-      fmt::format("{} ({})\n{} / {}, {:.2f} s", labels_.scenario, labels_.law,
-                  pane.record().trial, labels_.trials_total, time_s);
+  // error now: both are shown, each named for what it is, one per row so
+  // a row fits a half-width pane (320 px of a 640 px side-by-side frame;
+  // MuJoCo's normal font is about 8 px a character): the names column is
+  // at most 20 characters, the values are cut to what is left.
+  const std::size_t value_chars = static_cast<std::size_t>(
+      std::max(8, (viewport.width - 20 * kFontCharPx - 24) / kFontCharPx));
+  std::string names = "scenario\nlaw\ntrial, t";
+  std::string values = fmt::format(
+      "{}\n{}\n{} of {}, {:.2f} s", FitText(labels_.scenario, value_chars),
+      FitText(labels_.law, value_chars), pane.record().trial,
+      labels_.trials_total, time_s);
   for (int c : channels) {
-    names += fmt::format("\n{} e(t), running ||e||_2", kChannelNames[c]);
-    values += fmt::format("\n{:+.3f}, {:.3g} rad", sample.error_rad[c],
+    names += fmt::format("\n{} e(t)\n{} ||e||_2 so far", kChannelNames[c],
+                         kChannelNames[c]);
+    values += fmt::format("\n{:+.3f} rad\n{:.3g} rad", sample.error_rad[c],
                           sample.error_2norm_so_far[c]);
   }
   const double force = mju_norm3(sample.wrench.data());
@@ -343,8 +370,22 @@ void TrialRenderer::DrawText(const TrialReplay::Sample& sample,
     values += force > 0 ? fmt::format("\n{:.3g} N", force)
                         : fmt::format("\n{:.3g} N m", torque);
   }
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, names.c_str(),
+  // Which trial the pane is, before or after learning, large at the top;
+  // the numbers under it.
+  mjr_overlay(mjFONT_BIG, mjGRID_TOPLEFT, viewport,
+              PaneTitle(pane.record().trial).c_str(), nullptr,
+              context_.context());
+  const mjrRect below_title{viewport.left, viewport.bottom, viewport.width,
+                            std::max(0, viewport.height - kTitleHeightPx)};
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, below_title, names.c_str(),
               values.c_str(), context_.context());
+}
+
+void TrialRenderer::DrawLegend(const mjrRect& above_plot) {
+  // What the colours mean: nothing in the model is magenta or orange.
+  mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, above_plot,
+              "magenta ghost\norange arrow",
+              "reference attitude r(t)\ndisturbance force", context_.context());
 }
 
 void TrialRenderer::RenderPane(const TrialReplay& pane,
@@ -376,6 +417,13 @@ void TrialRenderer::RenderPane(const TrialReplay& pane,
         viewport.left + viewport.width - plot_width - viewport.width * 2 / 100,
         viewport.bottom + viewport.height * 2 / 100, plot_width, plot_height};
     DrawPlot(pane, sample.sample_index, plot, channels, range_rad);
+    if (content.overlay) {
+      // Beside the plot in a wide pane, above it in a tall one.
+      DrawLegend(wide ? mjrRect{viewport.left, viewport.bottom,
+                                viewport.width - plot_width, viewport.height}
+                      : mjrRect{viewport.left, plot.bottom + plot_height + 4,
+                                viewport.width, viewport.height - plot_height});
+    }
   }
   if (content.overlay) DrawText(sample, pane, time_s, viewport, channels);
 }

@@ -107,6 +107,7 @@ class TrialRenderer {
   void DrawText(const TrialReplay::Sample& sample, const TrialReplay& pane,
                 double time_s, const mjrRect& viewport,
                 const std::vector<int>& channels);
+  void DrawLegend(const mjrRect& above_plot);
 
   const mjModel* model_;
   RenderSettings settings_;

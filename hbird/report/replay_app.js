@@ -161,8 +161,10 @@ function bodySet(ghostColour) {
   };
 }
 const mainSet = bodySet(null);
-const ghostSet = bodySet(0x3b7dd8);
-const referenceSet = bodySet(0x2ca02c);
+// Colours no part of the model has (its props are blue and green); the
+// reference is magenta as in hbird's videos.
+const ghostSet = bodySet(0x303030);
+const referenceSet = bodySet(0xff26d9);
 const gustArrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 0.2, 0xff7f0e, 0.05, 0.03);
 scene.add(gustArrow);
 

@@ -3,12 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <regex>
 
 #include "hbird/base/numeric_csv.h"
+#include "hbird/base/text_file.h"
 #include "hbird/report/html_text.h"
 #include "hbird/report/report_directory.h"
 
@@ -34,10 +36,66 @@ std::string ReplayTrialLabel(const Json& summary, int trial) {
                         : fmt::format("trial {} ({} starts)", trial, starts);
 }
 
+// The named columns of a trial CSV (hbird's own: a header row, then one
+// number per cell). Only those cells are parsed (std::from_chars): the
+// replay reads 10 of about 30 columns, and this is most of the time the
+// replay adds to a run. Throws CsvError on a missing column or a cell that
+// is not a finite number (a diverged trial's empty cells).
 std::vector<std::vector<double>> ReplayColumns(
-    const NumericCsv& csv, const std::vector<std::string>& names) {
-  std::vector<std::vector<double>> columns;
-  for (const std::string& name : names) columns.push_back(csv.Column(name));
+    const std::string& text, const std::string& source,
+    const std::vector<std::string>& names) {
+  std::size_t at = text.find('\n');
+  if (at == std::string::npos) throw CsvError(source + ": no header row");
+  std::vector<std::string> header;
+  for (std::size_t from = 0; from <= at;) {
+    std::size_t comma = text.find(',', from);
+    if (comma == std::string::npos || comma > at) comma = at;
+    std::string name = text.substr(from, comma - from);
+    if (!name.empty() && name.back() == '\r') name.pop_back();
+    header.push_back(name);
+    from = comma + 1;
+  }
+  std::vector<int> wanted(header.size(), -1);  // header column -> output
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    const auto it = std::find(header.begin(), header.end(), names[j]);
+    if (it == header.end()) {
+      throw CsvError(fmt::format("{}: no column {}", source, names[j]));
+    }
+    wanted[it - header.begin()] = static_cast<int>(j);
+  }
+  std::vector<std::vector<double>> columns(names.size());
+  int line = 1;
+  for (std::size_t from = at + 1; from < text.size();) {
+    std::size_t end = text.find('\n', from);
+    if (end == std::string::npos) end = text.size();
+    ++line;
+    if (end > from) {
+      std::size_t cell = from;
+      for (std::size_t j = 0; j < header.size(); ++j) {
+        std::size_t stop = text.find(',', cell);
+        if (stop == std::string::npos || stop > end) stop = end;
+        if (wanted[j] >= 0) {
+          double value = 0.0;
+          const auto [ptr, ec] =
+              std::from_chars(text.data() + cell, text.data() + stop, value);
+          if (ec != std::errc() || !std::isfinite(value) ||
+              ptr == text.data() + cell) {
+            throw CsvError(fmt::format("{}:{}: column {}: expected a number",
+                                       source, line, header[j]));
+          }
+          columns[wanted[j]].push_back(value);
+        }
+        cell = stop + 1;
+        if (stop == end) break;
+      }
+    }
+    from = end + 1;
+  }
+  for (const std::vector<double>& column : columns) {
+    if (column.size() != columns[0].size()) {
+      throw CsvError(source + ": rows of different lengths");
+    }
+  }
   return columns;
 }
 
@@ -117,24 +175,34 @@ ReplayData ReadReplayData(const std::string& directory, const Json& summary) {
     if (!std::regex_match(name, match, kTrialFile)) continue;
     const int trial = std::stoi(match[1]);
     try {
-      const NumericCsv csv =
-          ReadNumericCsv((fs::path(directory) / name).string());
-      const std::vector<double>& time = csv.Column("t_s");
+      const std::string path = (fs::path(directory) / name).string();
+      const std::string text =
+          ReadTextFile(path, kMaxNumericCsvBytes, "trial time series");
+      std::vector<std::string> columns = {"t_s"};
+      columns.insert(columns.end(), qpos_names.begin(), qpos_names.end());
+      for (const char* column :
+           {"r_roll_rad", "r_pitch_rad", "r_yaw_rad", "fx_n", "fy_n", "fz_n"}) {
+        columns.push_back(column);
+      }
+      const std::vector<std::vector<double>> values =
+          ReplayColumns(text, name, columns);
+      const auto range = [&](std::size_t first, std::size_t count) {
+        return std::vector<std::vector<double>>(values.begin() + first,
+                                                values.begin() + first + count);
+      };
+      const std::vector<double>& time = values[0];
       if (time.size() < 2) throw CsvError(name + ": fewer than two samples");
-      Json entry = {
-          {"trial", trial},
-          {"label", ReplayTrialLabel(summary, trial)},
-          {"samples", time.size()},
-          {"t0", time.front()},
-          // Uniform ILC samples: the player needs no time column.
-          {"dt", (time.back() - time.front()) / (time.size() - 1.0)},
-          {"qpos", QuantisedColumns(ReplayColumns(csv, qpos_names))},
-          {"reference", QuantisedColumns(ReplayColumns(
-                            csv, {"r_roll_rad", "r_pitch_rad", "r_yaw_rad"}))},
-          {"force",
-           QuantisedColumns(ReplayColumns(csv, {"fx_n", "fy_n", "fz_n"}))}};
+      Json entry = {{"trial", trial},
+                    {"label", ReplayTrialLabel(summary, trial)},
+                    {"samples", time.size()},
+                    {"t0", time.front()},
+                    // Uniform ILC samples: the player needs no time column.
+                    {"dt", (time.back() - time.front()) / (time.size() - 1.0)},
+                    {"qpos", QuantisedColumns(range(1, nq))},
+                    {"reference", QuantisedColumns(range(1 + nq, 3))},
+                    {"force", QuantisedColumns(range(4 + nq, 3))}};
       trials.push_back(std::move(entry));
-    } catch (const CsvError& csv_error) {
+    } catch (const std::runtime_error& csv_error) {
       // A diverged trial's file has empty cells: not replayable.
       data.notes.push_back(
           fmt::format("trial {} not replayed: {}", trial, csv_error.what()));

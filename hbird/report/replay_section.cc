@@ -35,8 +35,8 @@ constexpr const char* kReplayFrame = R"(<div id="replay-root" class="replay">
 <label><input type="checkbox" id="replay-gust" checked> disturbance force</label>
 </div>
 <p class="replay-legend"><span class="swatch" style="background:#4a5a6a"></span> the chosen trial (the model's colours) &nbsp;
-<span class="swatch" style="background:#3b7dd8;opacity:.5"></span> ghost: the second trial &nbsp;
-<span class="swatch" style="background:#2ca02c;opacity:.5"></span> reference attitude r(t) &nbsp;
+<span class="swatch" style="background:#303030;opacity:.45"></span> ghost: the second trial (grey) &nbsp;
+<span class="swatch" style="background:#ff26d9;opacity:.45"></span> reference attitude r(t) (magenta) &nbsp;
 <span class="swatch" style="background:#ff7f0e"></span> disturbance force (arrow, length to scale of the trial's largest)</p>
 <pre id="replay-state" hidden></pre>
 </div>

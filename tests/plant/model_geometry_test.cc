@@ -73,15 +73,20 @@ TEST(ModelGeometryTest, ExportedTreePosesGeomsAsMuJoCoDoes) {
     world.push_back(frame);
   }
   // Geoms are exported in model order, skipping the left-out ones: match
-  // them to MuJoCo's by body and local position.
+  // them to MuJoCo's by body and local pose.
   int matched = 0;
   for (const Json& geom : geometry["geoms"]) {
     const int body = geom["body"].get<int>();
     const Eigen::Vector3d local = Vec(geom["pos"]);
     for (int g = 0; g < m->ngeom; ++g) {
       if (m->geom_bodyid[g] != body) continue;
+      // Two arms share a centre: the local orientation tells them apart.
+      const Eigen::Quaterniond mujoco_local(
+          m->geom_quat[4 * g], m->geom_quat[4 * g + 1], m->geom_quat[4 * g + 2],
+          m->geom_quat[4 * g + 3]);
       if ((Eigen::Map<const Eigen::Vector3d>(m->geom_pos + 3 * g) - local)
-              .norm() > 1e-12) {
+                  .norm() > 1e-12 ||
+          mujoco_local.angularDistance(Quat(geom["quat"])) > 1e-9) {
         continue;
       }
       const Eigen::Vector3d expected(data->geom_xpos + 3 * g);

@@ -227,19 +227,15 @@ class ReportBrowserTest : public ::testing::Test {
   std::vector<std::string> ChromiumArguments(
       const fs::path& page, const std::vector<std::string>& extra) const {
     std::vector<std::string> arguments = {
-        Chromium(),
-        "--headless=new",
-        "--disable-gpu",
-        "--no-sandbox",
-        "--no-first-run",
-        "--disable-background-networking",
-        "--disable-component-update",
+        Chromium(), "--headless=new",
+        // WebGL (the replay) in software: SwiftShader through ANGLE.
+        "--use-gl=angle", "--use-angle=swiftshader",
+        "--enable-unsafe-swiftshader", "--no-sandbox", "--no-first-run",
+        "--disable-background-networking", "--disable-component-update",
         "--disable-sync",
         "--host-resolver-rules=MAP * ~NOTFOUND",  // no network, whatever asks
-        "--hide-scrollbars",
-        "--autoplay-policy=no-user-gesture-required",
-        "--enable-logging=stderr",
-        "--v=0",
+        "--hide-scrollbars", "--autoplay-policy=no-user-gesture-required",
+        "--enable-logging=stderr", "--v=0",
         "--user-data-dir=" + (root_ / "profile").string(),
         "--window-size=" + std::to_string(kWindowWidthPx) + "," +
             std::to_string(kWindowHeightPx)};
@@ -249,13 +245,21 @@ class ReportBrowserTest : public ::testing::Test {
   }
 
   // Console messages the page itself logged (Chromium logs them as CONSOLE).
+  // The GL driver's performance notes about reading pixels back are the
+  // probe's doing (it reads the canvas), not the page's: left out.
   static std::vector<std::string> ConsoleLines(const std::string& log) {
     std::vector<std::string> lines;
     std::size_t at = 0;
     while (at < log.size()) {
       const std::size_t end = std::min(log.find('\n', at), log.size());
       const std::string line = log.substr(at, end - at);
-      if (line.find(":CONSOLE") != std::string::npos) lines.push_back(line);
+      const bool probe_readback =
+          line.find("GL Driver Message (OpenGL, Performance") !=
+              std::string::npos &&
+          line.find("GPU stall due to ReadPixels") != std::string::npos;
+      if (line.find(":CONSOLE") != std::string::npos && !probe_readback) {
+        lines.push_back(line);
+      }
       at = end + 1;
     }
     return lines;

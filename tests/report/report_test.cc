@@ -15,6 +15,8 @@
 
 #include "hbird/report/html_text.h"
 #include "hbird/report/ratio_chart.h"
+#include "hbird/report/replay_data.h"
+#include "hbird/report/replay_section.h"
 #include "hbird/report/report_directory.h"
 #include "hbird/report/run_report.h"
 #include "hbird/report/sweep_report.h"
@@ -375,6 +377,105 @@ TEST_F(ReportTest, SweepTableIsReadableAndShortensNumbers) {
   EXPECT_NE(html.find("<div class=\"wide\">\n<table class=\"sortable\" "
                       "id=\"cases-table\">"),
             std::string::npos);
+}
+
+// Base64 back to bytes (RFC 4648, padded), independent of the encoder.
+std::string FromBase64(const std::string& text) {
+  const std::string alphabet =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string bytes;
+  unsigned buffer = 0;
+  int bits = 0;
+  for (char c : text) {
+    if (c == '=') break;
+    buffer = buffer << 6 | static_cast<unsigned>(alphabet.find(c));
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      bytes += static_cast<char>((buffer >> bits) & 0xff);
+    }
+  }
+  return bytes;
+}
+
+// What the player decodes is the recorded value to within half a step of
+// 16 bits of the column's largest magnitude.
+TEST(ReplayDataTest, QuantisedColumnsDecodeToTheValuesWithinHalfAStep) {
+  const std::vector<std::vector<double>> columns = {
+      {0.0, 0.5, -1.0, 0.25}, {1e-6, -3e-6, 2e-6, 0.0}, {0.0, 0.0, 0.0, 0.0}};
+  const Json quantised = QuantisedColumns(columns);
+  ASSERT_EQ(quantised["count"], 3);
+  const std::string bytes = FromBase64(quantised["data"].get<std::string>());
+  ASSERT_EQ(bytes.size(), 4u * 3u * 2u);
+  for (std::size_t n = 0; n < 4; ++n) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      const std::size_t at = 2 * (n * 3 + j);
+      const auto raw = static_cast<std::int16_t>(
+          static_cast<unsigned char>(bytes[at]) |
+          static_cast<unsigned char>(bytes[at + 1]) << 8);
+      const double scale = quantised["scale"][j].get<double>();
+      EXPECT_LE(std::abs(raw * scale - columns[j][n]), 0.5 * scale + 1e-18)
+          << n << " " << j;
+    }
+  }
+  // Full range used: the largest magnitude is 32767 steps.
+  EXPECT_DOUBLE_EQ(quantised["scale"][0].get<double>(), 1.0 / 32767);
+  EXPECT_DOUBLE_EQ(quantised["scale"][1].get<double>(), 3e-6 / 32767);
+}
+
+TEST(ReplayDataTest, UserTextCannotCloseTheDataScript) {
+  const std::string text =
+      ScriptSafeJson(Json{{"label", "</script><script>alert(1)</script>&"}});
+  EXPECT_EQ(text.find('<'), std::string::npos);
+  EXPECT_EQ(text.find('>'), std::string::npos);
+  EXPECT_EQ(text.find('&'), std::string::npos);
+  // Still the same JSON.
+  EXPECT_EQ(Json::parse(text)["label"], "</script><script>alert(1)</script>&");
+}
+
+TEST_F(ReportTest, ReplayReadsGeometryAndTrialsAndSaysWhatItLeavesOut) {
+  const fs::path dir = WriteRun("plain", "d");
+  std::ifstream in(dir / "summary.json");
+  Json summary = Json::parse(in);
+  summary["events"] = {{{"name", "gust"}, {"from_trial", 2}}};
+  // Without model_geometry.json: no replay, and the page says why.
+  EXPECT_NE(ReadReplayData(dir.string(), summary)
+                .problem.find("no model_geometry.json"),
+            std::string::npos);
+  std::ofstream(dir / "model_geometry.json")
+      << R"({"format":"hbird-model-geometry-1","nq":4,"bodies":[],"geoms":[],"cameras":[]})";
+  const std::string header =
+      "t_s,r_roll_rad,r_pitch_rad,r_yaw_rad,y_roll_rad,qpos_0,qpos_1,qpos_2,"
+      "qpos_3,fx_n,fy_n,fz_n\n";
+  std::ofstream(dir / "trial_001.csv") << header
+                                       << "0,0,0,0,0,1,0,0,0,0,0,0\n"
+                                          "0.01,0.1,0,0,0,0.99,0.1,0,0,2,0,0\n"
+                                          "0.02,0.2,0,0,0,0.98,0.2,0,0,0,0,0\n";
+  // A diverged trial: empty cells.
+  std::ofstream(dir / "trial_002.csv") << header
+                                       << "0,0,0,0,0,1,0,0,0,0,0,0\n"
+                                          "0.01,0.1,0,0,0,,,,,0,0,0\n";
+  const ReplayData data = ReadReplayData(dir.string(), summary);
+  ASSERT_EQ(data.problem, "");
+  ASSERT_EQ(data.json["trials"].size(), 1u);
+  const Json& trial = data.json["trials"][0];
+  EXPECT_EQ(trial["trial"], 1);
+  EXPECT_EQ(trial["samples"], 3);
+  EXPECT_DOUBLE_EQ(trial["dt"].get<double>(), 0.01);
+  EXPECT_EQ(trial["qpos"]["count"], 4);
+  EXPECT_DOUBLE_EQ(trial["force"]["scale"][0].get<double>(), 2.0 / 32767);
+  ASSERT_EQ(data.notes.size(), 1u);
+  EXPECT_NE(data.notes[0].find("trial 2 not replayed"), std::string::npos);
+  EXPECT_EQ(data.json["event_trials"], Json({2}));
+}
+
+TEST_F(ReportTest, ThreeJsBecomesOneConstantWithItsExports) {
+  if (!ReplayAvailable()) GTEST_SKIP() << "built without three.js";
+  const std::string code = ThreeJsAsConstant();
+  EXPECT_EQ(code.find("export{"), std::string::npos);
+  EXPECT_NE(code.find("const THREE={"), std::string::npos);
+  EXPECT_NE(code.find("WebGLRenderer:"), std::string::npos);
+  EXPECT_NE(code.find("Quaternion:"), std::string::npos);
 }
 
 TEST_F(ReportTest, NotARunOrSweepDirectoryIsOneLineInputError) {
