@@ -25,6 +25,7 @@ nav:
       - Fitting to measured data: how-to/fitting.md
       - Videos and plots: how-to/videos-and-plots.md
       - Reports: how-to/reports.md
+      - The report page and replay: reports.md
   - Reference:
       - Shipped scenarios: reference/scenarios.md
       - Scenario keys: reference/scenario-keys.md

@@ -4,6 +4,7 @@ add_library(hbird_plant STATIC
   controller_model.cc
   mjcf_error.cc
   mjcf_loader.cc
+  model_geometry.cc
   mujoco_handles.cc
   plant.cc
   plant_linearisation.cc
@@ -17,6 +18,7 @@ target_compile_options(hbird_plant PRIVATE ${HBIRD_WARNINGS})
 hbird_install_part(plant HEADERS
   controller_model.h
   mjcf_loader.h
+  model_geometry.h
   mujoco_handles.h
   plant.h
   plant_linearisation.h
