@@ -35,6 +35,7 @@ hbird_part_tests(laws SOURCES
   laws/law_config_test.cc
   laws/learning_laws_test.cc
   laws/plugin_test.cc
+  laws/point_to_point_test.cc
   laws/predicted_convergence_test.cc
   LIBS hbird_laws)
 hbird_part_tests(reference SOURCES

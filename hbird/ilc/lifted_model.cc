@@ -199,17 +199,22 @@ double LargestSingularValue(const LiftedModel& g, int max_iterations,
     Eigen::VectorXd alpha = Eigen::VectorXd::Zero(dimension);
     Eigen::VectorXd beta = Eigen::VectorXd::Zero(dimension);
     int steps = 0;
+    double scale = 0.0;  // largest |alpha|: the size of G^T G seen so far
     for (; steps < dimension; ++steps) {
       Eigen::VectorXd w = g.Adjoint(g.Apply(basis.col(steps)));
       ++products;
       alpha(steps) = basis.col(steps).dot(w);
+      scale = std::max(scale, std::abs(alpha(steps)));
       // Full re-orthogonalisation, twice: cheap at this dimension.
       for (int pass = 0; pass < 2; ++pass) {
         const auto previous = basis.leftCols(steps + 1);
         w -= previous * (previous.transpose() * w);
       }
       beta(steps) = w.norm();
-      if (beta(steps) <= 1e-14 * std::abs(alpha(steps))) {
+      // Relative to the operator, not to this step's alpha: a rank-deficient
+      // G (point-to-point, task_lifted_model.h) reaches its null space, where
+      // alpha is round-off too and w / beta would be noise, not Krylov.
+      if (beta(steps) <= 1e-12 * scale) {
         ++steps;  // invariant subspace: the Ritz values are exact
         beta(steps - 1) = 0.0;
         break;

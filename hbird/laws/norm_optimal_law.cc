@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "hbird/ilc/task_lifted_model.h"
+
 namespace hbird {
 namespace {
 
@@ -161,12 +163,26 @@ std::vector<std::string> NormOptimalLaw::Reset(const LiftedModel& model) {
   gramian_.resize(0, 0);
   updates_ = 0;
   last_scale_ = 1.0;
+  // A point-to-point task: the weighted operator S G; a uniform weight is
+  // the plain problem (S = I), solved on the base model as before.
+  const TaskLiftedModel* task = TaskOf(model);
+  const LiftedModel* law_model = &model;
+  output_scale_.resize(0);
+  if (task != nullptr) {
+    if (task->uniform_weight()) {
+      law_model = &task->base();
+    } else {
+      output_scale_ = task->output_scale();
+    }
+  }
+  const LiftedModel& plain = task != nullptr ? task->base() : model;
   if (solver_ == NormOptimalSolver::kRiccati &&
-      dynamic_cast<const StateSpaceLiftedModel*>(&model) == nullptr) {
+      dynamic_cast<const StateSpaceLiftedModel*>(&plain) == nullptr) {
     throw std::invalid_argument(
         "norm-optimal: solver riccati needs a state-space lifted model");
   }
-  model_ = &model;
+  model_ = law_model;
+  riccati_model_ = &plain;
   try {
     Factorise(1.0);
   } catch (...) {
@@ -183,10 +199,11 @@ void NormOptimalLaw::Factorise(double scale) {
   const int num_samples = model.num_samples();
   factored_scale_ = scale;
   if (solver_ == NormOptimalSolver::kRiccati) {
-    const auto& state_space = dynamic_cast<const StateSpaceLiftedModel&>(model);
+    const auto& state_space =
+        dynamic_cast<const StateSpaceLiftedModel&>(*riccati_model_);
     riccati_ = std::make_unique<NormOptimalRiccatiSolver>(
         state_space.model(), num_samples, model.relative_degrees(), q_ * scale,
-        r_);
+        r_, output_scale_);
     return;
   }
   Eigen::MatrixXd normal;
@@ -194,7 +211,18 @@ void NormOptimalLaw::Factorise(double scale) {
     // (Q^1/2 G)^T (Q^1/2 G), lower triangle.
     const Eigen::MatrixXd weighted_g =
         q_lifted_.cwiseSqrt().asDiagonal() * model.ToDense();
-    if (IsBlockToeplitz(weighted_g, p, m)) {
+    if (output_scale_.size() != 0) {
+      // Point-to-point: only the weighted rows count (few, for instants).
+      std::vector<int> rows;
+      for (int i = 0; i < output_scale_.size(); ++i) {
+        if (output_scale_(i) != 0.0) rows.push_back(i);
+      }
+      normal = Eigen::MatrixXd::Zero(weighted_g.cols(), weighted_g.cols());
+      if (!rows.empty()) {
+        normal.selfadjointView<Eigen::Lower>().rankUpdate(
+            weighted_g(rows, Eigen::all).transpose());
+      }
+    } else if (IsBlockToeplitz(weighted_g, p, m)) {
       normal = ToeplitzGramian(weighted_g, p, m);
     } else {
       normal = Eigen::MatrixXd::Zero(weighted_g.cols(), weighted_g.cols());

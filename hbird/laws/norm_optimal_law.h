@@ -10,6 +10,10 @@
 // fixed weight the error map is one symmetric contraction and ||e_k|| is
 // log-convex (the per-trial ratio never falls); a growing Q_k makes later
 // trials contract faster, as Table 3's NO-ILC curve does over trials 1-6.
+//
+// Point-to-point (task_lifted_model.h): on a task with tracking weight w the
+// law minimises ||S (e_k - G du)||_Q^2 + ||du||_R^2, Q(t) = q_c w(t), in both
+// solvers; the error it is handed is the weighted S e.
 #ifndef HBIRD_LAWS_NORM_OPTIMAL_LAW_H_
 #define HBIRD_LAWS_NORM_OPTIMAL_LAW_H_
 
@@ -61,7 +65,11 @@ class NormOptimalLaw final : public LearningLaw {
   // Factorises R + scale G^T Q G (dense: from the kept gramian_).
   void Factorise(double scale);
 
+  // The operator the law learns on (a task's S G, or the plain model) and
+  // the plain model the Riccati solver simulates.
   const LiftedModel* model_ = nullptr;
+  const LiftedModel* riccati_model_ = nullptr;
+  Eigen::VectorXd output_scale_;  // sqrt(w) of a point-to-point task, or empty
   int updates_ = 0;              // since Reset
   double factored_scale_ = 1.0;  // the Q_k / Q the factor holds
   double last_scale_ = 1.0;      // the Q_k / Q of the last Update

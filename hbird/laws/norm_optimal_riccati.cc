@@ -10,11 +10,12 @@ namespace hbird {
 NormOptimalRiccatiSolver::NormOptimalRiccatiSolver(
     const DiscreteLinearModel& model, int num_samples,
     std::vector<int> relative_degrees, const Eigen::VectorXd& q,
-    const Eigen::VectorXd& r)
+    const Eigen::VectorXd& r, Eigen::VectorXd output_scale)
     : model_(model),
       num_samples_(num_samples),
       relative_degrees_(std::move(relative_degrees)),
-      q_(q) {
+      q_(q),
+      output_scale_(std::move(output_scale)) {
   CheckDimensions(model_);
   const int n = model_.num_states();
   const int m = model_.num_inputs();
@@ -27,6 +28,12 @@ NormOptimalRiccatiSolver::NormOptimalRiccatiSolver(
   }
   if (!(q_.minCoeff() > 0.0) || !(r.minCoeff() > 0.0)) {
     throw std::invalid_argument("norm-optimal riccati: q and r must be > 0");
+  }
+  if (output_scale_.size() != 0 &&
+      (output_scale_.size() != num_samples_ * p ||
+       !(output_scale_.array() >= 0.0).all())) {
+    throw std::invalid_argument(
+        "norm-optimal riccati: output scale needs N p elements >= 0");
   }
   last_time_ =
       num_samples_ - 1 +
@@ -42,7 +49,14 @@ NormOptimalRiccatiSolver::NormOptimalRiccatiSolver(
     for (int c = 0; c < p; ++c) {
       const int sample = time - relative_degrees_[c];
       if (sample >= 0 && sample < num_samples_) {
-        *weight += q_(c) * model_.c.row(c).transpose() * model_.c.row(c);
+        if (output_scale_.size() == 0) {
+          *weight += q_(c) * model_.c.row(c).transpose() * model_.c.row(c);
+        } else {
+          const double scale = output_scale_(sample * p + c);
+          if (scale == 0.0) continue;  // a free sample adds nothing
+          *weight += (q_(c) * scale * scale) * model_.c.row(c).transpose() *
+                     model_.c.row(c);
+        }
       }
     }
   };
@@ -78,7 +92,11 @@ void NormOptimalRiccatiSolver::AddMeasuredTerm(int time,
   for (int c = 0; c < p; ++c) {
     const int sample = time - relative_degrees_[c];
     if (sample >= 0 && sample < num_samples_) {
-      *costate += (q_(c) * error(sample * p + c)) * model_.c.row(c).transpose();
+      const double weighted =
+          output_scale_.size() == 0
+              ? q_(c) * error(sample * p + c)
+              : q_(c) * output_scale_(sample * p + c) * error(sample * p + c);
+      *costate += weighted * model_.c.row(c).transpose();
     }
   }
 }
