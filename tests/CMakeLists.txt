@@ -32,6 +32,7 @@ hbird_part_tests(ilc SOURCES
   ilc/linear_model_test.cc
   LIBS hbird_ilc)
 hbird_part_tests(laws SOURCES
+  laws/constrained_law_test.cc
   laws/law_config_test.cc
   laws/learning_laws_test.cc
   laws/plugin_test.cc

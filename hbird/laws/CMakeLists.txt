@@ -3,6 +3,8 @@
 # plugins (a C ABI, a header-only C++ adapter, the dlopen loader). Eigen only
 # (plus the C library's dlopen).
 add_library(hbird_laws STATIC
+  box_constrained_riccati.cc
+  constrained_norm_optimal_law.cc
   d_type_law.cc
   error_feedback_law.cc
   gradient_law.cc
@@ -23,6 +25,8 @@ target_compile_options(hbird_laws PRIVATE ${HBIRD_WARNINGS})
 
 # Installed as hbird::laws (hbirdConfig.cmake), headers under include/hbird/laws.
 hbird_install_part(laws HEADERS
+  box_constrained_riccati.h
+  constrained_norm_optimal_law.h
   d_type_law.h
   error_feedback_law.h
   gradient_law.h

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "hbird/laws/constrained_norm_optimal_law.h"
 #include "hbird/laws/d_type_law.h"
 #include "hbird/laws/gradient_law.h"
 #include "hbird/laws/gradient_optimal_law.h"
@@ -21,6 +22,7 @@ LawRegistry LawRegistry::Builtin() {
   registry.Register(LawInfoOf<GradientLaw>());
   registry.Register(LawInfoOf<GradientOptimalLaw>());
   registry.Register(LawInfoOf<NormOptimalLaw>());
+  registry.Register(LawInfoOf<ConstrainedNormOptimalLaw>());
   return registry;
 }
 

@@ -1,0 +1,289 @@
+#include "hbird/laws/box_constrained_riccati.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "hbird/ilc/lifted_model.h"
+
+namespace hbird {
+namespace {
+
+constexpr int kMaxNewtonIterations = 60;
+constexpr double kArmijo = 1e-4;  // sufficient-decrease fraction
+
+Eigen::VectorXd Clamp(const Eigen::VectorXd& x, const Eigen::VectorXd& lower,
+                      const Eigen::VectorXd& upper) {
+  return x.cwiseMax(lower).cwiseMin(upper);
+}
+
+}  // namespace
+
+BoxConstrainedRiccatiSolver::BoxConstrainedRiccatiSolver(
+    const DiscreteLinearModel& model, int num_samples,
+    std::vector<int> relative_degrees, const Eigen::VectorXd& q,
+    const Eigen::VectorXd& r, Eigen::VectorXd output_scale)
+    : model_(model),
+      num_samples_(num_samples),
+      relative_degrees_(std::move(relative_degrees)),
+      q_(q),
+      r_(r),
+      output_scale_(std::move(output_scale)) {
+  CheckDimensions(model_);
+  const int m = model_.num_inputs();
+  const int p = model_.num_outputs();
+  if (num_samples_ < 1 || static_cast<int>(relative_degrees_.size()) != p ||
+      q_.size() != p || r_.size() != m) {
+    throw std::invalid_argument(
+        "constrained norm-optimal: need N >= 1 and one relative degree and q "
+        "per output, one r per input");
+  }
+  if (!(q_.minCoeff() > 0.0) || !(r_.minCoeff() > 0.0)) {
+    throw std::invalid_argument(
+        "constrained norm-optimal: q and r must be > 0");
+  }
+  if (output_scale_.size() != 0 && output_scale_.size() != num_samples_ * p) {
+    throw std::invalid_argument(
+        "constrained norm-optimal: output scale needs N p elements");
+  }
+  last_time_ =
+      num_samples_ - 1 +
+      *std::max_element(relative_degrees_.begin(), relative_degrees_.end());
+  cost_next_.resize(num_samples_);
+  feedback_.resize(num_samples_);
+  feedforward_.resize(num_samples_);
+  closed_loop_transposed_.resize(num_samples_);
+}
+
+double BoxConstrainedRiccatiSolver::Scale(int sample, int channel) const {
+  return output_scale_.size() == 0
+             ? 1.0
+             : output_scale_(sample * model_.num_outputs() + channel);
+}
+
+void BoxConstrainedRiccatiSolver::AddMeasuredWeight(
+    int time, Eigen::MatrixXd* weight) const {
+  for (int c = 0; c < model_.num_outputs(); ++c) {
+    const int sample = time - relative_degrees_[c];
+    if (sample < 0 || sample >= num_samples_) continue;
+    const double s = Scale(sample, c);
+    if (s == 0.0) continue;
+    *weight +=
+        (q_(c) * s * s) * model_.c.row(c).transpose() * model_.c.row(c);
+  }
+}
+
+void BoxConstrainedRiccatiSolver::AddMeasuredTerm(
+    int time, const Eigen::VectorXd& error, Eigen::VectorXd* costate) const {
+  const int p = model_.num_outputs();
+  for (int c = 0; c < p; ++c) {
+    const int sample = time - relative_degrees_[c];
+    if (sample < 0 || sample >= num_samples_) continue;
+    *costate += (q_(c) * Scale(sample, c) * error(sample * p + c)) *
+                model_.c.row(c).transpose();
+  }
+}
+
+void BoxConstrainedRiccatiSolver::Factorise(const std::vector<char>& held) {
+  const int m = model_.num_inputs();
+  const Eigen::MatrixXd& a = model_.a;
+  const Eigen::MatrixXd& b = model_.b;
+  // Times after the latest changed input keep their recursion: P(t) depends
+  // only on what comes later.
+  int start = num_samples_ - 1;
+  Eigen::MatrixXd cost;
+  if (factorised_) {
+    start = -1;
+    for (int i = static_cast<int>(held.size()) - 1; i >= 0; --i) {
+      if (held[i] != held_[i]) {
+        start = i / m;
+        break;
+      }
+    }
+    if (start < 0) return;  // same pattern: the factorisation holds
+    cost = cost_next_[start];
+  } else {
+    cost = Eigen::MatrixXd::Zero(model_.num_states(), model_.num_states());
+    AddMeasuredWeight(last_time_, &cost);
+    for (int t = last_time_ - 1; t >= num_samples_; --t) {
+      const Eigen::MatrixXd propagated = a.transpose() * cost * a;
+      cost = 0.5 * (propagated + propagated.transpose());
+      AddMeasuredWeight(t, &cost);
+    }
+  }
+  ++last_factorisations_;
+  for (int t = start; t >= 0; --t) {
+    cost_next_[t] = cost;
+    Eigen::MatrixXd free_b = b;
+    for (int i = 0; i < m; ++i) {
+      if (held[t * m + i]) free_b.col(i).setZero();
+    }
+    Eigen::MatrixXd s = free_b.transpose() * cost * free_b;
+    s.diagonal() += r_;
+    const Eigen::LLT<Eigen::MatrixXd> s_factor(s);
+    if (s_factor.info() != Eigen::Success) {
+      throw std::runtime_error(
+          "constrained norm-optimal: R + B^T P B is not positive definite");
+    }
+    feedback_[t] = s_factor.solve(free_b.transpose() * cost * a);
+    feedforward_[t] = s_factor.solve(free_b.transpose());
+    const Eigen::MatrixXd closed_loop = a - free_b * feedback_[t];
+    closed_loop_transposed_[t] = closed_loop.transpose();
+    const Eigen::MatrixXd propagated = a.transpose() * cost * closed_loop;
+    cost = 0.5 * (propagated + propagated.transpose());
+    AddMeasuredWeight(t, &cost);
+  }
+  held_ = held;
+  factorised_ = true;
+}
+
+Eigen::VectorXd BoxConstrainedRiccatiSolver::SolveHeld(
+    const Eigen::VectorXd& error, const Eigen::VectorXd& values) const {
+  const int m = model_.num_inputs();
+  // Backward costate; a held input is a known forcing B_H c(t) of the state.
+  Eigen::MatrixXd feedforward_terms(m, num_samples_);
+  Eigen::VectorXd costate = Eigen::VectorXd::Zero(model_.num_states());
+  AddMeasuredTerm(last_time_, error, &costate);
+  Eigen::VectorXd forcing_input(m);
+  for (int t = last_time_ - 1; t >= 0; --t) {
+    if (t < num_samples_) {
+      for (int i = 0; i < m; ++i) {
+        forcing_input(i) = held_[t * m + i] ? values(t * m + i) : 0.0;
+      }
+      const Eigen::VectorXd shifted =
+          costate - cost_next_[t] * (model_.b * forcing_input);
+      feedforward_terms.col(t) = feedforward_[t] * shifted;
+      costate = closed_loop_transposed_[t] * shifted;
+    } else {
+      costate = model_.a.transpose() * costate;
+    }
+    AddMeasuredTerm(t, error, &costate);
+  }
+  Eigen::VectorXd step(num_samples_ * m);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(model_.num_states());
+  for (int t = 0; t < num_samples_; ++t) {
+    Eigen::VectorXd du = feedforward_terms.col(t) - feedback_[t] * x;
+    for (int i = 0; i < m; ++i) {
+      if (held_[t * m + i]) du(i) = values(t * m + i);
+    }
+    step.segment(t * m, m) = du;
+    x = model_.a * x + model_.b * du;
+  }
+  return step;
+}
+
+Eigen::VectorXd BoxConstrainedRiccatiSolver::ApplyModel(
+    const Eigen::VectorXd& du) const {
+  const int m = model_.num_inputs();
+  const int p = model_.num_outputs();
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(num_samples_ * p);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(model_.num_states());
+  for (int t = 0; t <= last_time_; ++t) {
+    for (int c = 0; c < p; ++c) {
+      const int sample = t - relative_degrees_[c];
+      if (sample >= 0 && sample < num_samples_) {
+        y(sample * p + c) = Scale(sample, c) * model_.c.row(c).dot(x);
+      }
+    }
+    x = t < num_samples_ ? Eigen::VectorXd(model_.a * x +
+                                           model_.b * du.segment(t * m, m))
+                         : Eigen::VectorXd(model_.a * x);
+  }
+  return y;
+}
+
+Eigen::VectorXd BoxConstrainedRiccatiSolver::AdjointQ(
+    const Eigen::VectorXd& weighted) const {
+  const int m = model_.num_inputs();
+  Eigen::VectorXd out(num_samples_ * m);
+  Eigen::VectorXd costate = Eigen::VectorXd::Zero(model_.num_states());
+  // lambda(t) = A^T lambda(t+1) + measured term; input t sees lambda(t+1).
+  AddMeasuredTerm(last_time_, weighted, &costate);
+  for (int t = last_time_ - 1; t >= 0; --t) {
+    if (t < num_samples_) out.segment(t * m, m) = model_.b.transpose() * costate;
+    costate = model_.a.transpose() * costate;
+    AddMeasuredTerm(t, weighted, &costate);
+  }
+  return out;
+}
+
+Eigen::VectorXd BoxConstrainedRiccatiSolver::Gradient(
+    const Eigen::VectorXd& error, const Eigen::VectorXd& du) const {
+  const Eigen::VectorXd r_lifted = r_.replicate(num_samples_, 1);
+  return r_lifted.cwiseProduct(du) + AdjointQ(ApplyModel(du) - error);
+}
+
+double BoxConstrainedRiccatiSolver::Cost(const Eigen::VectorXd& error,
+                                         const Eigen::VectorXd& du) const {
+  const int p = model_.num_outputs();
+  const Eigen::VectorXd residual = error - ApplyModel(du);
+  double cost = 0.0;
+  for (int i = 0; i < residual.size(); ++i) {
+    cost += q_(i % p) * residual(i) * residual(i);
+  }
+  const Eigen::VectorXd r_lifted = r_.replicate(num_samples_, 1);
+  return cost + du.dot(r_lifted.cwiseProduct(du));
+}
+
+Eigen::VectorXd BoxConstrainedRiccatiSolver::Solve(
+    const Eigen::VectorXd& error, const Eigen::VectorXd& lower,
+    const Eigen::VectorXd& upper, const Eigen::VectorXd& start,
+    double tolerance) {
+  const int size = num_samples_ * model_.num_inputs();
+  if (error.size() != num_samples_ * model_.num_outputs() ||
+      lower.size() != size || upper.size() != size || start.size() != size) {
+    throw std::invalid_argument("constrained norm-optimal: size mismatch");
+  }
+  if (!((upper - lower).array() >= 0.0).all()) {
+    throw std::invalid_argument(
+        "constrained norm-optimal: lower bound above upper bound");
+  }
+  last_iterations_ = 0;
+  last_factorisations_ = 0;
+  const double reference = AdjointQ(error).norm() + 1e-300;
+  Eigen::VectorXd x = Clamp(start, lower, upper);
+  double cost = Cost(error, x);
+  std::vector<char> held(size);
+  for (; last_iterations_ < kMaxNewtonIterations; ++last_iterations_) {
+    const Eigen::VectorXd gradient = Gradient(error, x);
+    // Held: on (or within a hair of) a bound with the gradient pushing out.
+    Eigen::VectorXd projected = gradient;
+    Eigen::VectorXd values = x;
+    for (int i = 0; i < size; ++i) {
+      const double hair = 1e-9 * (upper(i) - lower(i));
+      const bool at_lower = x(i) - lower(i) <= hair && gradient(i) > 0.0;
+      const bool at_upper = upper(i) - x(i) <= hair && gradient(i) < 0.0;
+      held[i] = at_lower || at_upper;
+      if (at_lower) values(i) = lower(i);
+      if (at_upper) values(i) = upper(i);
+      if ((x(i) <= lower(i) && gradient(i) > 0.0) ||
+          (x(i) >= upper(i) && gradient(i) < 0.0)) {
+        projected(i) = 0.0;
+      }
+    }
+    if (projected.norm() <= tolerance * reference) break;
+    Factorise(held);
+    const Eigen::VectorXd direction = SolveHeld(error, values) - x;
+    // Armijo along the projection arc; the full step is exact once the
+    // held set is right.
+    double alpha = 1.0;
+    bool moved = false;
+    while (alpha > 1e-12) {
+      const Eigen::VectorXd trial = Clamp(x + alpha * direction, lower, upper);
+      const double trial_cost = Cost(error, trial);
+      if (trial_cost <= cost + 2.0 * kArmijo * gradient.dot(trial - x)) {
+        moved = trial_cost < cost;
+        x = trial;
+        cost = trial_cost;
+        break;
+      }
+      alpha *= 0.5;
+    }
+    if (!moved) break;  // no descent left at round-off level
+  }
+  return x;
+}
+
+}  // namespace hbird

@@ -1,0 +1,97 @@
+// The norm-optimal step inside a box (Chu & Owens, IJC 2010): with
+//   f(du) = ||e - G du||_Q^2 + ||du||_R^2,  lower <= du <= upper,
+// solved by a projected Newton method (Bertsekas, SIAM J. Control Optim.
+// 1982) whose every Newton step is the LQ problem of
+// norm_optimal_riccati.h with the inputs on the active bounds held fixed:
+// a Riccati recursion in which a held input is no longer a decision
+// variable but a known forcing term. So each iteration costs O(N n^3), like
+// the unconstrained factorisation, never the O((N m)^3) of a dense QP.
+//
+// Why this method: the problem is a strictly convex QP with simple bounds,
+// for which projected Newton identifies the active set in a few iterations
+// and then takes the exact step (finite termination once it is right);
+// its steps are exactly the structured LQ solves hbird already trusts, and
+// the factorisation of the last active set is kept, so a campaign whose
+// saturated stretch does not move pays one cheap solve per trial.
+// Successive projection (alternating the unconstrained step and the box)
+// converges only linearly, and a projected gradient on an ill-conditioned
+// R + G^T Q G (small R) needs thousands of iterations.
+//
+// The model may carry a per-sample output scale s = sqrt(w) (point-to-point
+// tracking); the error handed in is then the weighted one.
+#ifndef HBIRD_LAWS_BOX_CONSTRAINED_RICCATI_H_
+#define HBIRD_LAWS_BOX_CONSTRAINED_RICCATI_H_
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "hbird/ilc/linear_model.h"
+
+namespace hbird {
+
+class BoxConstrainedRiccatiSolver {
+ public:
+  // As NormOptimalRiccatiSolver: q per output, r per input (> 0),
+  // output_scale per lifted output sample (empty: ones).
+  BoxConstrainedRiccatiSolver(const DiscreteLinearModel& model, int num_samples,
+                              std::vector<int> relative_degrees,
+                              const Eigen::VectorXd& q,
+                              const Eigen::VectorXd& r,
+                              Eigen::VectorXd output_scale = {});
+
+  // argmin f(du) s.t. lower <= du <= upper (each of size N m, lower <=
+  // upper), starting from `start` (projected onto the box). Iterates until
+  // the projected gradient is below `tolerance` relative to ||G^T Q e||.
+  Eigen::VectorXd Solve(const Eigen::VectorXd& error,
+                        const Eigen::VectorXd& lower,
+                        const Eigen::VectorXd& upper,
+                        const Eigen::VectorXd& start,
+                        double tolerance = 1e-12);
+
+  // Newton iterations and refactorisations of the last Solve.
+  int last_iterations() const { return last_iterations_; }
+  int last_factorisations() const { return last_factorisations_; }
+  // f(du) (without the constant e^T Q e): du^T R du + ||G du||_Q^2 -
+  // 2 du^T G^T Q e.
+  double Cost(const Eigen::VectorXd& error, const Eigen::VectorXd& du) const;
+
+ private:
+  // Refactorises for `held` (1 = input element held at its value), from the
+  // latest time whose pattern changed down to 0.
+  void Factorise(const std::vector<char>& held);
+  // The minimiser with the held elements of `values` fixed.
+  Eigen::VectorXd SolveHeld(const Eigen::VectorXd& error,
+                            const Eigen::VectorXd& values) const;
+  // G^T Q (G du) + R du - G^T Q e, half the gradient of f.
+  Eigen::VectorXd Gradient(const Eigen::VectorXd& error,
+                           const Eigen::VectorXd& du) const;
+  Eigen::VectorXd ApplyModel(const Eigen::VectorXd& du) const;  // S G du
+  Eigen::VectorXd AdjointQ(const Eigen::VectorXd& weighted) const;  // G^T S Q
+  double Scale(int sample, int channel) const;
+  void AddMeasuredWeight(int time, Eigen::MatrixXd* weight) const;
+  void AddMeasuredTerm(int time, const Eigen::VectorXd& error,
+                       Eigen::VectorXd* costate) const;
+
+  DiscreteLinearModel model_;
+  int num_samples_;
+  int last_time_;
+  std::vector<int> relative_degrees_;
+  Eigen::VectorXd q_;
+  Eigen::VectorXd r_;
+  Eigen::VectorXd output_scale_;
+  // Per input time t: the held pattern, P(t+1), K_t, S_t^{-1} B_F^T and
+  // (A - B_F K_t)^T of the last factorisation.
+  std::vector<char> held_;
+  bool factorised_ = false;
+  std::vector<Eigen::MatrixXd> cost_next_;
+  std::vector<Eigen::MatrixXd> feedback_;
+  std::vector<Eigen::MatrixXd> feedforward_;
+  std::vector<Eigen::MatrixXd> closed_loop_transposed_;
+  std::vector<Eigen::MatrixXd> cost_at_;  // P(t) for t = 0..N (N: after inputs)
+  int last_iterations_ = 0;
+  int last_factorisations_ = 0;
+};
+
+}  // namespace hbird
+
+#endif  // HBIRD_LAWS_BOX_CONSTRAINED_RICCATI_H_

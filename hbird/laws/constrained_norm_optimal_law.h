@@ -1,0 +1,71 @@
+// "constrained-norm-optimal": norm-optimal ILC that learns within the
+// actuator's limits (Chu & Owens, IJC 2010). Each update solves
+//   min ||e_{k+1}||_Q^2 + ||u_{k+1} - u_k||_R^2
+//   s.t. lower <= u_{k+1}(n) <= upper for every sample and input channel,
+// with e_{k+1} = e_k - G (u_{k+1} - u_k) on the controller's model, by the
+// projected Newton method of box_constrained_riccati.h (O(N) per
+// iteration). Clipping the unconstrained update afterwards is not this
+// solution in general, and clipping inside the plant breaks the law's
+// monotone convergence; this law keeps it: u_k is feasible, so du = 0 is a
+// candidate and ||e||_Q never grows on the model.
+//
+// Limits: `limit_nm` per input channel (|u| <= limit), or, when not given,
+// those of the task (task_lifted_model.h): the campaign gives the plant's
+// torque authority about hover. When the unconstrained step already lies
+// inside the box it is returned as it is (the norm-optimal Riccati law's
+// update to the bit).
+//
+// Not a fixed linear map of the error (the active set depends on e_k and
+// u_k): gain_varies_per_trial() is true and there is no frozen linear form.
+#ifndef HBIRD_LAWS_CONSTRAINED_NORM_OPTIMAL_LAW_H_
+#define HBIRD_LAWS_CONSTRAINED_NORM_OPTIMAL_LAW_H_
+
+#include <Eigen/Dense>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hbird/laws/box_constrained_riccati.h"
+#include "hbird/laws/law_config.h"
+#include "hbird/laws/law_description.h"
+#include "hbird/laws/learning_law.h"
+#include "hbird/laws/norm_optimal_riccati.h"
+
+namespace hbird {
+
+class ConstrainedNormOptimalLaw final : public LearningLaw {
+ public:
+  explicit ConstrainedNormOptimalLaw(const LawConfig& config);
+  static LawDescription Info();
+
+  // Needs a state-space model (or a task on one). Throws
+  // std::invalid_argument when no finite limits are known.
+  std::vector<std::string> Reset(const LiftedModel& model) override;
+  Eigen::VectorXd Update(const Eigen::VectorXd& input,
+                         const Eigen::VectorXd& error) override;
+  bool gain_varies_per_trial() const override { return true; }
+
+  // Input samples on a limit after the last Update, and its Newton steps.
+  int last_active_samples() const { return last_active_; }
+  int last_iterations() const { return last_iterations_; }
+  const Eigen::VectorXd& lower_nm() const { return lower_; }
+  const Eigen::VectorXd& upper_nm() const { return upper_; }
+
+ private:
+  Eigen::VectorXd q_;
+  Eigen::VectorXd r_;
+  std::optional<Eigen::VectorXd> configured_limit_;
+  Eigen::VectorXd lower_;  // per input channel
+  Eigen::VectorXd upper_;
+  int num_samples_ = 0;
+  int output_size_ = 0;
+  int last_active_ = 0;
+  int last_iterations_ = 0;
+  std::unique_ptr<NormOptimalRiccatiSolver> unconstrained_;
+  std::unique_ptr<BoxConstrainedRiccatiSolver> constrained_;
+};
+
+}  // namespace hbird
+
+#endif  // HBIRD_LAWS_CONSTRAINED_NORM_OPTIMAL_LAW_H_
