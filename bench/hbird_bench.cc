@@ -211,6 +211,44 @@ BENCHMARK_CAPTURE(BM_LawUpdate, norm_optimal_riccati, "norm-optimal",
                   {{"solver", {1.0}}})
     ->Unit(benchmark::kMicrosecond);
 
+// The constrained norm-optimal update with its limits active (issue 19's
+// target: at most 5x the unconstrained Riccati update above). The limit is
+// half the largest input the unconstrained step asks for, so about half the
+// samples' step is cut; each iteration solves the same problem from u = 0,
+// the active set of the previous call kept (what a campaign whose saturated
+// stretch does not move sees). BM_ConstrainedUpdateCold drops it each time.
+void ConstrainedUpdate(benchmark::State& state, bool cold) {
+  const LiftedModel& g = PaperLiftedModel();
+  std::mt19937 rng(1);
+  std::normal_distribution<double> noise(0.0, 1e-2);
+  Eigen::VectorXd error(g.output_size());
+  for (int i = 0; i < error.size(); ++i) error[i] = noise(rng);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(g.input_size());
+  std::unique_ptr<LearningLaw> plain =
+      Laws().Create("norm-optimal", {{"solver", {1.0}}}, 3);
+  plain->Reset(g);
+  const double limit = 0.5 * plain->Update(zero, error).cwiseAbs().maxCoeff();
+  std::unique_ptr<LearningLaw> law =
+      Laws().Create("constrained-norm-optimal", {{"limit_nm", {limit}}}, 3);
+  law->Reset(g);
+  for (auto _ : state) {
+    if (cold) {
+      state.PauseTiming();
+      law->Reset(g);  // forgets the factorisation of the last active set
+      state.ResumeTiming();
+    }
+    benchmark::DoNotOptimize(law->Update(zero, error));
+  }
+}
+void BM_ConstrainedUpdate(benchmark::State& state) {
+  ConstrainedUpdate(state, false);
+}
+void BM_ConstrainedUpdateCold(benchmark::State& state) {
+  ConstrainedUpdate(state, true);
+}
+BENCHMARK(BM_ConstrainedUpdate)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ConstrainedUpdateCold)->Unit(benchmark::kMicrosecond);
+
 void BM_NormOptimalReset(benchmark::State& state, double solver) {
   const LiftedModel& g = PaperLiftedModel();
   for (auto _ : state) {

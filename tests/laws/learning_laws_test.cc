@@ -501,7 +501,8 @@ TEST(LawRegistryTest, BuiltinListsEveryLawOnce) {
   for (const LawInfo& info : registry.laws()) names.push_back(info.name);
   EXPECT_EQ(names,
             (std::vector<std::string>{"p-type", "d-type", "pd-type", "gradient",
-                                      "gradient-optimal", "norm-optimal"}));
+                                      "gradient-optimal", "norm-optimal",
+                                      "constrained-norm-optimal"}));
   LawRegistry copy = registry;
   EXPECT_THROW(copy.Register(LawInfoOf<GradientLaw>()), std::invalid_argument);
   EXPECT_EQ(registry.Find("no-such-law"), nullptr);
@@ -515,7 +516,7 @@ TEST(LawRegistryTest, UnknownLawSuggestsTheNearestName) {
     EXPECT_STREQ(error.what(),
                  "law.name: unknown law 'norm-optimel' (did you mean "
                  "'norm-optimal'?); known: p-type, d-type, pd-type, gradient, "
-                 "gradient-optimal, norm-optimal");
+                 "gradient-optimal, norm-optimal, constrained-norm-optimal");
   }
 }
 
