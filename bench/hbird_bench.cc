@@ -14,6 +14,7 @@
 #include <random>
 
 #include "hbird/ilc/lifted_model.h"
+#include "hbird/laws/constrained_norm_optimal_law.h"
 #include "hbird/laws/law_registry.h"
 #include "hbird/laws/plugin_loader.h"
 #include "hbird/plant/controller_model.h"
@@ -239,6 +240,9 @@ void ConstrainedUpdate(benchmark::State& state, bool cold) {
     }
     benchmark::DoNotOptimize(law->Update(zero, error));
   }
+  const auto& constrained = dynamic_cast<const ConstrainedNormOptimalLaw&>(*law);
+  state.counters["newton_iterations"] = constrained.last_iterations();
+  state.counters["active_samples"] = constrained.last_active_samples();
 }
 void BM_ConstrainedUpdate(benchmark::State& state) {
   ConstrainedUpdate(state, false);

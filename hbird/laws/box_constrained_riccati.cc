@@ -246,6 +246,8 @@ Eigen::VectorXd BoxConstrainedRiccatiSolver::Solve(
   Eigen::VectorXd x = Clamp(start, lower, upper);
   double cost = Cost(error, x);
   std::vector<char> held(size);
+  std::vector<char> previous_held;
+  bool exact_step = false;  // the last step was the unclipped Newton point
   for (; last_iterations_ < kMaxNewtonIterations; ++last_iterations_) {
     const Eigen::VectorXd gradient = Gradient(error, x);
     // Held: on (or within a hair of) a bound with the gradient pushing out.
@@ -264,6 +266,10 @@ Eigen::VectorXd BoxConstrainedRiccatiSolver::Solve(
       }
     }
     if (projected.norm() <= tolerance * reference) break;
+    // The exact minimiser on a face whose held set it confirms is the
+    // optimum; the gradient test above can stall at round-off on long trials.
+    if (exact_step && held == previous_held) break;
+    previous_held = held;
     Factorise(held);
     const Eigen::VectorXd direction = SolveHeld(error, values) - x;
     // Armijo along the projection arc; the full step is exact once the
@@ -271,10 +277,12 @@ Eigen::VectorXd BoxConstrainedRiccatiSolver::Solve(
     double alpha = 1.0;
     bool moved = false;
     while (alpha > 1e-12) {
-      const Eigen::VectorXd trial = Clamp(x + alpha * direction, lower, upper);
+      const Eigen::VectorXd unclipped = x + alpha * direction;
+      const Eigen::VectorXd trial = Clamp(unclipped, lower, upper);
       const double trial_cost = Cost(error, trial);
       if (trial_cost <= cost + 2.0 * kArmijo * gradient.dot(trial - x)) {
         moved = trial_cost < cost;
+        exact_step = alpha == 1.0 && trial == unclipped;
         x = trial;
         cost = trial_cost;
         break;
