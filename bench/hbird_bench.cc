@@ -240,7 +240,8 @@ void ConstrainedUpdate(benchmark::State& state, bool cold) {
     }
     benchmark::DoNotOptimize(law->Update(zero, error));
   }
-  const auto& constrained = dynamic_cast<const ConstrainedNormOptimalLaw&>(*law);
+  const auto& constrained =
+      dynamic_cast<const ConstrainedNormOptimalLaw&>(*law);
   state.counters["newton_iterations"] = constrained.last_iterations();
   state.counters["active_samples"] = constrained.last_active_samples();
 }

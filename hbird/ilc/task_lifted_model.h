@@ -45,7 +45,7 @@ class TaskLiftedModel final : public LiftedModel {
 
   const LiftedModel& base() const { return base_; }
   const Eigen::VectorXd& tracking_weight() const { return weight_; }  // w
-  const Eigen::VectorXd& output_scale() const { return scale_; }  // sqrt(w)
+  const Eigen::VectorXd& output_scale() const { return scale_; }      // sqrt(w)
   // True when w is all ones (the full-trajectory problem).
   bool uniform_weight() const { return uniform_; }
   // Per input channel, N m (-inf / +inf where unlimited).

@@ -70,8 +70,7 @@ void BoxConstrainedRiccatiSolver::AddMeasuredWeight(
     if (sample < 0 || sample >= num_samples_) continue;
     const double s = Scale(sample, c);
     if (s == 0.0) continue;
-    *weight +=
-        (q_(c) * s * s) * model_.c.row(c).transpose() * model_.c.row(c);
+    *weight += (q_(c) * s * s) * model_.c.row(c).transpose() * model_.c.row(c);
   }
 }
 
@@ -187,9 +186,9 @@ Eigen::VectorXd BoxConstrainedRiccatiSolver::ApplyModel(
         y(sample * p + c) = Scale(sample, c) * model_.c.row(c).dot(x);
       }
     }
-    x = t < num_samples_ ? Eigen::VectorXd(model_.a * x +
-                                           model_.b * du.segment(t * m, m))
-                         : Eigen::VectorXd(model_.a * x);
+    x = t < num_samples_
+            ? Eigen::VectorXd(model_.a * x + model_.b * du.segment(t * m, m))
+            : Eigen::VectorXd(model_.a * x);
   }
   return y;
 }
@@ -202,7 +201,8 @@ Eigen::VectorXd BoxConstrainedRiccatiSolver::AdjointQ(
   // lambda(t) = A^T lambda(t+1) + measured term; input t sees lambda(t+1).
   AddMeasuredTerm(last_time_, weighted, &costate);
   for (int t = last_time_ - 1; t >= 0; --t) {
-    if (t < num_samples_) out.segment(t * m, m) = model_.b.transpose() * costate;
+    if (t < num_samples_)
+      out.segment(t * m, m) = model_.b.transpose() * costate;
     costate = model_.a.transpose() * costate;
     AddMeasuredTerm(t, weighted, &costate);
   }
@@ -227,10 +227,11 @@ double BoxConstrainedRiccatiSolver::Cost(const Eigen::VectorXd& error,
   return cost + du.dot(r_lifted.cwiseProduct(du));
 }
 
-Eigen::VectorXd BoxConstrainedRiccatiSolver::Solve(
-    const Eigen::VectorXd& error, const Eigen::VectorXd& lower,
-    const Eigen::VectorXd& upper, const Eigen::VectorXd& start,
-    double tolerance) {
+Eigen::VectorXd BoxConstrainedRiccatiSolver::Solve(const Eigen::VectorXd& error,
+                                                   const Eigen::VectorXd& lower,
+                                                   const Eigen::VectorXd& upper,
+                                                   const Eigen::VectorXd& start,
+                                                   double tolerance) {
   const int size = num_samples_ * model_.num_inputs();
   if (error.size() != num_samples_ * model_.num_outputs() ||
       lower.size() != size || upper.size() != size || start.size() != size) {

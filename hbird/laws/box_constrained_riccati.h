@@ -45,8 +45,7 @@ class BoxConstrainedRiccatiSolver {
   Eigen::VectorXd Solve(const Eigen::VectorXd& error,
                         const Eigen::VectorXd& lower,
                         const Eigen::VectorXd& upper,
-                        const Eigen::VectorXd& start,
-                        double tolerance = 1e-12);
+                        const Eigen::VectorXd& start, double tolerance = 1e-12);
 
   // Newton iterations and refactorisations of the last Solve.
   int last_iterations() const { return last_iterations_; }
@@ -65,7 +64,7 @@ class BoxConstrainedRiccatiSolver {
   // G^T Q (G du) + R du - G^T Q e, half the gradient of f.
   Eigen::VectorXd Gradient(const Eigen::VectorXd& error,
                            const Eigen::VectorXd& du) const;
-  Eigen::VectorXd ApplyModel(const Eigen::VectorXd& du) const;  // S G du
+  Eigen::VectorXd ApplyModel(const Eigen::VectorXd& du) const;      // S G du
   Eigen::VectorXd AdjointQ(const Eigen::VectorXd& weighted) const;  // G^T S Q
   double Scale(int sample, int channel) const;
   void AddMeasuredWeight(int time, Eigen::MatrixXd* weight) const;

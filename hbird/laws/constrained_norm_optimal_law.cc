@@ -102,8 +102,8 @@ Eigen::VectorXd ConstrainedNormOptimalLaw::Update(
     last_active_ = 0;
     return next;  // inside the box: the unconstrained law, to the bit
   }
-  const Eigen::VectorXd du = constrained_->Solve(error, lower - input,
-                                                 upper - input, step);
+  const Eigen::VectorXd du =
+      constrained_->Solve(error, lower - input, upper - input, step);
   last_iterations_ = constrained_->last_iterations();
   next = (input + du).cwiseMax(lower).cwiseMin(upper);  // round-off only
   last_active_ = 0;

@@ -70,9 +70,9 @@ class NormOptimalLaw final : public LearningLaw {
   const LiftedModel* model_ = nullptr;
   const LiftedModel* riccati_model_ = nullptr;
   Eigen::VectorXd output_scale_;  // sqrt(w) of a point-to-point task, or empty
-  int updates_ = 0;              // since Reset
-  double factored_scale_ = 1.0;  // the Q_k / Q the factor holds
-  double last_scale_ = 1.0;      // the Q_k / Q of the last Update
+  int updates_ = 0;               // since Reset
+  double factored_scale_ = 1.0;   // the Q_k / Q the factor holds
+  double last_scale_ = 1.0;       // the Q_k / Q of the last Update
   Eigen::VectorXd q_lifted_;
   // G^T Q G (lower triangle), kept only when Q_k varies.
   Eigen::MatrixXd gramian_;

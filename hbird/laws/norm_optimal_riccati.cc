@@ -29,9 +29,8 @@ NormOptimalRiccatiSolver::NormOptimalRiccatiSolver(
   if (!(q_.minCoeff() > 0.0) || !(r.minCoeff() > 0.0)) {
     throw std::invalid_argument("norm-optimal riccati: q and r must be > 0");
   }
-  if (output_scale_.size() != 0 &&
-      (output_scale_.size() != num_samples_ * p ||
-       !(output_scale_.array() >= 0.0).all())) {
+  if (output_scale_.size() != 0 && (output_scale_.size() != num_samples_ * p ||
+                                    !(output_scale_.array() >= 0.0).all())) {
     throw std::invalid_argument(
         "norm-optimal riccati: output scale needs N p elements >= 0");
   }

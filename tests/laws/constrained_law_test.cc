@@ -93,8 +93,7 @@ Eigen::VectorXd DenseBoxQp(const Eigen::MatrixXd& h, const Eigen::VectorXd& b,
 
 std::unique_ptr<LearningLaw> BoxLaw(double limit) {
   return LawRegistry::Builtin().Create(
-      "constrained-norm-optimal",
-      {{"r", {kBoxR}}, {"limit_nm", {limit}}}, 3);
+      "constrained-norm-optimal", {{"r", {kBoxR}}, {"limit_nm", {limit}}}, 3);
 }
 
 class ConstrainedLaw : public ::testing::Test {
@@ -106,10 +105,10 @@ class ConstrainedLaw : public ::testing::Test {
     auto law = LawRegistry::Builtin().Create(
         "norm-optimal", {{"r", {kBoxR}}, {"solver", {1.0}}}, 3);
     law->Reset(plant_);
-    return 0.8 * law->Update(Eigen::VectorXd::Zero(plant_.input_size()),
-                             reference_)
-                     .cwiseAbs()
-                     .maxCoeff();
+    return 0.8 *
+           law->Update(Eigen::VectorXd::Zero(plant_.input_size()), reference_)
+               .cwiseAbs()
+               .maxCoeff();
   }
 };
 
@@ -128,7 +127,8 @@ TEST_F(ConstrainedLaw, UpdateIsTheBoxConstrainedQpSolution) {
     const Eigen::VectorXd next = law->Update(u, e);
     const Eigen::VectorXd du =
         DenseBoxQp(h, g.transpose() * e, -bound - u, bound - u);
-    EXPECT_LT((next - (u + du)).norm(), 1e-6 * (u + du).norm()) << "trial " << k;
+    EXPECT_LT((next - (u + du)).norm(), 1e-6 * (u + du).norm())
+        << "trial " << k;
     // Clipping the unconstrained step is a different, worse point.
     const Eigen::VectorXd unconstrained = h.ldlt().solve(g.transpose() * e);
     const Eigen::VectorXd clipped =
@@ -138,9 +138,9 @@ TEST_F(ConstrainedLaw, UpdateIsTheBoxConstrainedQpSolution) {
     };
     if (k == 0) {
       EXPECT_LT(cost(next - u), cost(clipped) * (1 - 1e-3));
-      EXPECT_GT(dynamic_cast<ConstrainedNormOptimalLaw&>(*law)
-                    .last_active_samples(),
-                0);
+      EXPECT_GT(
+          dynamic_cast<ConstrainedNormOptimalLaw&>(*law).last_active_samples(),
+          0);
     }
     u = next;
   }
@@ -181,9 +181,10 @@ TEST_F(ConstrainedLaw, PointToPointInsideTheLimitsMatchesTheDenseQp) {
   for (int k = 0; k < 3; ++k) {
     const Eigen::VectorXd e = reference_ - plant_.Apply(u);
     const Eigen::VectorXd next = law->Update(u, task.Weighted(e));
-    const Eigen::VectorXd du = DenseBoxQp(
-        h, g.transpose() * w.asDiagonal() * e, -bound - u, bound - u);
-    EXPECT_LT((next - (u + du)).norm(), 1e-6 * (u + du).norm()) << "trial " << k;
+    const Eigen::VectorXd du = DenseBoxQp(h, g.transpose() * w.asDiagonal() * e,
+                                          -bound - u, bound - u);
+    EXPECT_LT((next - (u + du)).norm(), 1e-6 * (u + du).norm())
+        << "trial " << k;
     EXPECT_LE(next.cwiseAbs().maxCoeff(), limit);
     u = next;
   }

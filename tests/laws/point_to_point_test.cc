@@ -39,7 +39,8 @@ Eigen::VectorXd P2pReference() {
   for (int n = 0; n < kP2pSamples; ++n) {
     for (int c = 0; c < kP2pChannels; ++c) {
       r(n * kP2pChannels + c) =
-          0.1 * (c + 1) * std::sin(2 * std::numbers::pi * (n + 1) / kP2pSamples);
+          0.1 * (c + 1) *
+          std::sin(2 * std::numbers::pi * (n + 1) / kP2pSamples);
     }
   }
   return r;
@@ -182,11 +183,13 @@ TEST_F(PointToPoint, GradientLearnsTheWeightedError) {
   const Eigen::VectorXd e = reference_ - plant_.Apply(u);
   // u+ = u + beta G^T W e, with beta = 1 / sigma_max(S G)^2.
   const Eigen::VectorXd step = law->Update(u, instants_.Weighted(e)) - u;
-  const Eigen::VectorXd direction = plant_.ToDense().transpose() * (w.cwiseProduct(e));
+  const Eigen::VectorXd direction =
+      plant_.ToDense().transpose() * (w.cwiseProduct(e));
   const double beta = law->last_gain();
   EXPECT_LT((step - beta * direction).norm(), 1e-12 * step.norm());
   const Eigen::MatrixXd sg = instants_.ToDense();
-  const double sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(sg).singularValues()(0);
+  const double sigma =
+      Eigen::JacobiSVD<Eigen::MatrixXd>(sg).singularValues()(0);
   EXPECT_NEAR(beta * sigma * sigma, 1.0, 1e-5);
   // Monotone in the weighted norm, and the points are learnt.
   auto again = P2pLaw("gradient", {});
@@ -198,11 +201,10 @@ TEST_F(PointToPoint, GradientLearnsTheWeightedError) {
 }
 
 TEST_F(PointToPoint, UniformWeightIsThePlainLawBitForBit) {
-  const TaskLiftedModel everywhere(plant_, Eigen::VectorXd::Ones(
-                                               plant_.output_size()));
-  for (const auto& [name, settings] :
-       std::vector<std::pair<std::string,
-                             std::map<std::string, std::vector<double>>>>{
+  const TaskLiftedModel everywhere(plant_,
+                                   Eigen::VectorXd::Ones(plant_.output_size()));
+  for (const auto& [name, settings] : std::vector<
+           std::pair<std::string, std::map<std::string, std::vector<double>>>>{
            {"norm-optimal", {}},
            {"norm-optimal", {{"solver", {1.0}}}},
            {"gradient", {}},
