@@ -38,6 +38,8 @@ nav:
       - Plugin ABI: plugins.md
   - Explanation:
       - Learning laws: explanation/learning-laws.md
+      - Point-to-point learning: point-to-point.md
+      - Learning within the limits: constrained.md
       - Reproducing the paper: explanation/paper-results.md
       - The model: explanation/model.md
       - The stand: explanation/stand.md

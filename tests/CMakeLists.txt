@@ -32,9 +32,11 @@ hbird_part_tests(ilc SOURCES
   ilc/linear_model_test.cc
   LIBS hbird_ilc)
 hbird_part_tests(laws SOURCES
+  laws/constrained_law_test.cc
   laws/law_config_test.cc
   laws/learning_laws_test.cc
   laws/plugin_test.cc
+  laws/point_to_point_test.cc
   laws/predicted_convergence_test.cc
   LIBS hbird_laws)
 hbird_part_tests(reference SOURCES
