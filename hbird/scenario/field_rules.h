@@ -39,18 +39,51 @@ inline constexpr NumberRule kScale{
 inline constexpr NumberRule kComOffset{
     "a number in [-0.5, 0.5] (m, within the airframe)",
     [](double v) { return v >= -0.5 && v <= 0.5; }};
-inline constexpr NumberRule kNonNegativeOrKeep{
-    "a number >= 0 (or -1: keep the model file's value)",
-    [](double v) { return v >= 0 || v == -1; }, "-1: the model file's value"};
-inline constexpr NumberRule kNonNegativeOrNominal{
-    "a number >= 0 (or -1: the nominal plant's)",
-    [](double v) { return v >= 0 || v == -1; }, "-1: the nominal plant's"};
 inline constexpr NumberRule kPositiveOrHover{
     "a number > 0 (or -1: hover, m g)",
     [](double v) { return v > 0 || v == -1; }, "-1: hover, m g"};
-inline constexpr NumberRule kPositiveOrModel{
-    "a number > 0 (or -1: the model file's)",
-    [](double v) { return v > 0 || v == -1; }, "-1: the model file's"};
+// Bounds past which a stand parameter describes no stand hbird can model
+// (and at 1e300 the physics overflows): generous, far outside any real
+// Hummingbird or bearing, so they refuse only nonsense.
+// Rotor speed: the Hummingbird's limit is 838 rad/s; 10^4 rad/s is ~95,000
+// rpm.
+inline constexpr NumberRule kRotorSpeedOrModel{
+    "a number in (0, 10000] rad/s (or -1: the model file's)",
+    [](double v) { return (v > 0 && v <= 1e4) || v == -1; },
+    "-1: the model file's"};
+// Joint dry friction: the rotors' authority about hover is 0.45 N m.
+inline constexpr NumberRule kFrictionTorqueOrKeep{
+    "a number in [0, 100] N m (or -1: keep the model file's value)",
+    [](double v) { return (v >= 0 && v <= 100) || v == -1; },
+    "-1: the model file's value"};
+inline constexpr NumberRule kFrictionTorqueOrNominal{
+    "a number in [0, 100] N m (or -1: the nominal plant's)",
+    [](double v) { return (v >= 0 && v <= 100) || v == -1; },
+    "-1: the nominal plant's"};
+// Joint viscous damping: 100 N m s/rad stops the 0.007 kg m^2 stand within
+// 70 microseconds.
+inline constexpr NumberRule kDampingOrKeep{
+    "a number in [0, 100] N m s/rad (or -1: keep the model file's value)",
+    [](double v) { return (v >= 0 && v <= 100) || v == -1; },
+    "-1: the model file's value"};
+inline constexpr NumberRule kDampingOrNominal{
+    "a number in [0, 100] N m s/rad (or -1: the nominal plant's)",
+    [](double v) { return (v >= 0 && v <= 100) || v == -1; },
+    "-1: the nominal plant's"};
+// A motor lag beyond 10 s (a whole trial) is a motor that never answers.
+inline constexpr NumberRule kMotorLag{
+    "a number in [0, 10] s", [](double v) { return v >= 0 && v <= 10; }};
+inline constexpr NumberRule kMotorLagOrNominal{
+    "a number in [0, 10] s (or -1: the nominal plant's)",
+    [](double v) { return (v >= 0 && v <= 10) || v == -1; },
+    "-1: the nominal plant's"};
+// Initial-state scatter: a standard deviation beyond half a turn, or beyond
+// 100 rad/s, is no scatter about rest.
+inline constexpr NumberRule kInitialAngleStd{
+    "a number in [0, pi/2] rad",
+    [](double v) { return v >= 0 && v <= std::numbers::pi / 2; }};
+inline constexpr NumberRule kInitialRateStd{
+    "a number in [0, 100] rad/s", [](double v) { return v >= 0 && v <= 100; }};
 inline constexpr NumberRule kPositiveOrInfinity{"a number > 0 (or .inf: never)",
                                                 [](double v) { return v > 0; },
                                                 nullptr, true};

@@ -97,10 +97,10 @@ void Serialize(Archive* a, PlantSettings* s) {
                  "centre of mass relative to the pivot, body axes "
                  "(stand.preset)"));
   a->Visit(Field("joint_damping_nms_per_rad", &s->joint_damping_nms_per_rad,
-                 kNonNegativeOrKeep, "N m s/rad",
+                 kDampingOrKeep, "N m s/rad",
                  "stand joint viscous damping (stand.preset)"));
   a->Visit(Field("joint_frictionloss_nm", &s->joint_frictionloss_nm,
-                 kNonNegativeOrKeep, "N m",
+                 kFrictionTorqueOrKeep, "N m",
                  "stand joint dry friction, breakaway torque (stand.preset)"));
   a->Visit(Field("friction_model", &s->friction_model,
                  ChoiceRule<FrictionModel>{kFrictionModelChoices}, "",
@@ -109,9 +109,9 @@ void Serialize(Archive* a, PlantSettings* s) {
                  kPositive, "rad/s", "smooth friction: omega_s of tanh"));
   a->Visit(Field("gyroscopic", &s->gyroscopic, FlagRule{}, "",
                  "rotor gyroscopic coupling J_p * Omega"));
-  a->Visit(Field("motor_time_constant_s", &s->motor_time_constant_s,
-                 kNonNegative, "s", "first-order motor lag (0: none)"));
-  a->Visit(Field("omega_max_rad_s", &s->omega_max_rad_s, kPositiveOrModel,
+  a->Visit(Field("motor_time_constant_s", &s->motor_time_constant_s, kMotorLag,
+                 "s", "first-order motor lag (0: none)"));
+  a->Visit(Field("omega_max_rad_s", &s->omega_max_rad_s, kRotorSpeedOrModel,
                  "rad/s", "rotor speed limit (ctrlrange = [0, Omega_max^2])"));
   a->Visit(Field("collective_thrust_n", &s->collective_thrust_n,
                  kPositiveOrHover, "N",
@@ -127,10 +127,10 @@ void Serialize(Archive* a, StandSettings* s) {
                  "ideal or realistic: the default of every imperfection key"));
   a->Check(s, &ApplyStandPreset);
   a->Visit(Field("initial_angle_std_rad", &s->initial_angle_std_rad,
-                 kNonNegative, "rad",
+                 kInitialAngleStd, "rad",
                  "initial attitude scatter per trial (stand.preset)"));
   a->Visit(Field("initial_rate_std_radps", &s->initial_rate_std_radps,
-                 kNonNegative, "rad/s",
+                 kInitialRateStd, "rad/s",
                  "initial body-rate scatter per trial (stand.preset)"));
   a->Visit(Field("disturbance_variation", &s->disturbance_variation,
                  kNonNegative, "",
@@ -254,11 +254,11 @@ void Serialize(Archive* a, PerturbationSettings* s) {
   a->Visit(Field("arm_length_scale", &s->arm_length_scale, kScale, "",
                  "rotor arm length factor"));
   a->Visit(Field("joint_damping_nms_per_rad", &s->joint_damping_nms_per_rad,
-                 kNonNegativeOrNominal, "N m s/rad", "stand joint damping"));
+                 kDampingOrNominal, "N m s/rad", "stand joint damping"));
   a->Visit(Field("joint_frictionloss_nm", &s->joint_frictionloss_nm,
-                 kNonNegativeOrNominal, "N m", "stand joint dry friction"));
+                 kFrictionTorqueOrNominal, "N m", "stand joint dry friction"));
   a->Visit(Field("motor_time_constant_s", &s->motor_time_constant_s,
-                 kNonNegativeOrNominal, "s", "motor lag"));
+                 kMotorLagOrNominal, "s", "motor lag"));
   a->Visit(Field("input_delay_samples", &s->input_delay_samples,
                  IntegerRule{0, kMaxDelaySamples}, "samples",
                  "the plant receives u(n - d)"));

@@ -560,5 +560,30 @@ TEST_F(ScenarioFileTest, AGustOnTheOpenStandGetsANoteNamingTheStabiliser) {
   EXPECT_TRUE(calm.notes.lines.empty());
 }
 
+// Stand parameters far past any stand (1e300 overflowed the physics or ran
+// to exit 0) are refused when read, naming the key; the bounds themselves
+// are accepted.
+TEST_F(ScenarioFileTest, StandParametersPastAnyStandAreRefusedByKey) {
+  const std::string path = Write("scenarios/s.yaml", "name: s\n");
+  for (const std::string key :
+       {"plant.omega_max_rad_s", "plant.joint_frictionloss_nm",
+        "plant.joint_damping_nms_per_rad", "plant.motor_time_constant_s",
+        "perturbation.joint_frictionloss_nm",
+        "perturbation.joint_damping_nms_per_rad",
+        "perturbation.motor_time_constant_s", "stand.initial_angle_std_rad",
+        "stand.initial_rate_std_radps"}) {
+    const std::string message = ErrorOf(path, {key + "=1e300"});
+    EXPECT_EQ(
+        message.rfind("--set " + key + "=1e300: expected a number in ", 0), 0u)
+        << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+  EXPECT_EQ(ErrorOf(path, {"plant.omega_max_rad_s=10000",
+                           "plant.joint_frictionloss_nm=100",
+                           "plant.motor_time_constant_s=10",
+                           "stand.initial_rate_std_radps=100"}),
+            "");
+}
+
 }  // namespace
 }  // namespace hbird
