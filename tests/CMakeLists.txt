@@ -21,6 +21,7 @@ endfunction()
 hbird_part_tests(base SOURCES
   base/directory_lock_test.cc
   base/json_number_test.cc
+  base/plain_file_output_test.cc
   base/progress_bar_test.cc
   base/sha256_test.cc
   base/splitmix64_test.cc
@@ -88,9 +89,11 @@ hbird_part_tests(trial SOURCES
   trial/campaign_safety_test.cc
   trial/feasibility_test.cc
   trial/lift_rows_test.cc
+  trial/mujoco_warning_test.cc
   trial/paper_scenarios_test.cc
   LIBS hbird_trial)
 hbird_part_tests(output SOURCES
+  output/previous_results_test.cc
   output/run_writer_test.cc
   LIBS hbird_output)
 hbird_part_tests(plots SOURCES
@@ -123,6 +126,7 @@ hbird_part_tests(cli SOURCES
   cli/plugin_cli_test.cc
   cli/render_command_test.cc
   cli/report_command_test.cc
+  cli/results_one_run_test.cc
   cli/rig_commands_test.cc
   cli/shipped_scenarios_test.cc
   cli/sweep_interrupt_test.cc

@@ -7,6 +7,7 @@ add_library(hbird_base STATIC
   directory_lock.cc
   interrupt_watch.cc
   numeric_csv.cc
+  private_workspace.cc
   progress_bar.cc
   sha256.cc
   shell_quote.cc
@@ -29,6 +30,7 @@ hbird_install_part(base HEADERS
   interrupt_watch.h
   json_number.h
   numeric_csv.h
+  private_workspace.h
   sha256.h
   single_line.h
   shell_quote.h

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -17,7 +18,29 @@ namespace {
       fmt::format("cannot write '{}': {}", path, std::strerror(error_number)));
 }
 
+// What a non-regular file is, for the message.
+const char* KindOf(mode_t mode) {
+  if (S_ISLNK(mode)) return "a symbolic link";
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "a device or special file";
+}
+
 }  // namespace
+
+void RequirePlainFileOrAbsent(const std::string& path) {
+  struct stat status {};
+  if (::lstat(path.c_str(), &status) != 0) {
+    if (errno == ENOENT) return;
+    Fail(path, errno);
+  }
+  if (S_ISREG(status.st_mode)) return;
+  throw OutputError(fmt::format(
+      "cannot write '{}': it is {} (hbird writes only plain files; remove it "
+      "or choose another directory)",
+      path, KindOf(status.st_mode)));
+}
 
 std::string UniqueTemporaryName(const std::string& path) {
   // Two processes (or threads) writing one name never share a temporary.
@@ -27,10 +50,13 @@ std::string UniqueTemporaryName(const std::string& path) {
 }
 
 void WriteFileAtomically(const std::string& path, std::string_view contents) {
+  RequirePlainFileOrAbsent(path);
   const std::string temporary = UniqueTemporaryName(path);
-  // O_EXCL: never write through a file (or link) someone else put there.
-  const int fd =
-      ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  // O_EXCL | O_NOFOLLOW: never write through a file (or link) someone else
+  // put there.
+  const int fd = ::open(temporary.c_str(),
+                        O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC,
+                        0644);
   if (fd < 0) Fail(path, errno);
   auto abandon = [&](int error_number) {
     ::close(fd);
@@ -55,6 +81,14 @@ void WriteFileAtomically(const std::string& path, std::string_view contents) {
     const int error_number = errno;
     ::unlink(temporary.c_str());
     Fail(path, error_number);
+  }
+  // Checked again just before the rename, which would replace a link
+  // planted while the contents were written.
+  try {
+    RequirePlainFileOrAbsent(path);
+  } catch (const OutputError&) {
+    ::unlink(temporary.c_str());
+    throw;
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
     const int error_number = errno;

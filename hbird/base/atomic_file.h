@@ -18,10 +18,19 @@ class OutputError : public std::runtime_error {
 // A fresh temporary name beside `path`: PATH.tmp.<pid>.<random>.
 std::string UniqueTemporaryName(const std::string& path);
 
+// Throws OutputError unless `path` is absent or a plain file (not a
+// symbolic link, directory, FIFO or device): hbird replaces only plain files,
+// so a link planted under one of its names is refused, never followed nor
+// silently replaced. "cannot write 'PATH': it is a symbolic link (hbird
+// writes only plain files; remove it or choose another directory)".
+void RequirePlainFileOrAbsent(const std::string& path);
+
 // Writes `contents` to a unique temporary (UniqueTemporaryName) in the same
 // directory, flushes it to disk and renames it over `path` (rename is atomic
-// within a file system). Throws OutputError "cannot write 'PATH': REASON";
-// the temporary is removed on failure.
+// within a file system). The temporary is created with O_EXCL | O_NOFOLLOW
+// (never an existing file or link) and `path` must be absent or a plain file
+// (RequirePlainFileOrAbsent). Throws OutputError "cannot write 'PATH':
+// REASON"; the temporary is removed on failure.
 void WriteFileAtomically(const std::string& path, std::string_view contents);
 
 }  // namespace hbird

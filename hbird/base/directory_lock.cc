@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -59,10 +60,32 @@ DirectoryLock::DirectoryLock(const std::string& directory)
                     error ? error.message() : std::string("not a directory")));
   }
   const std::string path = (fs::path(directory) / kLockFileName).string();
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  // Never through a link, never blocking on a FIFO, and only a plain file
+  // with no other name: the holder line is written into it, so a hard link
+  // to another file, a device or a FIFO planted as the lock is refused.
+  fd_ = ::open(path.c_str(),
+               O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK |
+                   O_NOCTTY,
+               0644);
   if (fd_ < 0) {
-    throw OutputError(fmt::format("cannot create lock file '{}': {}", path,
-                                  std::strerror(errno)));
+    const int error_number = errno;
+    throw OutputError(fmt::format(
+        "cannot create lock file '{}': {}", path,
+        error_number == ELOOP
+            ? std::string("it is a symbolic link (remove it)")
+            : std::string(std::strerror(error_number))));
+  }
+  struct stat status {};
+  if (::fstat(fd_, &status) != 0 || !S_ISREG(status.st_mode) ||
+      status.st_nlink != 1) {
+    ::close(fd_);
+    fd_ = -1;
+    throw OutputError(fmt::format(
+        "cannot use lock file '{}': it is not a plain file of its own ({}); "
+        "remove it",
+        path,
+        S_ISREG(status.st_mode) ? "another name links to it"
+                                : "a FIFO, socket or device"));
   }
   while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     if (errno == EINTR) continue;

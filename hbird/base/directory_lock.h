@@ -27,7 +27,9 @@ class DirectoryLock {
  public:
   // Creates `directory` (and its parents) if needed and takes its lock.
   // Throws DirectoryBusy if another process holds it, OutputError if the
-  // directory or lock file cannot be created.
+  // directory or lock file cannot be created or the lock file is not a
+  // plain file of its own (a symbolic link, a hard link to another file, a
+  // FIFO or device planted as DIR/.hbird.lock is refused, never written).
   explicit DirectoryLock(const std::string& directory);
   ~DirectoryLock();
   DirectoryLock(const DirectoryLock&) = delete;

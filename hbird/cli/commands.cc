@@ -279,8 +279,9 @@ int RunCommand(const RunOptions& options, LawRegistry& registry,
       options.after_run ? options.after_run(writer->directory(), out, err)
                         : kExitOk;
   // Last, so the page shows the plots and videos just written.
-  const int report_code =
-      WriteReportsAfterRun({writer->directory(), options.mat, {}}, err);
+  ReportOptions report_options{writer->directory(), options.mat, {}};
+  report_options.directory_already_locked = true;
+  const int report_code = WriteReportsAfterRun(report_options, err);
   // Absolute, so the path is right whichever directory the user is in.
   out << "results: "
       << std::filesystem::absolute(writer->summary_path())

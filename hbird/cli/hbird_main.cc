@@ -363,7 +363,7 @@ int main(int argc, char** argv) {
           // Videos written into the run directory: its page links them now.
           if (code == hbird::kExitOk && render_options.output_file.empty() &&
               render_options.still_time_s < 0) {
-            hbird::WriteReportsAfterRun(
+            return hbird::WriteReportsAfterRun(
                 {render_options.run_directory, false, {}}, std::cerr);
           }
           return code;

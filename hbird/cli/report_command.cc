@@ -1,9 +1,13 @@
 #include "hbird/cli/report_command.h"
 
+#include <fmt/format.h>
+
+#include <filesystem>
 #include <optional>
 #include <ostream>
 
 #include "hbird/base/atomic_file.h"
+#include "hbird/base/directory_lock.h"
 #include "hbird/base/exit_code.h"
 #include "hbird/cli/command_errors.h"
 #include "hbird/cli/paper_report.h"
@@ -16,6 +20,8 @@
 namespace hbird {
 namespace {
 
+namespace fs = std::filesystem;
+
 std::string WriteReport(const ReportOptions& options) {
   return DetectReportKind(options.directory) == ReportKind::kRun
              ? WriteRunReport(options.directory, PaperTablesLookup())
@@ -26,6 +32,43 @@ std::string WriteMat(const ReportOptions& options) {
   return DetectReportKind(options.directory) == ReportKind::kRun
              ? WriteRunMat(options.directory)
              : WriteSweepMat(options.directory);
+}
+
+std::string MatName(const ReportOptions& options) {
+  return DetectReportKind(options.directory) == ReportKind::kRun ? "run.mat"
+                                                                 : "sweep.mat";
+}
+
+// A report or .mat that could not be rewritten must not stay behind looking
+// current: an older one (a plain file under its name, in the directory
+// whose lock is held) is renamed NAME.stale, kept but never taken for the
+// new one, and the error says so. `hbird report` rebuilds it.
+std::string KeepStale(const ReportOptions& options, const std::string& name) {
+  const fs::path stale = fs::path(options.directory) / name;
+  std::error_code error;
+  if (!fs::is_regular_file(fs::symlink_status(stale, error))) return "";
+  fs::rename(stale, stale.string() + ".stale", error);
+  return error ? fmt::format(" ({} is an older one)", name)
+               : fmt::format(" (the older {} is now {}.stale)", name, name);
+}
+
+template <typename Write>
+std::string WriteOrKeepStale(const ReportOptions& options,
+                             const std::string& name, Write write) {
+  try {
+    return write(options);
+  } catch (const ReportInputError& error) {
+    throw ReportInputError(error.what() + KeepStale(options, name));
+  } catch (const std::exception& error) {
+    throw OutputError(error.what() + KeepStale(options, name));
+  }
+}
+
+// One writer per directory (base/directory_lock.h): taken here unless the
+// caller (run, whose campaign holds it) says it already has it.
+void LockUnlessHeld(const ReportOptions& options,
+                    std::optional<DirectoryLock>* lock) {
+  if (!options.directory_already_locked) lock->emplace(options.directory);
 }
 
 }  // namespace
@@ -48,11 +91,17 @@ PaperReferenceLookup PaperTablesLookup() {
 int ReportCommand(const ReportOptions& options, std::ostream& out,
                   std::ostream& err) {
   return RunReportingErrors(err, kExitRuntimeFailure, [&] {
+    // Not a run or sweep directory is bad input, found before the lock
+    // (which would create a missing directory).
+    const std::string mat_name = MatName(options);
+    std::optional<DirectoryLock> lock;
+    LockUnlessHeld(options, &lock);
     // Each path once written: nothing is printed for a file that failed.
-    const std::string report = WriteReport(options);
+    const std::string report =
+        WriteOrKeepStale(options, "report.html", WriteReport);
     out << "report: " << report << "\n";
     if (options.mat) {
-      const std::string mat = WriteMat(options);
+      const std::string mat = WriteOrKeepStale(options, mat_name, WriteMat);
       out << "mat: " << mat << "\n";
     }
     return static_cast<int>(kExitOk);
@@ -60,19 +109,14 @@ int ReportCommand(const ReportOptions& options, std::ostream& out,
 }
 
 int WriteReportsAfterRun(const ReportOptions& options, std::ostream& err) {
-  try {
-    WriteReport(options);
-  } catch (const std::exception& error) {
-    err << "hbird: warning: report.html not written: " << error.what() << "\n";
-  }
-  if (!options.mat) return kExitOk;
-  try {
-    WriteMat(options);
-    return kExitOk;
-  } catch (const std::exception& error) {
-    PrintError(err, error.what());
-    return kExitRuntimeFailure;
-  }
+  return RunReportingErrors(err, kExitRuntimeFailure, [&] {
+    const std::string mat_name = MatName(options);
+    std::optional<DirectoryLock> lock;
+    LockUnlessHeld(options, &lock);
+    WriteOrKeepStale(options, "report.html", WriteReport);
+    if (options.mat) WriteOrKeepStale(options, mat_name, WriteMat);
+    return static_cast<int>(kExitOk);
+  });
 }
 
 }  // namespace hbird

@@ -16,22 +16,28 @@ struct ReportOptions {
   std::string directory;     // a run or a sweep directory
   bool mat = false;          // also run.mat / sweep.mat
   SweepSource sweep_source;  // for a sweep's re-run commands, if known
+  // The caller holds the directory's lock (hbird run); otherwise it is
+  // taken for as long as the files are written.
+  bool directory_already_locked = false;
 };
 
 // The paper tables (output/paper_tables.h) as the report's lookup: the row
 // group of the table the scenario declares (paper_table) for its law.
 PaperReferenceLookup PaperTablesLookup();
 
-// `hbird report`: writes the files and prints their paths on `out`. A
-// missing or non-run directory is one "hbird: error:" line and
-// kExitBadInput; a write failure kExitRuntimeFailure.
+// `hbird report`: takes the directory's lock, writes the files and prints
+// their paths on `out`. A missing or non-run directory is one "hbird:
+// error:" line and kExitBadInput; a busy directory or a write failure
+// kExitRuntimeFailure. A file that could not be rewritten is not left in
+// its older version (docs/results.md).
 int ReportCommand(const ReportOptions& options, std::ostream& out,
                   std::ostream& err);
 
-// For `hbird run` and `hbird sweep` once their files are written: silent
-// when it works; a failure is one "hbird: warning:" line for report.html
-// (the results themselves are written) and an error with
-// kExitRuntimeFailure for a .mat file that was asked for.
+// For `hbird run`, `hbird sweep`, `hbird merge` and `hbird render` once
+// their files are written: the same files under the same lock, silent when
+// it works; any failure (report.html or a .mat that was asked for) is one
+// "hbird: error:" line and kExitRuntimeFailure, so a run whose report could
+// not be written never exits 0.
 int WriteReportsAfterRun(const ReportOptions& options, std::ostream& err);
 
 }  // namespace hbird

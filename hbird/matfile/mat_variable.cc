@@ -3,11 +3,10 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 #include "hbird/base/atomic_file.h"
+#include "hbird/base/private_workspace.h"
 
 namespace hbird {
 namespace {
@@ -26,15 +25,6 @@ MatVariable Create(std::string_view name, matio_classes class_type,
   }
   return MatVariable(variable);
 }
-
-// Removes PATH.partial however writing ends.
-struct PartialFile {
-  std::string path;
-  ~PartialFile() {
-    std::error_code error;
-    std::filesystem::remove(path, error);
-  }
-};
 
 }  // namespace
 
@@ -139,16 +129,17 @@ MatVariable MatStructArray(std::string_view name,
 
 void WriteMatFile(const std::string& path, const std::string& header,
                   const std::vector<const matvar_t*>& variables) {
-  const PartialFile partial{path + ".partial"};
-  {
-    std::error_code ignored;
-    std::filesystem::remove(partial.path, ignored);
-  }
-  mat_t* file =
-      Mat_CreateVer(partial.path.c_str(), header.c_str(), MAT_FT_MAT5);
+  // libmatio opens by name and follows links: it writes into a private
+  // directory of ours beside `path`, and the finished file is renamed into
+  // place (a failure leaves nothing but what was there).
+  const std::filesystem::path destination(path);
+  const PrivateWorkspace workspace(destination.parent_path().string());
+  const std::string name = destination.filename().string();
+  const std::string partial = workspace.PathOf(name);
+  mat_t* file = Mat_CreateVer(partial.c_str(), header.c_str(), MAT_FT_MAT5);
   if (file == nullptr) {
     throw OutputError(
-        fmt::format("cannot write '{}': matio cannot create it", partial.path));
+        fmt::format("cannot write '{}': matio cannot create it", path));
   }
   bool written = true;
   for (const matvar_t* variable : variables) {
@@ -160,13 +151,7 @@ void WriteMatFile(const std::string& path, const std::string& header,
     throw OutputError(
         fmt::format("cannot write '{}': matio failed to write it", path));
   }
-  std::ifstream in(partial.path, std::ios::binary);
-  const std::string bytes(std::istreambuf_iterator<char>(in), {});
-  if (!in.good() && !in.eof()) {
-    throw OutputError(fmt::format("cannot write '{}': cannot read back '{}'",
-                                  path, partial.path));
-  }
-  WriteFileAtomically(path, bytes);
+  workspace.Install(name, path);
 }
 
 }  // namespace hbird

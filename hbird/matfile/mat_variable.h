@@ -45,9 +45,10 @@ MatVariable MatStruct(std::string_view name, std::vector<MatVariable> fields);
 MatVariable MatStructArray(std::string_view name,
                            std::vector<std::vector<MatVariable>> elements);
 
-// Writes `variables` to `path`: matio writes PATH.partial, whose bytes then
-// replace `path` atomically (base/atomic_file.h); nothing half-written is
-// left. Throws OutputError naming the path.
+// Writes `variables` to `path`: matio writes into a private workspace beside
+// it (base/private_workspace.h: libmatio follows links), and the finished
+// file is renamed over `path`, which must be absent or a plain file; nothing
+// half-written is left. Throws OutputError naming the path.
 void WriteMatFile(const std::string& path, const std::string& header,
                   const std::vector<const matvar_t*>& variables);
 

@@ -33,24 +33,45 @@ fs::path FreeSibling(const fs::path& directory) {
 
 }  // namespace
 
+namespace {
+
+// A writer's leftovers, whatever file they belong to: a temporary of
+// WriteFileAtomically (NAME.tmp.<pid>.<random>; NAME.tmp of older hbirds) or
+// an older hbird's .mat in progress (NAME.partial), a report or .mat that
+// could not be rewritten (NAME.stale, cli/report_command.cc).
+constexpr const char* kLeftoverSuffix =
+    R"((\.tmp(\.[0-9]+\.[0-9a-f]+)?|\.partial|\.stale)?)";
+// A private workspace a crashed writer left (base/private_workspace.h and
+// the plots' PlotWorkspace).
+constexpr const char* kWorkspaceNames = R"(\.hbird-(work|plot)-[A-Za-z0-9]{6})";
+
+// One of `files` (an alternation), with or without a leftover suffix, or a
+// workspace.
+std::regex ResultNames(const std::string& files) {
+  return std::regex("((" + files + ")" + kLeftoverSuffix + ")|" +
+                    kWorkspaceNames);
+}
+
+}  // namespace
+
 const std::regex& RunResultNames() {
-  static const std::regex names(
-      R"((scenario\.yaml|summary\.json|trials\.csv|timing\.json|)"
+  static const std::regex names = ResultNames(
+      R"(scenario\.yaml|summary\.json|trials\.csv|timing\.json|)"
       R"(convergence\.png|tracking\.png|input\.png|trial_[0-9]+\.csv|)"
-      R"(trials?_[0-9][0-9a-z_.]*\.(mp4|png))(\.tmp(\.[0-9]+\.[0-9a-f]+)?)?)");
+      R"(report\.html|run\.mat|trials?_[0-9][0-9a-z_.]*\.(mp4|png))");
   return names;
 }
 
 const std::regex& SweepResultNames() {
-  static const std::regex names(
-      R"((cases|sweep\.csv|sweep\.json|robustness\.png|timing\.json))"
-      R"((\.tmp(\.[0-9]+\.[0-9a-f]+)?)?)");
+  static const std::regex names = ResultNames(
+      R"(cases|sweep\.csv|sweep\.json|robustness\.png|timing\.json|)"
+      R"(report\.html|sweep\.mat)");
   return names;
 }
 
 const std::regex& FitResultNames() {
-  static const std::regex names(R"((fitted\.yaml|fit\.json|residuals\.csv))"
-                                R"((\.tmp(\.[0-9]+\.[0-9a-f]+)?)?)");
+  static const std::regex names =
+      ResultNames(R"(fitted\.yaml|fit\.json|residuals\.csv)");
   return names;
 }
 

@@ -2,8 +2,13 @@
 // write. Before a run (or sweep, or merge) writes its first file into a
 // directory that holds an earlier one's results, it moves those results
 // aside into a sibling DIR.prev-<UTC timestamp> (DIR.prev-<timestamp>-2, ...
-// if that exists). Only files hbird writes are moved; anything else in the
-// directory, and the lock file, stay where they are.
+// if that exists). What moves is found by name: the fixed names hbird writes
+// (a table here, one per kind of directory: every file a run, render,
+// report or .mat export writes, and every writer's temporaries and private
+// workspaces). A name table, not a manifest the run writes: a crashed run
+// never wrote its manifest, and a downloaded directory's manifest could name
+// anything. Anything else in the directory (a user's notes.txt), and the
+// lock file, stay where they are; nothing is ever deleted. docs/results.md.
 #ifndef HBIRD_OUTPUT_PREVIOUS_RESULTS_H_
 #define HBIRD_OUTPUT_PREVIOUS_RESULTS_H_
 
@@ -14,10 +19,12 @@
 namespace hbird {
 
 // Names (not paths) of what `hbird run` writes into a run directory (and
-// `hbird render` beside it), temporaries of an interrupted writer included.
+// `hbird render`, `hbird report [--mat]` beside it: videos, stills,
+// report.html, run.mat), temporaries of an interrupted writer included.
 const std::regex& RunResultNames();
 
-// What `hbird sweep` and `hbird merge` write: cases/, the tables, the plot.
+// What `hbird sweep` and `hbird merge` write: cases/, the tables, the plot,
+// report.html, sweep.mat.
 const std::regex& SweepResultNames();
 
 // What `hbird fit` writes: fitted.yaml, fit.json, residuals.csv.

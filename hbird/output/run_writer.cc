@@ -202,8 +202,9 @@ void RunWriter::AddTrial(const TrialRecord& record,
     WriteFileAtomically(PathOf(TrialFileName(metrics.trial)),
                         TimeSeriesCsv(record));
   }
-  trials_.push_back({metrics, record.divergence_reason,
-                     record.disturbance_seeds, record.measurement_seed});
+  trials_.push_back({metrics, record.divergence_reason, record.mujoco_warning,
+                     record.mujoco_warning_time_s, record.disturbance_seeds,
+                     record.measurement_seed});
   std::string row = TrialsCsvRow(metrics);
   if (!events_.empty()) {
     row.back() = ',';
@@ -257,6 +258,11 @@ void RunWriter::WriteSummary() const {
     // Extras, after the documented keys.
     trial["law_gain"] = JsonNumber<Json>(m.law_gain);
     if (m.diverged) trial["divergence_reason"] = entry.divergence_reason;
+    if (!entry.mujoco_warning.empty()) {
+      trial["mujoco_warning"] = {
+          {"name", entry.mujoco_warning},
+          {"time_s", JsonNumber<Json>(entry.mujoco_warning_time_s)}};
+    }
     trial["disturbance_seeds"] = entry.disturbance_seeds;
     trial["measurement_seed"] = entry.measurement_seed;
     if (!events_.empty()) trial["events"] = m.events;

@@ -67,6 +67,8 @@ class RunWriter {
   struct TrialEntry {
     TrialMetrics metrics;
     std::string divergence_reason;
+    std::string mujoco_warning;  // trial_record.h
+    double mujoco_warning_time_s = 0.0;
     std::vector<std::uint64_t> disturbance_seeds;
     std::uint64_t measurement_seed = 0;
   };

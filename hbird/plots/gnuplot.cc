@@ -93,7 +93,8 @@ void PlotWorkspace::Write(const std::string& name,
 void PlotWorkspace::RunGnuplot(const std::string& script_name) const {
   const std::string log_path = (fs::path(path_) / kLogName).string();
   const int log_fd =
-      ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+      ::open(log_path.c_str(),
+             O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0600);
   if (log_fd < 0) {
     throw PlotError(
         fmt::format("cannot create '{}': {}", log_path, std::strerror(errno)));
@@ -154,6 +155,8 @@ void PlotWorkspace::InstallPng(const std::string& name,
   if (const std::string defect = PngDefect(from); !defect.empty()) {
     throw PlotError(fmt::format("{} not written: {}", destination, defect));
   }
+  // Replaces only a plain file: a link planted as the picture is refused.
+  RequirePlainFileOrAbsent(destination);
   std::error_code error;
   fs::rename(from, destination, error);
   if (error) {

@@ -10,14 +10,19 @@ extern "C" {
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 #include <utility>
 
 #include "hbird/base/atomic_file.h"
+#include "hbird/base/private_workspace.h"
 #include "hbird/render/ffmpeg_handles.h"
 
 namespace hbird {
 namespace {
+
+// The file FFmpeg writes inside the encoder's private workspace.
+constexpr const char* kTemporaryName = "video.mp4";
 
 std::string AvError(int code) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {};
@@ -69,7 +74,11 @@ struct VideoEncoder::Codec {
 
 VideoEncoder::VideoEncoder(std::string path, const VideoFormat& format)
     : path_(std::move(path)),
-      temporary_path_(UniqueTemporaryName(path_)),
+      // FFmpeg opens by name and follows links: it writes into a private
+      // directory of this encoder's, beside the video.
+      workspace_(std::make_unique<PrivateWorkspace>(
+          std::filesystem::path(path_).parent_path().string())),
+      temporary_path_(workspace_->PathOf(kTemporaryName)),
       format_(format),
       codec_(std::make_unique<Codec>()) {
   if (format.width_px <= 0 || format.height_px <= 0 ||
@@ -278,10 +287,7 @@ void VideoEncoder::Finish() {
   if (avio_closep(&codec_->format->pb) < 0) {
     throw std::runtime_error(fmt::format("cannot write '{}'", path_));
   }
-  if (std::rename(temporary_path_.c_str(), path_.c_str()) != 0) {
-    throw std::runtime_error(
-        fmt::format("cannot write '{}': {}", path_, std::strerror(errno)));
-  }
+  workspace_->Install(kTemporaryName, path_);
   finished_ = true;
 }
 

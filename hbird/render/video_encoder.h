@@ -1,6 +1,8 @@
 // H.264 / yuv420p MP4 encoding through FFmpeg's libraries, on its own thread
-// so the renderer does not wait for the encoder. The file is written to
-// PATH.tmp and renamed on Finish: a failed or abandoned video leaves nothing.
+// so the renderer does not wait for the encoder. The file is written inside
+// a private workspace beside PATH (base/private_workspace.h: FFmpeg follows
+// links) and renamed to PATH on Finish, which must be absent or a plain
+// file: a failed or abandoned video leaves nothing.
 #ifndef HBIRD_RENDER_VIDEO_ENCODER_H_
 #define HBIRD_RENDER_VIDEO_ENCODER_H_
 
@@ -16,6 +18,8 @@
 
 namespace hbird {
 
+class PrivateWorkspace;
+
 struct VideoFormat {
   int width_px = 640;   // even (4:2:0 chroma)
   int height_px = 480;  // even
@@ -25,8 +29,8 @@ struct VideoFormat {
 
 class VideoEncoder {
  public:
-  // Opens a temporary beside PATH, unique to this encoder
-  // (UniqueTemporaryName: PATH.tmp.<pid>.<random>), and sets up the encoder.
+  // Opens a temporary in a private workspace beside PATH, unique to this
+  // encoder (DIR/.hbird-work-XXXXXX/video.mp4), and sets up the encoder.
   // Throws std::runtime_error (one line) if the file cannot be created, the
   // format is invalid, or FFmpeg has no H.264 encoder.
   VideoEncoder(std::string path, const VideoFormat& format);
@@ -54,6 +58,8 @@ class VideoEncoder {
   void ThrowIfFailed();
 
   std::string path_;
+  // Before codec_, so FFmpeg has closed its file when the workspace goes.
+  std::unique_ptr<PrivateWorkspace> workspace_;
   std::string temporary_path_;
   VideoFormat format_;
   std::unique_ptr<Codec> codec_;

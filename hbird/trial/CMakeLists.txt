@@ -5,6 +5,7 @@ add_library(hbird_trial STATIC
   campaign_setup.cc
   feasibility.cc
   lift_rows.cc
+  mujoco_warnings.cc
   trial_runner.cc
 )
 target_link_libraries(hbird_trial PUBLIC hbird_plant hbird_disturbances
@@ -17,6 +18,7 @@ hbird_install_part(trial HEADERS
   campaign_setup.h
   feasibility.h
   lift_rows.h
+  mujoco_warnings.h
   campaign_result.h
   trial_metrics.h
   trial_record.h

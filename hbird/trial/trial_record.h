@@ -32,6 +32,11 @@ struct TrialRecord {
   std::uint64_t measurement_seed = 0;
   bool diverged = false;
   std::string divergence_reason;  // empty unless diverged
+  // The MuJoCo warning that made the trial diverge (mujoco_warnings.h), its
+  // name ("mjWARN_BADQVEL") and the simulation time of the step that raised
+  // it; empty name if none.
+  std::string mujoco_warning;
+  double mujoco_warning_time_s = 0.0;
 };
 
 }  // namespace hbird

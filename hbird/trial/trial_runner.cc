@@ -3,8 +3,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
 #include <random>
 #include <stdexcept>
+
+#include "hbird/trial/mujoco_warnings.h"
 
 namespace hbird {
 namespace {
@@ -193,13 +196,24 @@ TrialRecord TrialRunner::Run(int trial, const Eigen::MatrixXd& ilc_torque_nm,
   record.applied_torque_nm = Eigen::MatrixXd::Zero(samples, 3);
   record.disturbance_wrench = Eigen::MatrixXd::Zero(samples, 6);
   record.qpos = Eigen::MatrixXd::Zero(samples, m->nq);
-  const int warnings_before = d->warning[mjWARN_BADQACC].number;
+  ClearMujocoWarnings(d);
+  // A warning MuJoCo raised in the steps after the last recorded sample.
+  std::optional<MujocoWarning> warning;
+  double warning_time_s = 0.0;
 
   for (int n = 0; n < samples; ++n) {
     const double* quat = d->qpos + plant_.qpos_address();
     const double tilt = TiltAngle(quat);
-    if (!IsFinite(d->qpos, m->nq) || !IsFinite(d->qvel, m->nv) ||
-        d->warning[mjWARN_BADQACC].number > warnings_before) {
+    if (warning) {
+      // MuJoCo reset the state after warning: what follows is not a flight.
+      record.diverged = true;
+      record.mujoco_warning = warning->name;
+      record.mujoco_warning_time_s = warning_time_s;
+      record.divergence_reason = fmt::format(
+          "the simulation became unstable: MuJoCo warned {} ({}, info {}) at "
+          "t = {:.4f} s",
+          warning->name, warning->meaning, warning->info, warning_time_s);
+    } else if (!IsFinite(d->qpos, m->nq) || !IsFinite(d->qvel, m->nv)) {
       record.diverged = true;
       record.divergence_reason = fmt::format(
           "the simulation became unstable (non-finite state) at t = {:.3f} s",
@@ -229,7 +243,16 @@ TrialRecord TrialRunner::Run(int trial, const Eigen::MatrixXd& ilc_torque_nm,
         Eigen::Matrix<double, 6, 1>::Zero();
     bool clipped = false;
     for (int s = 0; s < steps_per_sample_; ++s) {
+      // Our own clock: MuJoCo's d->time goes back to 0 when it resets.
+      const double step_time_s =
+          n * settings_.sample_period_s + s * m->opt.timestep;
+      const double time_before_s = d->time;
       clipped |= Step(torque, &applied_sum, &wrench_sum);
+      warning = RaisedMujocoWarning(d, time_before_s);
+      if (warning) {
+        warning_time_s = step_time_s;
+        break;
+      }
     }
     record.applied_torque_nm.row(n) =
         (applied_sum / steps_per_sample_).transpose();
