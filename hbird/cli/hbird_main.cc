@@ -54,6 +54,14 @@ hbird::CommandWords KnownWords(const CLI::App& app) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // MuJoCo's default warning handler prints to stdout and appends to
+  // MUJOCO_LOG.TXT in the current directory, following a link planted
+  // there; installed once here (the command boundary), a warning is one
+  // line on stderr and no file. A warning during a trial also ends it as
+  // diverged (trial/mujoco_warnings.h).
+  mju_user_warning = [](const char* message) {
+    std::cerr << "hbird: warning: MuJoCo: " << message << std::endl;
+  };
   CLI::App app{
       "hbird: MuJoCo testbench for iterative learning control of a quadrotor "
       "on a test stand"};

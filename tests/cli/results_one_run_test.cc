@@ -80,10 +80,11 @@ TEST_F(ResultsOneRunTest, ARerunMovesAsideEverythingTheEarlierRunWrote) {
   // Plots, report.html, run.mat, a video, a still.
   auto result = RunHbirdArgs(Run({"--mat"}));
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  result = RunHbirdArgs({"render", out_.string(), "--trials", "2"});
+  result = RunHbirdArgs(
+      {"render", out_.string(), "--trials", "2", "--layout", "single"});
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  result = RunHbirdArgs({"render", out_.string(), "--trials", "1", "--still",
-                         "0.25"});
+  result = RunHbirdArgs({"render", out_.string(), "--trials", "1", "--layout",
+                         "single", "--still", "0.25"});
   ASSERT_EQ(result.exit_code, 0) << result.output;
   // Every file hbird wrote is one of its names (so the table and the
   // writers agree), the lock file apart.
@@ -161,9 +162,14 @@ TEST_F(ResultsOneRunTest, NothingIsWrittenThroughALinkPlantedInARunDirectory) {
     fs::create_symlink(victim_, out_ / name);
     const auto result = RunHbirdArgs({"report", out_.string(), "--mat"});
     EXPECT_EQ(result.exit_code, 2) << name << ": " << result.output;
-    EXPECT_NE(result.output.find("symbolic link"), std::string::npos)
+    // One error line, naming the link.
+    const std::size_t error = result.output.find("hbird: error: ");
+    ASSERT_NE(error, std::string::npos) << result.output;
+    EXPECT_EQ(Lines(result.output.substr(error)), 1u) << result.output;
+    EXPECT_NE(result.output.find("'" + (out_ / name).string() +
+                                 "': it is a symbolic link"),
+              std::string::npos)
         << result.output;
-    EXPECT_EQ(Lines(result.output), 1u) << result.output;
     EXPECT_EQ(ReadAll(victim_), "precious\n");
     EXPECT_TRUE(fs::is_symlink(fs::symlink_status(out_ / name)));
     fs::remove(out_ / name);
@@ -181,14 +187,15 @@ TEST_F(ResultsOneRunTest, NothingIsWrittenThroughALinkPlantedInARunDirectory) {
 }
 
 // `hbird ARGUMENTS` whose writes fail with EFBIG past `kib` KiB per file
-// (RLIMIT_FSIZE, SIGXFSZ ignored so write() returns the error): a full disk
-// without root or a small file system.
+// (RLIMIT_FSIZE through util-linux prlimit, SIGXFSZ ignored so write()
+// returns the error): a full disk without root or a small file system.
 testing::ProcessResult RunWithFileSizeLimit(int kib,
                                             const std::string& arguments) {
-  const std::string command = "sh -c \"trap '' XFSZ; ulimit -f " +
-                              std::to_string(kib) + "; exec '" +
-                              HBIRD_TEST_BINARY + "' " + arguments +
-                              "\" 2>&1";
+  // prlimit counts bytes (a shell's ulimit -f counts 512- or 1024-byte
+  // blocks, depending on the shell).
+  const std::string command =
+      "sh -c \"trap '' XFSZ; exec prlimit --fsize=" + std::to_string(kib * 1024) +
+      " '" + HBIRD_TEST_BINARY + "' " + arguments + "\" 2>&1";
   testing::ProcessResult result;
   std::FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
@@ -205,32 +212,24 @@ testing::ProcessResult RunWithFileSizeLimit(int kib,
 TEST_F(ResultsOneRunTest, AFailedWriteExitsNonZeroAndLeavesNoOlderFile) {
   ASSERT_EQ(RunHbirdArgs(Run({"--mat"})).exit_code, 0);
   ASSERT_TRUE(fs::exists(out_ / "report.html"));
-  const std::uintmax_t report_bytes = fs::file_size(out_ / "report.html");
-  std::uintmax_t largest_other = 0;
-  for (const auto& entry : fs::directory_iterator(out_)) {
-    const std::string name = entry.path().filename().string();
-    // The rerun writes no run.mat: only the files it writes count.
-    if (entry.is_regular_file() && name != "report.html" &&
-        name != "run.mat") {
-      largest_other = std::max(largest_other, entry.file_size());
-    }
-  }
-  // A limit the run's own files fit under but report.html does not.
-  const int limit_kib = static_cast<int>(largest_other / 1024 + 2);
-  ASSERT_GT(report_bytes, static_cast<std::uintmax_t>(limit_kib) * 1024)
-      << "report " << report_bytes << " B, largest other " << largest_other;
-
+  // The rerun writes small files only (no time series, no plots: each
+  // under 4 KiB); its report.html (tables and the resolved scenario, about
+  // 7 KiB) does not fit.
+  constexpr int kLimitKib = 4;
   const testing::ProcessResult rerun = RunWithFileSizeLimit(
-      limit_kib, "run '" + scenario_.string() + "' -q --out '" +
-                     out_.string() + "'");
+      kLimitKib, "run '" + scenario_.string() + "' -q --no-plots --set " +
+                     "output.time_series=false --out '" + out_.string() + "'");
   EXPECT_EQ(rerun.exit_code, 2) << rerun.output;
   EXPECT_NE(rerun.output.find("report.html"), std::string::npos)
       << rerun.output;
   EXPECT_NE(rerun.output.find("File too large"), std::string::npos)
       << rerun.output;
-  // The new run's results are there; no report or .mat of the earlier run
-  // beside them (they are in the .prev directory).
-  EXPECT_TRUE(fs::exists(out_ / "summary.json"));
+  // The new run's results are there and whole; no report, .mat or trial
+  // file of the earlier run beside them (they are in the .prev directory).
+  const std::string summary = ReadAll(out_ / "summary.json");
+  EXPECT_NE(summary.find("\"finished\": true"), std::string::npos) << summary;
+  EXPECT_LT(summary.size(), kLimitKib * 1024u);
+  EXPECT_FALSE(fs::exists(out_ / "trial_001.csv"));
   EXPECT_FALSE(fs::exists(out_ / "report.html"));
   EXPECT_FALSE(fs::exists(out_ / "run.mat"));
   ASSERT_EQ(PrevDirectories().size(), 1u);

@@ -28,14 +28,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Encoder temporaries of `path` in its directory (PATH.tmp.<pid>.<random>).
+// Encoder temporaries beside `path`: private workspaces
+// (DIR/.hbird-work-XXXXXX) and any PATH.tmp.* of older encoders.
 int TemporariesOf(const std::string& path) {
   const fs::path file(path);
   if (!fs::is_directory(file.parent_path())) return 0;
   const std::string prefix = file.filename().string() + ".tmp";
   int count = 0;
   for (const auto& entry : fs::directory_iterator(file.parent_path())) {
-    count += entry.path().filename().string().rfind(prefix, 0) == 0;
+    const std::string name = entry.path().filename().string();
+    count += name.rfind(prefix, 0) == 0 || name.rfind(".hbird-work-", 0) == 0;
   }
   return count;
 }
