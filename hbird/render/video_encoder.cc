@@ -38,6 +38,17 @@ const AVCodec* FindH264Encoder() {
   return avcodec_find_encoder(AV_CODEC_ID_H264);
 }
 
+// A private workspace in the video's directory; the error names the video.
+std::unique_ptr<PrivateWorkspace> WorkspaceBeside(const std::string& path) {
+  try {
+    return std::make_unique<PrivateWorkspace>(
+        std::filesystem::path(path).parent_path().string());
+  } catch (const std::exception& error) {
+    throw std::runtime_error(
+        fmt::format("cannot write '{}': {}", path, error.what()));
+  }
+}
+
 }  // namespace
 
 struct VideoEncoder::Codec {
@@ -76,8 +87,7 @@ VideoEncoder::VideoEncoder(std::string path, const VideoFormat& format)
     : path_(std::move(path)),
       // FFmpeg opens by name and follows links: it writes into a private
       // directory of this encoder's, beside the video.
-      workspace_(std::make_unique<PrivateWorkspace>(
-          std::filesystem::path(path_).parent_path().string())),
+      workspace_(WorkspaceBeside(path_)),
       temporary_path_(workspace_->PathOf(kTemporaryName)),
       format_(format),
       codec_(std::make_unique<Codec>()) {
@@ -288,6 +298,7 @@ void VideoEncoder::Finish() {
     throw std::runtime_error(fmt::format("cannot write '{}'", path_));
   }
   workspace_->Install(kTemporaryName, path_);
+  workspace_.reset();  // nothing left in it
   finished_ = true;
 }
 
