@@ -16,6 +16,7 @@ packages=(
   python3-scipy  # examples/python: Cholesky factor and triangular solves
   libopenblas0-pthread  # numpy's BLAS: the reference one makes Python laws slow
   libmatio-dev  # run.mat / sweep.mat (hbird/matfile)
+  zlib1g-dev  # checking a written .mat whole (hbird/matfile)
   libpng-dev    # the browser test reads its screenshot
   libnlopt-cxx-dev  # hbird fit: derivative-free optimisers (BOBYQA, Nelder-Mead)
   chromium      # the browser test of report.html (headless, no network)

@@ -106,6 +106,7 @@ hbird_part_tests(report SOURCES
   LIBS hbird_report)
 hbird_part_tests(matfile SOURCES
   matfile/mat_file_test.cc
+  matfile/mat_write_failure_test.cc
   LIBS hbird_matfile)
 hbird_part_tests(sweep SOURCES
   sweep/sweep_test.cc

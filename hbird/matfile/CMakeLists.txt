@@ -8,8 +8,11 @@ add_library(hbird_matfile STATIC
   run_mat.cc
   sweep_mat.cc
 )
+# zlib (-lz, which libmatio itself links): the written file's compressed
+# elements are checked whole, as libmatio does not report a failed write. A
+# plain library name, so the installed package needs no find_dependency.
 target_link_libraries(hbird_matfile PUBLIC hbird_report hbird_output
-                      PkgConfig::MATIO)
+                      PkgConfig::MATIO PRIVATE z)
 target_compile_options(hbird_matfile PRIVATE ${HBIRD_WARNINGS})
 
 

@@ -1,8 +1,11 @@
 #include "hbird/matfile/mat_variable.h"
 
 #include <fmt/format.h>
+#include <zlib.h>
 
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "hbird/base/atomic_file.h"
@@ -24,6 +27,63 @@ MatVariable Create(std::string_view name, matio_classes class_type,
         fmt::format("matio: cannot create variable '{}'", name));
   }
   return MatVariable(variable);
+}
+
+// True if `bytes` is one whole zlib stream (inflates to its end, nothing
+// after it).
+bool IsWholeZlibStream(const std::string& bytes) {
+  z_stream stream{};
+  if (inflateInit(&stream) != Z_OK) return false;
+  stream.next_in =
+      reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
+  stream.avail_in = static_cast<uInt>(bytes.size());
+  std::vector<Bytef> sink(1 << 16);
+  int status = Z_OK;
+  while (status == Z_OK) {
+    stream.next_out = sink.data();
+    stream.avail_out = static_cast<uInt>(sink.size());
+    status = inflate(&stream, Z_NO_FLUSH);
+  }
+  const bool whole = status == Z_STREAM_END && stream.avail_in == 0;
+  inflateEnd(&stream);
+  return whole;
+}
+
+// libmatio does not report a failed write: on a full disk it leaves a
+// truncated file whose tags even agree with its length, and Mat_Close
+// succeeds. So the file is checked here: a MAT 5 file is a 128-byte header
+// and a sequence of top-level elements, each an 8-byte tag (type, byte
+// count) and its bytes (miMATRIX padded to 8 bytes; miCOMPRESSED a zlib
+// stream, which must inflate to its end). Whole means exactly `variables`
+// elements ending at the end of the file. Written on this machine, so in
+// its byte order.
+bool MatFileIsWhole(const std::string& path, std::size_t variables) {
+  constexpr std::uint32_t kMiMatrix = 14;
+  constexpr std::uint32_t kMiCompressed = 15;
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  const std::uint64_t size = static_cast<std::uint64_t>(in.tellg());
+  std::uint64_t at = 128;
+  std::size_t elements = 0;
+  while (at < size) {
+    std::uint32_t tag[2] = {0, 0};
+    if (at + sizeof tag > size) return false;
+    in.seekg(static_cast<std::streamoff>(at));
+    if (!in.read(reinterpret_cast<char*>(tag), sizeof tag)) return false;
+    std::uint64_t bytes = tag[1];
+    if (tag[0] == kMiMatrix) bytes = (bytes + 7) / 8 * 8;
+    if (at + sizeof tag + bytes > size) return false;
+    if (tag[0] == kMiCompressed) {
+      std::string data(bytes, '\0');
+      if (!in.read(data.data(), static_cast<std::streamsize>(bytes)) ||
+          !IsWholeZlibStream(data)) {
+        return false;
+      }
+    }
+    at += sizeof tag + bytes;
+    ++elements;
+  }
+  return at == size && elements == variables;
 }
 
 }  // namespace
@@ -147,9 +207,11 @@ void WriteMatFile(const std::string& path, const std::string& header,
                                       MAT_COMPRESSION_ZLIB) == 0;
   }
   written = Mat_Close(file) == 0 && written;
-  if (!written) {
-    throw OutputError(
-        fmt::format("cannot write '{}': matio failed to write it", path));
+  if (!written || !MatFileIsWhole(partial, variables.size())) {
+    throw OutputError(fmt::format(
+        "cannot write '{}': matio failed to write it whole (is the disk "
+        "full?)",
+        path));
   }
   workspace.Install(name, path);
 }
