@@ -54,9 +54,9 @@ void WriteFileAtomically(const std::string& path, std::string_view contents) {
   const std::string temporary = UniqueTemporaryName(path);
   // O_EXCL | O_NOFOLLOW: never write through a file (or link) someone else
   // put there.
-  const int fd = ::open(temporary.c_str(),
-                        O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC,
-                        0644);
+  const int fd =
+      ::open(temporary.c_str(),
+             O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd < 0) Fail(path, errno);
   auto abandon = [&](int error_number) {
     ::close(fd);

@@ -63,17 +63,15 @@ DirectoryLock::DirectoryLock(const std::string& directory)
   // Never through a link, never blocking on a FIFO, and only a plain file
   // with no other name: the holder line is written into it, so a hard link
   // to another file, a device or a FIFO planted as the lock is refused.
-  fd_ = ::open(path.c_str(),
-               O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK |
-                   O_NOCTTY,
-               0644);
+  fd_ = ::open(
+      path.c_str(),
+      O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK | O_NOCTTY, 0644);
   if (fd_ < 0) {
     const int error_number = errno;
     throw OutputError(fmt::format(
         "cannot create lock file '{}': {}", path,
-        error_number == ELOOP
-            ? std::string("it is a symbolic link (remove it)")
-            : std::string(std::strerror(error_number))));
+        error_number == ELOOP ? std::string("it is a symbolic link (remove it)")
+                              : std::string(std::strerror(error_number))));
   }
   struct stat status {};
   if (::fstat(fd_, &status) != 0 || !S_ISREG(status.st_mode) ||

@@ -34,8 +34,7 @@ MatVariable Create(std::string_view name, matio_classes class_type,
 bool IsWholeZlibStream(const std::string& bytes) {
   z_stream stream{};
   if (inflateInit(&stream) != Z_OK) return false;
-  stream.next_in =
-      reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
+  stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
   stream.avail_in = static_cast<uInt>(bytes.size());
   std::vector<Bytef> sink(1 << 16);
   int status = Z_OK;

@@ -72,13 +72,14 @@ TEST_F(PlainFileOutputTest, AnAtomicWriteRefusesALinkPlantedAsItsName) {
 TEST_F(PlainFileOutputTest, AnAtomicWriteRefusesAFifoOrDirectory) {
   const fs::path fifo = run_ / "trials.csv";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  EXPECT_NE(ErrorOf([&] { WriteFileAtomically(fifo.string(), "x"); })
-                .find("a FIFO"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf([&] { WriteFileAtomically(fifo.string(), "x"); }).find("a FIFO"),
+      std::string::npos);
   const fs::path directory = run_ / "report.html";
   fs::create_directory(directory);
-  EXPECT_NE(ErrorOf([&] { WriteFileAtomically(directory.string(), "x"); })
-                .find("a directory"),
+  EXPECT_NE(ErrorOf([&] {
+              WriteFileAtomically(directory.string(), "x");
+            }).find("a directory"),
             std::string::npos);
   // A plain file is replaced, a hard link's other name keeps the old bytes
   // (the rename replaces the name, it never writes through).
@@ -128,9 +129,9 @@ TEST_F(PlainFileOutputTest, AWorkspaceIsPrivateAndInstallsOnlyOverPlainFiles) {
     ASSERT_EQ(::stat(workspace_path.c_str(), &status), 0);
     EXPECT_EQ(status.st_mode & 0777, 0700u);  // nobody else plants a link
     EXPECT_EQ(fs::path(workspace_path).parent_path(), run_);
-    EXPECT_EQ(fs::path(workspace_path).filename().string().rfind(
-                  kWorkspacePrefix, 0),
-              0u);
+    EXPECT_EQ(
+        fs::path(workspace_path).filename().string().rfind(kWorkspacePrefix, 0),
+        0u);
     std::ofstream(workspace.PathOf("run.mat")) << "mat\n";
     const fs::path destination = run_ / "run.mat";
     fs::create_symlink(victim_, destination);

@@ -47,10 +47,10 @@ class ResultsOneRunTest : public ::testing::Test {
     root_ = pattern;
     out_ = root_ / "run";
     scenario_ = root_ / "s.yaml";
-    std::ofstream(scenario_) << "name: one_run\ntrials: 2\nplant: {model_file: "
-                             << HBIRD_SOURCE_DIR
-                             << "/models/hummingbird_stand.xml}\n"
-                                "timing: {trial_length_s: 0.5}\n";
+    std::ofstream(scenario_)
+        << "name: one_run\ntrials: 2\nplant: {model_file: " << HBIRD_SOURCE_DIR
+        << "/models/hummingbird_stand.xml}\n"
+           "timing: {trial_length_s: 0.5}\n";
     victim_ = root_ / "victim";
     std::ofstream(victim_) << "precious\n";
   }
@@ -121,8 +121,8 @@ TEST_F(ResultsOneRunTest, ARerunMovesAsideEverythingTheEarlierRunWrote) {
   EXPECT_TRUE(fs::exists(kept[0] / ".hbird-work-Ab12Cd" / "video.mp4"));
   for (const char* name :
        {"run.mat", "convergence.png", "tracking.png", "input.png",
-        "trial_002.mp4", "trial_002.csv", "report.html.tmp.99999.0123456789abcdef",
-        ".hbird-work-Ab12Cd"}) {
+        "trial_002.mp4", "trial_002.csv",
+        "report.html.tmp.99999.0123456789abcdef", ".hbird-work-Ab12Cd"}) {
     EXPECT_FALSE(fs::exists(out_ / name)) << name << " left beside the rerun";
   }
   // The rerun's own report describes one trial.
@@ -193,9 +193,9 @@ testing::ProcessResult RunWithFileSizeLimit(int kib,
                                             const std::string& arguments) {
   // prlimit counts bytes (a shell's ulimit -f counts 512- or 1024-byte
   // blocks, depending on the shell).
-  const std::string command =
-      "sh -c \"trap '' XFSZ; exec prlimit --fsize=" + std::to_string(kib * 1024) +
-      " '" + HBIRD_TEST_BINARY + "' " + arguments + "\" 2>&1";
+  const std::string command = "sh -c \"trap '' XFSZ; exec prlimit --fsize=" +
+                              std::to_string(kib * 1024) + " '" +
+                              HBIRD_TEST_BINARY + "' " + arguments + "\" 2>&1";
   testing::ProcessResult result;
   std::FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;

@@ -16,14 +16,27 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(PreviousResultsTest, RunNamesCoverReportMatVideosAndLeftovers) {
-  for (const char* name :
-       {"scenario.yaml", "summary.json", "trials.csv", "timing.json",
-        "trial_001.csv", "trial_0100.csv", "convergence.png", "tracking.png",
-        "input.png", "report.html", "run.mat", "trial_016.mp4",
-        "trials_003_vs_016.mp4", "trial_002_t0.25s.png",
-        "report.html.tmp.4242.0123456789abcdef", "run.mat.partial",
-        "report.html.stale", "run.mat.stale", "summary.json.tmp",
-        ".hbird-work-a1B2c3", ".hbird-plot-Zz9yY8"}) {
+  for (const char* name : {"scenario.yaml",
+                           "summary.json",
+                           "trials.csv",
+                           "timing.json",
+                           "trial_001.csv",
+                           "trial_0100.csv",
+                           "convergence.png",
+                           "tracking.png",
+                           "input.png",
+                           "report.html",
+                           "run.mat",
+                           "trial_016.mp4",
+                           "trials_003_vs_016.mp4",
+                           "trial_002_t0.25s.png",
+                           "report.html.tmp.4242.0123456789abcdef",
+                           "run.mat.partial",
+                           "report.html.stale",
+                           "run.mat.stale",
+                           "summary.json.tmp",
+                           ".hbird-work-a1B2c3",
+                           ".hbird-plot-Zz9yY8"}) {
     EXPECT_TRUE(std::regex_match(name, RunResultNames())) << name;
   }
   for (const char* name :
@@ -53,8 +66,8 @@ TEST(PreviousResultsTest, MovesOnlyMatchingEntriesAndNothingIsLost) {
   const fs::path root = pattern;
   const fs::path run = root / "run";
   fs::create_directories(run / ".hbird-work-abcdef");
-  for (const char* name : {"summary.json", "report.html", "run.mat",
-                           "notes.txt", ".hbird.lock"}) {
+  for (const char* name :
+       {"summary.json", "report.html", "run.mat", "notes.txt", ".hbird.lock"}) {
     std::ofstream(run / name) << name;
   }
   std::ofstream(run / ".hbird-work-abcdef" / "video.mp4") << "half";
