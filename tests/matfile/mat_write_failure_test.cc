@@ -62,7 +62,6 @@ TEST(MatWriteFailureTest, AWriteThatFailsIsAnErrorAndLeavesNothing) {
   for (const auto& entry : fs::directory_iterator(root)) {
     ADD_FAILURE() << "left behind: " << entry.path();
   }
-  if (::getenv("KEEP")) return;
   fs::remove_all(root);
 }
 
