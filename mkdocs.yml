@@ -33,6 +33,7 @@ nav:
       - Command line: reference/cli.md
       - The run directory: reference/run-directory.md
       - Rig files and state: rig.md
+      - Results are one run's: results.md
       - Errors and exit codes: errors.md
       - Files from others (trust): trust.md
       - Plugin ABI: plugins.md

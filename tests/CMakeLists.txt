@@ -21,6 +21,7 @@ endfunction()
 hbird_part_tests(base SOURCES
   base/directory_lock_test.cc
   base/json_number_test.cc
+  base/plain_file_output_test.cc
   base/progress_bar_test.cc
   base/sha256_test.cc
   base/splitmix64_test.cc
@@ -117,9 +118,11 @@ hbird_part_tests(trial SOURCES
   trial/campaign_safety_test.cc
   trial/feasibility_test.cc
   trial/lift_rows_test.cc
+  trial/mujoco_warning_test.cc
   trial/paper_scenarios_test.cc
   LIBS hbird_trial)
 hbird_part_tests(output SOURCES
+  output/previous_results_test.cc
   output/run_writer_test.cc
   LIBS hbird_output)
 hbird_part_tests(plots SOURCES
@@ -132,6 +135,7 @@ hbird_part_tests(report SOURCES
   LIBS hbird_report)
 hbird_part_tests(matfile SOURCES
   matfile/mat_file_test.cc
+  matfile/mat_write_failure_test.cc
   LIBS hbird_matfile)
 hbird_part_tests(sweep SOURCES
   sweep/sweep_test.cc
@@ -155,6 +159,7 @@ hbird_part_tests(cli SOURCES
   cli/plugin_consent_test.cc
   cli/render_command_test.cc
   cli/report_command_test.cc
+  cli/results_one_run_test.cc
   cli/rig_commands_test.cc
   cli/schema_command_test.cc
   cli/rig_learn_equals_run_test.cc

@@ -1,13 +1,15 @@
 #include "hbird/matfile/mat_variable.h"
 
 #include <fmt/format.h>
+#include <zlib.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 #include "hbird/base/atomic_file.h"
+#include "hbird/base/private_workspace.h"
 
 namespace hbird {
 namespace {
@@ -27,14 +29,61 @@ MatVariable Create(std::string_view name, matio_classes class_type,
   return MatVariable(variable);
 }
 
-// Removes PATH.partial however writing ends.
-struct PartialFile {
-  std::string path;
-  ~PartialFile() {
-    std::error_code error;
-    std::filesystem::remove(path, error);
+// True if `bytes` is one whole zlib stream (inflates to its end, nothing
+// after it).
+bool IsWholeZlibStream(const std::string& bytes) {
+  z_stream stream{};
+  if (inflateInit(&stream) != Z_OK) return false;
+  stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
+  stream.avail_in = static_cast<uInt>(bytes.size());
+  std::vector<Bytef> sink(1 << 16);
+  int status = Z_OK;
+  while (status == Z_OK) {
+    stream.next_out = sink.data();
+    stream.avail_out = static_cast<uInt>(sink.size());
+    status = inflate(&stream, Z_NO_FLUSH);
   }
-};
+  const bool whole = status == Z_STREAM_END && stream.avail_in == 0;
+  inflateEnd(&stream);
+  return whole;
+}
+
+// libmatio does not report a failed write: on a full disk it leaves a
+// truncated file whose tags even agree with its length, and Mat_Close
+// succeeds. So the file is checked here: a MAT 5 file is a 128-byte header
+// and a sequence of top-level elements, each an 8-byte tag (type, byte
+// count) and its bytes (miMATRIX padded to 8 bytes; miCOMPRESSED a zlib
+// stream, which must inflate to its end). Whole means exactly `variables`
+// elements ending at the end of the file. Written on this machine, so in
+// its byte order.
+bool MatFileIsWhole(const std::string& path, std::size_t variables) {
+  constexpr std::uint32_t kMiMatrix = 14;
+  constexpr std::uint32_t kMiCompressed = 15;
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  const std::uint64_t size = static_cast<std::uint64_t>(in.tellg());
+  std::uint64_t at = 128;
+  std::size_t elements = 0;
+  while (at < size) {
+    std::uint32_t tag[2] = {0, 0};
+    if (at + sizeof tag > size) return false;
+    in.seekg(static_cast<std::streamoff>(at));
+    if (!in.read(reinterpret_cast<char*>(tag), sizeof tag)) return false;
+    std::uint64_t bytes = tag[1];
+    if (tag[0] == kMiMatrix) bytes = (bytes + 7) / 8 * 8;
+    if (at + sizeof tag + bytes > size) return false;
+    if (tag[0] == kMiCompressed) {
+      std::string data(bytes, '\0');
+      if (!in.read(data.data(), static_cast<std::streamsize>(bytes)) ||
+          !IsWholeZlibStream(data)) {
+        return false;
+      }
+    }
+    at += sizeof tag + bytes;
+    ++elements;
+  }
+  return at == size && elements == variables;
+}
 
 }  // namespace
 
@@ -139,16 +188,17 @@ MatVariable MatStructArray(std::string_view name,
 
 void WriteMatFile(const std::string& path, const std::string& header,
                   const std::vector<const matvar_t*>& variables) {
-  const PartialFile partial{path + ".partial"};
-  {
-    std::error_code ignored;
-    std::filesystem::remove(partial.path, ignored);
-  }
-  mat_t* file =
-      Mat_CreateVer(partial.path.c_str(), header.c_str(), MAT_FT_MAT5);
+  // libmatio opens by name and follows links: it writes into a private
+  // directory of ours beside `path`, and the finished file is renamed into
+  // place (a failure leaves nothing but what was there).
+  const std::filesystem::path destination(path);
+  const PrivateWorkspace workspace(destination.parent_path().string());
+  const std::string name = destination.filename().string();
+  const std::string partial = workspace.PathOf(name);
+  mat_t* file = Mat_CreateVer(partial.c_str(), header.c_str(), MAT_FT_MAT5);
   if (file == nullptr) {
     throw OutputError(
-        fmt::format("cannot write '{}': matio cannot create it", partial.path));
+        fmt::format("cannot write '{}': matio cannot create it", path));
   }
   bool written = true;
   for (const matvar_t* variable : variables) {
@@ -156,17 +206,13 @@ void WriteMatFile(const std::string& path, const std::string& header,
                                       MAT_COMPRESSION_ZLIB) == 0;
   }
   written = Mat_Close(file) == 0 && written;
-  if (!written) {
-    throw OutputError(
-        fmt::format("cannot write '{}': matio failed to write it", path));
+  if (!written || !MatFileIsWhole(partial, variables.size())) {
+    throw OutputError(fmt::format(
+        "cannot write '{}': matio failed to write it whole (is the disk "
+        "full?)",
+        path));
   }
-  std::ifstream in(partial.path, std::ios::binary);
-  const std::string bytes(std::istreambuf_iterator<char>(in), {});
-  if (!in.good() && !in.eof()) {
-    throw OutputError(fmt::format("cannot write '{}': cannot read back '{}'",
-                                  path, partial.path));
-  }
-  WriteFileAtomically(path, bytes);
+  workspace.Install(name, path);
 }
 
 }  // namespace hbird
