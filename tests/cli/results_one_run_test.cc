@@ -255,19 +255,41 @@ TEST_F(ResultsOneRunTest, AFailedWriteExitsNonZeroAndLeavesNoOlderFile) {
 }
 
 TEST_F(ResultsOneRunTest, ATrialMujocoWarnedAboutIsDivergence) {
-  // MuJoCo finds the initial rate "huge", warns and resets the stand.
+  // A user's model whose stand joint is a spring far too stiff for the
+  // physics step: the first tilt (the initial scatter) makes MuJoCo find
+  // the state "huge", warn and reset the stand.
+  std::ifstream in(std::string(HBIRD_SOURCE_DIR) +
+                   "/models/hummingbird_stand.xml");
+  std::string model((std::istreambuf_iterator<char>(in)), {});
+  const std::string joint = "type=\"ball\" damping=\"0\"";
+  ASSERT_NE(model.find(joint), std::string::npos);
+  model.replace(model.find(joint), joint.size(),
+                "type=\"ball\" stiffness=\"1e18\" damping=\"0\"");
+  std::ofstream(root_ / "stiff.xml") << model;
   const auto result = RunHbirdArgs(
-      Run({"--no-plots", "--set", "stand.initial_rate_std_radps=1e300"}));
+      Run({"--no-plots", "--set",
+           "plant.model_file=" + (root_ / "stiff.xml").string(), "--set",
+           "stand.initial_angle_std_rad=0.01"}));
   EXPECT_EQ(result.exit_code, 3) << result.output;  // kExitDiverged
-  EXPECT_NE(result.output.find("MuJoCo warned mjWARN_BADQVEL"),
-            std::string::npos)
+  EXPECT_NE(result.output.find("MuJoCo warned mjWARN_"), std::string::npos)
       << result.output;
   const std::string summary = ReadAll(out_ / "summary.json");
   EXPECT_NE(summary.find("\"diverged\": true"), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"mujoco_warning\""), std::string::npos) << summary;
-  EXPECT_NE(summary.find("\"name\": \"mjWARN_BADQVEL\""), std::string::npos)
-      << summary;
-  EXPECT_NE(summary.find("\"time_s\": 0"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"name\": \"mjWARN_"), std::string::npos) << summary;
+}
+
+TEST_F(ResultsOneRunTest, AHugeInitialRateIsRefusedWhenRead) {
+  // 1e300 rad/s once reached MuJoCo (which warned and reset); it is no
+  // scatter about rest, so the file is refused naming the key.
+  const auto result = RunHbirdArgs(
+      Run({"--no-plots", "--set", "stand.initial_rate_std_radps=1e300"}));
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_NE(result.output.find("stand.initial_rate_std_radps=1e300: expected "
+                               "a number in [0, 100] rad/s"),
+            std::string::npos)
+      << result.output;
+  EXPECT_FALSE(fs::exists(out_ / "summary.json"));
 }
 
 }  // namespace
