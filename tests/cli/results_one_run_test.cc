@@ -269,7 +269,9 @@ TEST_F(ResultsOneRunTest, ATrialMujocoWarnedAboutIsDivergence) {
   const auto result = RunHbirdArgs(
       Run({"--no-plots", "--set",
            "plant.model_file=" + (root_ / "stiff.xml").string(), "--set",
-           "stand.initial_angle_std_rad=0.01"}));
+           "stand.initial_angle_std_rad=0.01", "--set",
+           // The law's model from the paper's equations, not the spring.
+           "controller_model.source=analytic"}));
   EXPECT_EQ(result.exit_code, 3) << result.output;  // kExitDiverged
   EXPECT_NE(result.output.find("MuJoCo warned mjWARN_"), std::string::npos)
       << result.output;
