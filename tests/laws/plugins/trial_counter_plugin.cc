@@ -45,7 +45,9 @@ class TrialCountingLaw final : public hbird::LearningLaw {
     return next;
   }
   double last_gain() const override { return beta_ / updates_; }
-  LawForm form() const override { return LawForm::kOther; }  // has state
+  hbird::LawForm form() const override {
+    return hbird::LawForm::kOther;  // it keeps state: no fixed map
+  }
 
  private:
   double beta_;
