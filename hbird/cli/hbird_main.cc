@@ -399,15 +399,7 @@ int main(int argc, char** argv) {
                                         : hbird::RenderLayout::kSideBySide;
           }
           render_options.laws = &*registry;
-          const int code =
-              hbird::RenderCommand(render_options, std::cout, std::cerr);
-          // Videos written into the run directory: its page links them now.
-          if (code == hbird::kExitOk && render_options.output_file.empty() &&
-              render_options.still_time_s < 0) {
-            return hbird::WriteReportsAfterRun(
-                {render_options.run_directory, false, {}}, std::cerr);
-          }
-          return code;
+          return hbird::RenderCommand(render_options, std::cout, std::cerr);
         }
         run_options.plots = !run_no_plots;
         if (run_render) {
@@ -420,6 +412,7 @@ int main(int argc, char** argv) {
             options.run_directory = run_directory;
             options.laws = &*registry;
             options.directory_already_locked = true;  // RunCommand holds it
+            options.update_report = false;  // RunCommand writes it after
             return hbird::RenderCommand(options, out, err);
           };
         }

@@ -16,6 +16,7 @@
 #include "hbird/base/progress_bar.h"
 #include "hbird/cli/command_errors.h"
 #include "hbird/cli/commands.h"
+#include "hbird/cli/report_command.h"
 #include "hbird/output/run_directory.h"
 #include "hbird/plant/mjcf_loader.h"
 #include "hbird/plant/mujoco_handles.h"
@@ -299,6 +300,15 @@ int RenderCommand(const RenderOptions& options, std::ostream& out,
           Absolute(requests[i].path), stats[i].frames, settings.width_px,
           settings.height_px, settings.fps, stats[i].elapsed_s,
           stats[i].frames / std::max(stats[i].elapsed_s, 1e-9));
+    }
+    // Videos in the run directory: its page links them now, written under
+    // the lock render holds (or its caller's), so no writer gets between.
+    if (options.update_report && options.output_file.empty()) {
+      return WriteReportsAfterRun({run.path,
+                                   false,
+                                   {},
+                                   /*directory_already_locked=*/true},
+                                  err);
     }
     return kExitOk;
   });

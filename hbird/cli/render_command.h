@@ -28,6 +28,9 @@ struct RenderOptions {
   // --render`), so that no other writer gets in between the run and its
   // videos; false: render takes the lock itself.
   bool directory_already_locked = false;
+  // Rewrite the run's report.html once its videos are written (still under
+  // the lock); false when the caller writes the report itself (`run`).
+  bool update_report = true;
   // The command's law registry (--plugin, --allow-plugins) for reading the
   // directory's scenario.yaml; nullptr: built-in laws only (ReadRunDirectory).
   const LawRegistry* laws = nullptr;

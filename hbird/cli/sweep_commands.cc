@@ -69,8 +69,13 @@ int SweepCommand(SweepOptions options, const std::string& shard_text,
     }
     const SweepOutcome outcome = RunSweep(options, registry, err);
     const int code = Report(outcome, options.resume_command, out, err);
+    // Under the sweep's own lock (the outcome holds it until here).
     const int report_code = WriteReportsAfterRun(
-        {outcome.directory, write_mat, {options.file, options.overrides}}, err);
+        {outcome.directory,
+         write_mat,
+         {options.file, options.overrides},
+         /*directory_already_locked=*/outcome.lock != nullptr},
+        err);
     PrintReportPath(outcome.directory, out);
     return code != kExitOk ? code : report_code;
   });
@@ -82,8 +87,12 @@ int MergeCommand(const std::vector<std::string>& directories,
   return RunReportingErrors(err, kExitRuntimeFailure, [&] {
     const SweepOutcome outcome = MergeSweepDirectories(directories, output);
     const int code = Report(outcome, "", out, err);
-    const int report_code =
-        WriteReportsAfterRun({outcome.directory, write_mat, {}}, err);
+    const int report_code = WriteReportsAfterRun(
+        {outcome.directory,
+         write_mat,
+         {},
+         /*directory_already_locked=*/outcome.lock != nullptr},
+        err);
     PrintReportPath(outcome.directory, out);
     return code != kExitOk ? code : report_code;
   });

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "hbird/base/atomic_file.h"
@@ -85,8 +87,9 @@ SweepOutcome MergeSweepDirectories(const std::vector<std::string>& directories,
         "missing shards (or --resume them) first",
         cases.size(), total, missing));
   }
-  // Everything read and checked: only now is the output touched.
-  const DirectoryLock lock(output);
+  // Everything read and checked: only now is the output touched. The lock
+  // goes to the caller with the outcome, for the report.
+  auto lock = std::make_shared<const DirectoryLock>(output);
   bool output_is_input = false;
   for (const std::string& directory : directories) {
     std::error_code ignored;
@@ -94,6 +97,7 @@ SweepOutcome MergeSweepDirectories(const std::vector<std::string>& directories,
         output_is_input || fs::equivalent(directory, output, ignored);
   }
   SweepOutcome outcome;
+  outcome.lock = std::move(lock);
   if (!output_is_input) {
     if (auto aside = MovePreviousResultsAside(output, SweepResultNames())) {
       outcome.warnings.push_back(fmt::format(

@@ -294,8 +294,9 @@ SweepOutcome RunSweep(const SweepOptions& options, LawRegistry& registry,
             .output.directory +
         "_sweep";
   }
-  // One writer per directory for the whole sweep (directory_lock.h).
-  const DirectoryLock lock(outcome.directory);
+  // One writer per directory for the whole sweep and its report
+  // (directory_lock.h); the outcome carries the lock to the caller.
+  outcome.lock = std::make_shared<const DirectoryLock>(outcome.directory);
   const fs::path cases_dir = fs::path(outcome.directory) / "cases";
 
   // The shard's cases, their scenarios resolved up front (single-threaded).

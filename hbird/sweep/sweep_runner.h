@@ -17,10 +17,12 @@
 #define HBIRD_SWEEP_SWEEP_RUNNER_H_
 
 #include <iosfwd>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "hbird/base/directory_lock.h"
 #include "hbird/laws/law_registry.h"
 #include "hbird/scenario/scenario.h"
 #include "hbird/sweep/shard.h"
@@ -63,6 +65,9 @@ struct SweepOutcome {
   std::string directory;
   std::vector<std::string> warnings;
   int interrupted_by = 0;  // SIGINT / SIGTERM that stopped it, or 0
+  // The directory's lock, still held: the caller writes the report (and
+  // .mat) under it and lets it go after, so no other writer gets between.
+  std::shared_ptr<const DirectoryLock> lock;
 };
 
 // On SIGINT or SIGTERM (interrupt_watch.h) no new case starts; the cases in
