@@ -22,7 +22,7 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 using testing::RunHbirdArgs;
 
-std::string Text(const fs::path& path) {
+std::string NewFileText(const fs::path& path) {
   std::ifstream in(path);
   std::ostringstream text;
   text << in.rdbuf();
@@ -35,7 +35,7 @@ TEST(NewCommandTest, ANewScenarioRunsAndItsMovedRunDirectoryRunsAgain) {
   const auto made = RunHbirdArgs(
       {"new", "mine", "--from", "paper_gilc", "--out", file.string()});
   ASSERT_EQ(made.exit_code, kExitOk) << made.output;
-  const std::string text = Text(file);
+  const std::string text = NewFileText(file);
   EXPECT_THAT(text, HasSubstr("\nname: mine\n"));
   EXPECT_THAT(text, HasSubstr("# Gradient ILC"));  // the template's comments
 
@@ -43,7 +43,7 @@ TEST(NewCommandTest, ANewScenarioRunsAndItsMovedRunDirectoryRunsAgain) {
   const auto flown = RunHbirdArgs({"run", file.string(), "--set", "trials=2",
                                    "--out", run.string(), "--no-plots"});
   ASSERT_EQ(flown.exit_code, kExitOk) << flown.output;
-  const std::string resolved = Text(run / "scenario.yaml");
+  const std::string resolved = NewFileText(run / "scenario.yaml");
   EXPECT_THAT(resolved, HasSubstr("model_file: \"hummingbird_stand.xml\""));
   EXPECT_THAT(resolved, Not(HasSubstr(HBIRD_SOURCE_DIR "/models")));
 
@@ -63,7 +63,7 @@ TEST(NewCommandTest, AnExistingFileIsNeverOverwritten) {
   const auto made = RunHbirdArgs({"new", "mine", "--out", file.string()});
   EXPECT_EQ(made.exit_code, kExitBadInput);
   EXPECT_THAT(made.output, HasSubstr(file.string() + ": already exists"));
-  EXPECT_EQ(Text(file), "mine, not hbird's\n");
+  EXPECT_EQ(NewFileText(file), "mine, not hbird's\n");
 }
 
 TEST(NewCommandTest, BadNamesAndTemplatesAreOneLine) {
