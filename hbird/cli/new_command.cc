@@ -63,6 +63,35 @@ std::string Retitled(const std::string& text, const std::string& name,
   return header + "name: " + name + "\n" + text;
 }
 
+// A relative plant.model_file of the template named the model from the
+// template's directory: the copy names it so that it is found from
+// anywhere (hbird's own model by its bare name, any other by its absolute
+// path). Block-style lines `model_file: PATH` (the shipped scenarios');
+// anything else is left as written.
+std::string WithPortableModel(const std::string& text,
+                              const std::string& template_path) {
+  static const std::regex model_line(
+      "^([ \\t]*model_file:[ \\t]*)\"?([^\"#\\n]*?)\"?([ \\t]*(#[^\\n]*)?)$",
+      std::regex::multiline);
+  std::string out;
+  std::sregex_iterator it(text.begin(), text.end(), model_line), end;
+  std::size_t last = 0;
+  for (; it != end; ++it) {
+    const std::smatch& m = *it;
+    const fs::path written = m[2].str();
+    std::string value = m[2].str();
+    if (!written.empty() && written.is_relative()) {
+      const std::string resolved = ResolveModelPath(
+          written.string(), fs::path(template_path).parent_path(), false);
+      value = PortableModelPath(resolved);
+    }
+    out += text.substr(last, m.position(0) - last);
+    out += m[1].str() + value + m[3].str();
+    last = m.position(0) + m.length(0);
+  }
+  return out + text.substr(last);
+}
+
 // Creates `path` exclusively (never over a file, never through a link).
 void WriteNewFile(const std::string& path, const std::string& text) {
   const int fd = open(
@@ -111,7 +140,8 @@ int NewCommand(const NewOptions& options, LawRegistry& registry,
     const std::string path = options.output_file.empty()
                                  ? options.name + ".yaml"
                                  : options.output_file;
-    WriteNewFile(path, Retitled(text, options.name, options.from));
+    WriteNewFile(path, Retitled(WithPortableModel(text, template_path),
+                                options.name, options.from));
     try {
       LoadScenarioFile(path, registry);  // as `run` reads it, from here
     } catch (...) {

@@ -57,7 +57,8 @@ std::regex ResultNames(const std::string& files) {
 const std::regex& RunResultNames() {
   static const std::regex names = ResultNames(
       R"(scenario\.yaml|summary\.json|trials\.csv|timing\.json|)"
-      R"(convergence\.png|tracking\.png|input\.png|trial_[0-9]+\.csv|)"
+      R"((convergence|convergence_relative|tracking|error|input)\.(png|svg)|)"
+      R"(model_geometry\.json|trial_[0-9]+\.csv|)"
       R"(report\.html|run\.mat|trials?_[0-9][0-9a-z_.]*\.(mp4|png))");
   return names;
 }

@@ -66,7 +66,8 @@ struct SweepOutcome {
   std::vector<std::string> warnings;
   int interrupted_by = 0;  // SIGINT / SIGTERM that stopped it, or 0
   // The directory's lock, still held: the caller writes the report (and
-  // .mat) under it and lets it go after, so no other writer gets between.
+  // .mat) under it and lets it go after (reset, or the outcome's end), so
+  // no other writer gets between the sweep and its report.
   std::shared_ptr<const DirectoryLock> lock;
 };
 

@@ -89,7 +89,8 @@ TEST_F(RunCommandTest, SuccessfulRunPrintsProgressAndResultsPath) {
       RunCommand(options_, testing::BuiltinLaws(), out_, err_, Fake(4, false)),
       kExitOk);
   EXPECT_EQ(out_.str(),
-            "results: " + (root_ / "out/summary.json").string() + "\n");
+            "results: " + (root_ / "out/summary.json").string() + "\n" +
+                "report: " + (root_ / "out/report.html").string() + "\n");
   EXPECT_NE(
       err_.str().find("trial 1/4  error 2-norm roll 1.000e-01 pitch 0.000e+00 "
                       "yaw 0.000e+00 rad  ("),
@@ -106,7 +107,9 @@ TEST_F(RunCommandTest, QuietSuppressesProgress) {
   EXPECT_EQ(
       RunCommand(options_, testing::BuiltinLaws(), out_, err_, Fake(4, false)),
       kExitOk);
-  EXPECT_EQ(err_.str(), "");
+  // No progress line (the fixture's stand-in model still gets its one
+  // warning: it has no geometry for the replay).
+  EXPECT_EQ(err_.str().find("trial "), std::string::npos) << err_.str();
 }
 
 TEST_F(RunCommandTest, DivergenceExitsThreeWithOutputsWritten) {

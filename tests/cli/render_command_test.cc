@@ -243,8 +243,10 @@ TEST_F(RenderCommandTest, IgnoredOptionsWithStillAreRefused) {
 
 TEST_F(RenderCommandTest, PlotsAreWrittenAsPngs) {
   const std::vector<std::string> plots = WriteRunPlots(run_);
-  ASSERT_EQ(plots.size(), 3u);
-  for (const char* name : {"convergence.png", "tracking.png", "input.png"}) {
+  // Five plots, each a PNG and its SVG twin.
+  ASSERT_EQ(plots.size(), 10u);
+  for (const char* name : {"convergence.png", "convergence_relative.png",
+                           "tracking.png", "error.png", "input.png"}) {
     const std::string path = run_ + "/" + name;
     std::ifstream in(path, std::ios::binary);
     char signature[8] = {};

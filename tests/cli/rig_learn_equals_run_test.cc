@@ -30,13 +30,15 @@ constexpr int kTrials = 4;
 constexpr double kSamplePeriodS = 0.01;
 
 // Values that make a law's gain change from trial to trial, by setting
-// name, for any law that has the setting.
+// name, for any law that has the setting; and input limits tight enough to
+// bind (the constrained law's, which campaigns do not give it yet).
 const std::map<std::string, std::string>& VaryingSettings() {
   static const std::map<std::string, std::string> settings = {
       {"q_growth", "3"},
       {"q_growth_trials", "2"},
       {"first_beta_relative", "0.05"},
-      {"first_trials", "2"}};
+      {"first_trials", "2"},
+      {"limit_nm", "0.002"}};
   return settings;
 }
 

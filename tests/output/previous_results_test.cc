@@ -36,13 +36,18 @@ TEST(PreviousResultsTest, RunNamesCoverReportMatVideosAndLeftovers) {
                            "run.mat.stale",
                            "summary.json.tmp",
                            ".hbird-work-a1B2c3",
-                           ".hbird-plot-Zz9yY8"}) {
+                           ".hbird-plot-Zz9yY8",
+                           "convergence_relative.png",
+                           "error.svg",
+                           "input.svg",
+                           "model_geometry.json"}) {
     EXPECT_TRUE(std::regex_match(name, RunResultNames())) << name;
   }
   for (const char* name :
        {".hbird.lock", "notes.txt", "my_report.html", "report.html.bak",
         "run.mat.orig", "data.mat", "paper.png", "scenario.yaml~",
-        ".hbird-work-", ".hbird-other-abcdef", "cases"}) {
+        ".hbird-work-", ".hbird-other-abcdef", "cases", "error.txt",
+        "my_geometry.json"}) {
     EXPECT_FALSE(std::regex_match(name, RunResultNames())) << name;
   }
 }

@@ -115,9 +115,10 @@ TEST_F(RunWriterTest, SummaryHasTheDocumentedShapeAndTypes) {
   EXPECT_EQ(summary["law"], "norm-optimal");
 
   const Json& provenance = summary["provenance"];
-  EXPECT_EQ(KeysOf(provenance),
-            (std::vector<std::string>{"hbird_version", "mujoco_version",
-                                      "scenario_sha256", "seed"}));
+  EXPECT_EQ(
+      KeysOf(provenance),
+      (std::vector<std::string>{"hbird_version", "mujoco_version",
+                                "scenario_sha256", "model_sha256", "seed"}));
   EXPECT_EQ(provenance["hbird_version"], kVersion);
   EXPECT_EQ(provenance["mujoco_version"], mj_versionString());
   EXPECT_EQ(provenance["scenario_sha256"],

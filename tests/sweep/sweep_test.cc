@@ -176,11 +176,15 @@ TEST_F(SweepTest, ResumeKeepsFinishedCasesAndRunsOnlyTheRest) {
   Run("partial", 2, Shard{1, 2});
   const fs::path kept = dir_ / "partial" / "cases" / "case_00000.json";
   const auto written = fs::last_write_time(kept);
-  const SweepOutcome resumed = Run("partial", 2, Shard{}, /*resume=*/true);
+  SweepOutcome resumed = Run("partial", 2, Shard{}, /*resume=*/true);
   EXPECT_EQ(resumed.cases_skipped, 3);
   EXPECT_EQ(resumed.cases_run, 3);
   EXPECT_EQ(fs::last_write_time(kept), written);
   EXPECT_EQ(Table("partial"), Table("full"));
+  // The outcome holds the directory (for its report) until it lets go.
+  ASSERT_NE(resumed.lock, nullptr);
+  EXPECT_THROW(Run("partial", 2, Shard{}, true), std::runtime_error);
+  resumed.lock.reset();
   EXPECT_EQ(Run("partial", 2, Shard{}, true).cases_run, 0);
 }
 
