@@ -2,8 +2,7 @@
 # literals: three.js (THREE, its licence LICENCE; empty when not installed)
 # and hbird's own replay_app.js (APP). Run by the build (cmake -P), so the
 # hbird binary carries them and a report needs no file beside it. Each text
-# is a list of pieces of 8000 characters (under the 64 KiB ISO C++
-# promises, and within clang's constexpr step limit).
+# is a list of pieces under 64 KiB (the longest literal ISO C++ promises).
 function(hbird_raw_literal name file)
   set(text "")
   if(EXISTS "${file}")
@@ -14,10 +13,10 @@ function(hbird_raw_literal name file)
     message(FATAL_ERROR "${file} holds the literal's delimiter")
   endif()
   string(LENGTH "${text}" length)
-  # Pieces of 8000: clang evaluates each literal's length at compile time
-  # within its constexpr step limit (60000 exceeded it).
-  set(piece 8000)
-  file(APPEND "${OUT}.tmp" "inline constexpr std::string_view ${name}[] = {\n")
+  # const, not constexpr: clang's constexpr step limit counts the whole
+  # array, and 669 kB of three.js exceeds it however it is cut.
+  set(piece 60000)
+  file(APPEND "${OUT}.tmp" "inline const std::string_view ${name}[] = {\n")
   set(at 0)
   while(at LESS length)
     string(SUBSTRING "${text}" ${at} ${piece} chunk)
