@@ -1,5 +1,6 @@
 // The reader archive and one Read overload per field rule (an event's
-// `set:` map, AssignmentsRule, is read in event_assignments_reader.cc).
+// `set:` map, AssignmentsRule, is read in event_assignments_reader.cc, the
+// `plugins:` list, PluginListRule, in plugin_list_reader.cc).
 #include "hbird/scenario/scenario_reader.h"
 
 #include <fmt/format.h>
@@ -17,6 +18,7 @@
 #include "hbird/laws/plugin_loader.h"
 #include "hbird/reference/reference_csv.h"
 #include "hbird/scenario/event_assignments_reader.h"
+#include "hbird/scenario/plugin_list_reader.h"
 #include "hbird/scenario/scenario_limits.h"
 #include "hbird/scenario/scenario_schema.h"
 #include "hbird/scenario/shipped_files.h"
@@ -216,60 +218,6 @@ void ReadTrialList(const Checker& c, const NodeRef& ref, int trials,
                       Describe(element)));
     }
     value->push_back(static_cast<int>(*trial));
-  }
-}
-
-// Each path (relative to the scenario file) loaded into the registry before
-// the law is read; the value becomes every plugin the registry then holds
-// (--plugin ones too), so the resolved scenario runs again on its own.
-// Opening a library runs its code: unless the registry's consent allows
-// plugins named by files, each entry must already be loaded (--plugin),
-// and every entry is checked before any is opened.
-void Read(Checker& c, const NodeRef& ref, PluginListRule,
-          std::vector<std::string>* value) {
-  if (ref.present && !ref.node.IsNull()) {
-    if (!ref.node.IsSequence()) {
-      c.Fail(ref,
-             "expected a list of plugin file paths, got " + Describe(ref.node));
-    }
-    std::vector<std::pair<NodeRef, std::string>> entries;
-    for (std::size_t i = 0; i < ref.node.size(); ++i) {
-      const NodeRef entry{true, ref.node[i], ref.node,
-                          fmt::format("{}[{}]", ref.path, i)};
-      if (!entry.node.IsScalar() || entry.node.Scalar().empty()) {
-        c.Fail(entry,
-               "expected a plugin file path, got " + Describe(entry.node));
-      }
-      const fs::path text(entry.node.Scalar());
-      const fs::path path =
-          text.is_absolute() ? text : fs::absolute(c.scenario_dir() / text);
-      entries.emplace_back(entry, path.lexically_normal().string());
-    }
-    for (const auto& [entry, normal] : entries) {
-      if (c.registry().FindPlugin(normal) != nullptr) continue;
-      if (c.plugin_loader() == nullptr) {
-        c.Fail(entry, normal + ": plugin not loaded");
-      }
-      const PluginConsent& consent = c.plugin_loader()->consent();
-      if (!consent.allow_named_by_files) {
-        c.Fail(entry, fmt::format("{}: this file names a law plugin, a "
-                                  "library whose code would run; not opened "
-                                  "without your consent ({})",
-                                  normal, consent.how_to_allow));
-      }
-    }
-    for (const auto& [entry, normal] : entries) {
-      if (c.plugin_loader() == nullptr) continue;
-      try {
-        LoadLawPlugin(normal, *c.plugin_loader());
-      } catch (const std::exception& error) {
-        c.Fail(entry, error.what());
-      }
-    }
-  }
-  value->clear();
-  for (const PluginRecord& plugin : c.registry().plugins()) {
-    value->push_back(plugin.path);
   }
 }
 
