@@ -47,9 +47,11 @@ LearningState TwoTrials(InputSource source) {
   return state;
 }
 
+// Empty vectors have no data pointer, which memcmp may not be given.
 bool SameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return a.size() == b.size() &&
-         std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+         (a.size() == 0 ||
+          std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0);
 }
 
 std::string ErrorOf(const std::string& text) {
