@@ -6,13 +6,12 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "tests/support/file_text.h"
+#include "tests/support/hbird_process.h"
 #include "tests/support/run_process.h"
 #include "tests/support/temp_dir.h"
 
@@ -26,19 +25,7 @@ using testing::ProcessResult;
 // `hbird ARGUMENTS` under timeout(1): a hang is exit code 124, not a
 // test that never ends.
 ProcessResult RunBounded(const std::string& arguments) {
-  const std::string command = std::string("timeout 60 '") + HBIRD_TEST_BINARY +
-                              "' " + arguments + " 2>&1";
-  ProcessResult result;
-  std::FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer;
-  std::size_t count = 0;
-  while ((count = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
-    result.output.append(buffer.data(), count);
-  }
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return testing::RunHbirdShell(arguments, "timeout 60 ");
 }
 
 std::string Quoted(const std::string& text) { return "'" + text + "'"; }

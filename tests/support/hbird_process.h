@@ -83,9 +83,11 @@ inline ProcessResult RunHbirdArgs(const std::vector<std::string>& arguments) {
 
 // `hbird ARGUMENTS` through /bin/sh, for tests written as command lines
 // (the test quotes its own arguments); stdout and stderr together.
-inline ProcessResult RunHbirdShell(const std::string& arguments) {
+// `wrapper` goes before the binary (e.g. "timeout 60 ").
+inline ProcessResult RunHbirdShell(const std::string& arguments,
+                                   const std::string& wrapper = "") {
   const std::string command =
-      std::string("'") + HBIRD_TEST_BINARY + "' " + arguments + " 2>&1";
+      wrapper + "'" + HBIRD_TEST_BINARY + "' " + arguments + " 2>&1";
   ProcessResult result;
   std::FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
