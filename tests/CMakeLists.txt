@@ -26,6 +26,7 @@ hbird_part_tests(base SOURCES
   base/sha256_test.cc
   base/splitmix64_test.cc
   base/text_file_test.cc
+  base/utf8_text_test.cc
   LIBS hbird_base nlohmann_json::nlohmann_json)
 hbird_part_tests(ilc SOURCES
   ilc/error_metrics_test.cc

@@ -12,6 +12,7 @@ add_library(hbird_base STATIC
   sha256.cc
   shell_quote.cc
   text_file.cc
+  utf8_text.cc
 )
 target_include_directories(hbird_base PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
@@ -40,6 +41,7 @@ hbird_install_part(base HEADERS
   splitmix64.h
   text_file.h
   time_plot_frame.h
+  utf8_text.h
   vec3.h
 )
 install(FILES ${HBIRD_GENERATED_DIR}/hbird/base/version.h

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <vector>
 
+#include "hbird/base/utf8_text.h"
 #include "hbird/scenario/scenario_error.h"
 
 namespace hbird {
@@ -105,6 +106,22 @@ class DocumentEvents : public YAML::EventHandler {
 YAML::Node LoadYamlDocument(const std::string& yaml_text,
                             const std::string& source_name) {
   constexpr int kMostDocumentsCounted = 100;
+  // YAML is Unicode text; yaml-cpp reads other bytes but writes each back as
+  // U+FFFD, so a name would not survive its own resolved scenario.
+  if (const auto bad = FirstInvalidUtf8Byte(yaml_text)) {
+    const std::string_view before(yaml_text.data(), *bad);
+    const std::size_t line_start = before.rfind('\n');
+    const std::size_t line =
+        static_cast<std::size_t>(
+            std::count(before.begin(), before.end(), '\n')) + 1;
+    const std::size_t column =
+        line_start == std::string_view::npos ? *bad + 1 : *bad - line_start;
+    throw ScenarioError(fmt::format(
+        "{}:{}:{}: expected UTF-8 text, got the byte 0x{:02X} (save the file "
+        "as UTF-8)",
+        source_name, line, column,
+        static_cast<unsigned char>(yaml_text[*bad])));
+  }
   DocumentEvents events;
   int documents = 0;
   try {

@@ -4,6 +4,7 @@
 // aliases stay small read as before.
 #include "hbird/scenario/yaml_document.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <string>
@@ -105,6 +106,25 @@ TEST(YamlDocumentTest, MoreThanOneDocumentIsStillRefused) {
   EXPECT_THROW(LoadYamlDocument("a: 1\n---\nb: 2\n", "two.yaml"),
                ScenarioError);
   EXPECT_TRUE(LoadYamlDocument("", "empty.yaml").IsNull());
+}
+
+// yaml-cpp reads bytes that are not UTF-8 but emits each as U+FFFD, so a
+// name of such bytes would become a longer, different name in the resolved
+// scenario (the fuzzer's finding): refused where the text comes in, at the
+// line and column of the first such byte.
+TEST(YamlDocumentTest, TextThatIsNotUtf8IsRefusedAtItsFirstBadByte) {
+  try {
+    LoadYamlDocument("seed: 1\nname: ab\xBD\xBD\n", "latin.yaml");
+    FAIL() << "expected a ScenarioError";
+  } catch (const ScenarioError& error) {
+    EXPECT_THAT(error.what(),
+                ::testing::HasSubstr("latin.yaml:2:9: expected UTF-8 text, "
+                                     "got the byte 0xBD"));
+  }
+  EXPECT_THROW(LoadYamlDocument("\xC3", "cut.yaml"), ScenarioError);
+  EXPECT_EQ(LoadYamlDocument("name: caf\xC3\xA9\n", "ok.yaml")["name"]
+                .Scalar(),
+            "caf\xC3\xA9");
 }
 
 }  // namespace
