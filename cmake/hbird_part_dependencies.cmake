@@ -34,7 +34,10 @@ function(hbird_part_dependency_table out)
     foreach(link IN LISTS links)
       # pkg_check_modules' targets are visible only in their part's
       # directory: known by name, not by if(TARGET).
-      if(link MATCHES "^hbird_(.+)$" AND TARGET ${link})
+      if(link MATCHES "^\\$<BUILD_INTERFACE:")
+        # Header-only and compiled in (CLI11 for the commands): nothing
+        # for a consumer of the installed library to find.
+      elseif(link MATCHES "^hbird_(.+)$" AND TARGET ${link})
         list(APPEND part_links ${CMAKE_MATCH_1})
       elseif(DEFINED HBIRD_PACKAGE_OF_${link})
         list(APPEND packages ${HBIRD_PACKAGE_OF_${link}})

@@ -103,6 +103,7 @@ hbird_part_tests(scenario SOURCES
 hbird_part_tests(plant SOURCES
   plant/actuator_authority_test.cc
   plant/mjcf_loader_test.cc
+  plant/mujoco_messages_test.cc
   plant/model_geometry_test.cc
   plant/plant_linearisation_test.cc
   plant/plant_perturbation_test.cc

@@ -27,6 +27,7 @@ hbird_install_part(base HEADERS
   channels.h
   csv_cell.h
   directory_lock.h
+  error_kinds.h
   exit_code.h
   interrupt_watch.h
   json_number.h

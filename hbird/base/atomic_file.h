@@ -7,12 +7,14 @@
 #include <string>
 #include <string_view>
 
+#include "hbird/base/error_kinds.h"
+
 namespace hbird {
 
 // A file or directory could not be written; what() is one line naming it.
-class OutputError : public std::runtime_error {
+class OutputError : public RunError {
  public:
-  using std::runtime_error::runtime_error;
+  using RunError::RunError;
 };
 
 // A fresh temporary name beside `path`: PATH.tmp.<pid>.<random>.

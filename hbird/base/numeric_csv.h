@@ -14,11 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "hbird/base/error_kinds.h"
+
 namespace hbird {
 
-class CsvError : public std::runtime_error {
+class CsvError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 struct NumericCsv {

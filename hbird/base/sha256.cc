@@ -6,6 +6,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "hbird/base/error_kinds.h"
+
 namespace hbird {
 
 std::string Sha256Hex(std::string_view data) {
@@ -18,7 +20,7 @@ std::string Sha256Hex(std::string_view data) {
       EVP_DigestInit_ex(context.get(), EVP_sha256(), nullptr) != 1 ||
       EVP_DigestUpdate(context.get(), data.data(), data.size()) != 1 ||
       EVP_DigestFinal_ex(context.get(), digest.data(), &digest_size) != 1) {
-    throw std::runtime_error("sha256: OpenSSL digest failed");
+    throw RunError("sha256: OpenSSL digest failed");
   }
   static constexpr char kHexDigits[] = "0123456789abcdef";
   std::string hex;

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "hbird/base/error_kinds.h"
+
 namespace hbird {
 
 // Scenario and sweep files: far above any real one (the shipped ones are a
@@ -18,9 +20,9 @@ inline constexpr std::size_t kMaxScenarioFileBytes = std::size_t{16} << 20;
 inline constexpr std::size_t kMaxRunFileBytes = std::size_t{1} << 30;
 
 // The file could not be read; what() is one line "PATH: REASON".
-class TextFileError : public std::runtime_error {
+class TextFileError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 // The contents of `path`. Throws TextFileError if it does not exist, is not

@@ -2,6 +2,7 @@
 # executable that parses arguments and calls them.
 add_library(hbird_commands STATIC
   command_errors.cc
+  command_set.cc
   command_suggestions.cc
   commands.cc
   fit_command.cc
@@ -14,7 +15,8 @@ add_library(hbird_commands STATIC
   sweep_commands.cc
 )
 target_link_libraries(hbird_commands PUBLIC hbird_sweep hbird_fit hbird_plots hbird_output
-                      hbird_report hbird_matfile hbird_rig hbird_render)
+                      hbird_report hbird_matfile hbird_rig hbird_render
+                      PRIVATE $<BUILD_INTERFACE:CLI11::CLI11>)
 target_compile_options(hbird_commands PRIVATE ${HBIRD_WARNINGS})
 
 add_executable(hbird_cli hbird_main.cc)

@@ -2,12 +2,8 @@
 
 #include <ostream>
 
+#include "hbird/base/error_kinds.h"
 #include "hbird/base/exit_code.h"
-#include "hbird/laws/law_config.h"
-#include "hbird/output/run_directory.h"
-#include "hbird/plant/plant.h"
-#include "hbird/report/report_directory.h"
-#include "hbird/scenario/scenario_file.h"
 
 namespace hbird {
 
@@ -15,21 +11,19 @@ void PrintError(std::ostream& err, std::string_view message) {
   err << kErrorPrefix << message << "\n";
 }
 
-bool IsBadInput(const std::exception& error) {
-  return dynamic_cast<const ScenarioError*>(&error) != nullptr ||
-         dynamic_cast<const ConfigError*>(&error) != nullptr ||
-         dynamic_cast<const RunDirectoryError*>(&error) != nullptr ||
-         dynamic_cast<const ModelError*>(&error) != nullptr ||
-         dynamic_cast<const ReportInputError*>(&error) != nullptr;
-}
-
 int RunReportingErrors(std::ostream& err, int otherwise,
                        const std::function<int()>& body) {
   try {
     return body();
+  } catch (const InputError& error) {
+    PrintError(err, error.what());
+    return kExitBadInput;
+  } catch (const RunError& error) {
+    PrintError(err, error.what());
+    return kExitRuntimeFailure;
   } catch (const std::exception& error) {
     PrintError(err, error.what());
-    return IsBadInput(error) ? kExitBadInput : otherwise;
+    return otherwise;
   }
 }
 

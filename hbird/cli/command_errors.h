@@ -8,22 +8,27 @@
 #include <iosfwd>
 #include <string_view>
 
+#include "hbird/base/error_kinds.h"
+
 namespace hbird {
+
+// The command line asks for something impossible (an option out of range,
+// options that contradict each other): bad input, exit 1.
+class UsageError : public InputError {
+ public:
+  using InputError::InputError;
+};
 
 inline constexpr const char* kErrorPrefix = "hbird: error: ";
 
 // "hbird: error: <message>" and a newline on `err`.
 void PrintError(std::ostream& err, std::string_view message);
 
-// Whether `error` blames the user's input: a scenario or sweep file, an
-// override, law settings, a run or report directory, a model (plant.h
-// ModelError).
-bool IsBadInput(const std::exception& error);
-
 // Runs `body` and returns its exit code. If it throws, prints the error
-// once (PrintError) and returns kExitBadInput if IsBadInput, else
-// `otherwise` (kExitBadInput where everything `body` does is checking input,
-// kExitRuntimeFailure where it runs or writes).
+// once (PrintError) and returns by the error's kind (base/error_kinds.h):
+// kExitBadInput for an InputError, kExitRuntimeFailure for a RunError, and
+// `otherwise` for any other exception (kExitBadInput where everything
+// `body` does is checking input, kExitRuntimeFailure where it runs).
 int RunReportingErrors(std::ostream& err, int otherwise,
                        const std::function<int()>& body);
 

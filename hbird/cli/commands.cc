@@ -6,18 +6,20 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <sstream>
 
 #include "hbird/base/atomic_file.h"
-#include "hbird/base/directory_lock.h"
 #include "hbird/cli/command_errors.h"
+#include "hbird/cli/command_set.h"
+#include "hbird/cli/render_command.h"
 #include "hbird/cli/report_command.h"
 #include "hbird/fit/fit_spec.h"
 #include "hbird/laws/law_config.h"
 #include "hbird/laws/plugin_loader.h"
-#include "hbird/output/run_writer.h"
+#include "hbird/output/run_session.h"
 #include "hbird/plant/model_geometry.h"
 #include "hbird/plant/plant.h"
 #include "hbird/plots/plots.h"
@@ -138,10 +140,10 @@ void PrintNotes(const Scenario& scenario, std::ostream& err) {
   }
 }
 
-int ValidateCommand(const std::vector<std::string>& files,
-                    const std::vector<std::string>& overrides,
-                    LawRegistry& registry, std::ostream& out,
-                    std::ostream& err) {
+int ValidateCommand(const ValidateOptions& options, LawRegistry& registry,
+                    std::ostream& out, std::ostream& err) {
+  const std::vector<std::string>& files = options.files;
+  const std::vector<std::string>& overrides = options.overrides;
   int exit_code = kExitOk;
   for (const std::string& file : files) {
     try {
@@ -225,33 +227,28 @@ int RunCommand(const RunOptions& options, LawRegistry& registry,
     scenario.output.directory = options.output_directory;
   }
 
-  // One writer per directory, for the whole run and its plots.
-  std::optional<DirectoryLock> lock;
+  // One writer per directory, for the whole run and its plots
+  // (output/run_session.h).
+  std::optional<RunSession> session;
   const int locked = RunReportingErrors(err, kExitRuntimeFailure, [&] {
-    lock.emplace(scenario.output.directory);
+    session.emplace(scenario, registry.plugins());
     return kExitOk;
   });
   if (locked != kExitOk) return locked;
-
-  // Created with the first trial's results: a run that fails before them
-  // leaves an earlier run's results untouched.
-  std::optional<RunWriter> writer;
-  const auto open_writer = [&] {
-    if (writer) return;
-    writer.emplace(scenario, scenario.output.directory, registry.plugins());
-    if (writer->previous_results() && !options.quiet) {
-      err << "hbird: note: the previous results in " << writer->directory()
-          << " were moved to " << *writer->previous_results() << "\n";
-    }
-  };
+  if (!options.quiet) {
+    session->OnPreviousResultsMoved(
+        [&err](const std::string& directory, const std::string& moved_to) {
+          err << "hbird: note: the previous results in " << directory
+              << " were moved to " << moved_to << "\n";
+        });
+  }
   CampaignResult result;
   bool any_diverged = false;
   const auto start = std::chrono::steady_clock::now();
   const int ran = RunReportingErrors(err, kExitRuntimeFailure, [&] {
     const TrialObserver observer = [&](const TrialRecord& record,
                                        const TrialMetrics& metrics) {
-      open_writer();
-      writer->AddTrial(record, metrics);
+      session->AddTrial(record, metrics);
       any_diverged = any_diverged || metrics.diverged;
       if (options.quiet) return;
       std::string events;
@@ -268,52 +265,51 @@ int RunCommand(const RunOptions& options, LawRegistry& registry,
                  metrics.diverged ? "  DIVERGED" : "")
           << std::endl;  // flushed: progress must show while running
     };
-    result = campaign(scenario, registry, observer);
-    open_writer();
-    writer->Finish(result, SecondsSince(start));
+    try {
+      result = campaign(scenario, registry, observer);
+    } catch (const std::exception& error) {
+      session->Fail(error.what(), SecondsSince(start));
+      throw;
+    }
+    session->Finish(result, SecondsSince(start));
     return kExitOk;
   });
   if (ran != kExitOk) {
-    if (ran == kExitRuntimeFailure && writer) {
-      out << "partial results: " << writer->summary_path() << "\n";
+    if (ran == kExitRuntimeFailure && session->started()) {
+      out << "partial results: " << session->writer().summary_path() << "\n";
     }
     return ran;
   }
+  const RunWriter& writer = session->writer();
 
   for (const std::string& warning : result.warnings) {
     err << "hbird: warning: " << warning << "\n";
   }
-  // The model's geometry beside the states, for the report's 3D replay
-  // (the report reads files, never MuJoCo).
   try {
-    const Plant plant = Plant::Load(scenario.plant);
-    WriteFileAtomically(
-        (std::filesystem::path(writer->directory()) / kModelGeometryFile)
-            .string(),
-        ModelGeometryJson(*plant.model()));
+    session->WriteModelGeometry();
   } catch (const std::exception& error) {
     err << "hbird: warning: " << kModelGeometryFile
         << " not written, the report has no 3D replay: " << error.what()
         << "\n";
   }
   // From the files just written, as `hbird render` would read them.
-  if (options.plots) WriteRunPlotsOrWarn(writer->directory(), err, &registry);
+  if (options.plots) WriteRunPlotsOrWarn(writer.directory(), err, &registry);
   // The lock is held through `after_run` (render, told it is held) and the
   // report, so no other writer gets in between them and the run.
   const int after_run_code =
-      options.after_run ? options.after_run(writer->directory(), out, err)
+      options.after_run ? options.after_run(writer.directory(), out, err)
                         : kExitOk;
   // Last, so the page shows the plots and videos just written.
-  ReportOptions report_options{writer->directory(), options.mat, {}};
+  ReportOptions report_options{writer.directory(), options.mat, {}};
   report_options.directory_already_locked = true;
   const int report_code = WriteReportsAfterRun(report_options, err);
   // Absolute, so the path is right whichever directory the user is in.
   out << "results: "
-      << std::filesystem::absolute(writer->summary_path())
+      << std::filesystem::absolute(writer.summary_path())
              .lexically_normal()
              .string()
       << "\n";
-  if (report_code == kExitOk) PrintReportPath(writer->directory(), out);
+  if (report_code == kExitOk) PrintReportPath(writer.directory(), out);
   if (result.diverged || any_diverged) {
     PrintError(err, result.divergence_message.empty()
                         ? std::string("a trial diverged")
@@ -321,6 +317,76 @@ int RunCommand(const RunOptions& options, LawRegistry& registry,
     return kExitDiverged;
   }
   return after_run_code != kExitOk ? after_run_code : report_code;
+}
+
+void AddLawsCommand(CommandSet& commands) {
+  CLI::App* command =
+      commands.Add("laws", "List the learning laws and their settings",
+                   [](CommandContext& context) {
+                     PrintLaws(context.laws, context.out);
+                     return static_cast<int>(kExitOk);
+                   });
+  commands.AddLawOptions(command);
+}
+
+void AddValidateCommand(CommandSet& commands) {
+  auto options = std::make_shared<ValidateOptions>();
+  CLI::App* command =
+      commands.Add("validate", "Check scenario files without running",
+                   [options](CommandContext& context) {
+                     return ValidateCommand(*options, context.laws, context.out,
+                                            context.err);
+                   });
+  command->add_option("FILE", options->files, "Scenario YAML file(s)")
+      ->required();
+  CommandSet::AddSetOption(command, &options->overrides);
+  commands.AddLawOptions(command);
+}
+
+void AddRunCommand(CommandSet& commands) {
+  struct Options {
+    RunOptions run;
+    bool render = false;
+    bool no_plots = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = commands.Add(
+      "run", "Run a scenario's campaign", [options](CommandContext& context) {
+        RunOptions run = options->run;
+        run.plots = !options->no_plots;
+        if (options->render) {
+          // After the campaign, from the files it wrote: one replay path
+          // for `run --render` and `render`.
+          LawRegistry* laws = &context.laws;
+          run.after_run = [laws](const std::string& run_directory,
+                                 std::ostream& out, std::ostream& err) {
+            RenderOptions render;
+            render.run_directory = run_directory;
+            render.laws = laws;
+            render.directory_already_locked = true;  // RunCommand holds it
+            render.update_report = false;  // RunCommand writes it after
+            return RenderCommand(render, out, err);
+          };
+        }
+        return RunCommand(run, context.laws, context.out, context.err);
+      });
+  RunOptions& run = options->run;
+  command->add_option("FILE", run.scenario_file, "Scenario YAML file")
+      ->required();
+  command->add_option("--out", run.output_directory,
+                      "Output directory (default: output.directory, "
+                      "runs/<name>)");
+  CommandSet::AddSetOption(command, &run.overrides);
+  command->add_flag("--quiet,-q", run.quiet, "No per-trial progress");
+  commands.AddLawOptions(command);
+  command->add_flag(
+      "--render", options->render,
+      "Also render videos of render.trials when the run is written");
+  command->add_flag("--no-plots", options->no_plots,
+                    "Skip the plots (convergence, tracking, error, input)");
+  command->add_flag(
+      "--mat", run.mat,
+      "Also write run.mat (MATLAB/Octave) into the run directory");
 }
 
 }  // namespace hbird

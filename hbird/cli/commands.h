@@ -17,6 +17,8 @@
 
 namespace hbird {
 
+class CommandSet;  // command_set.h
+
 // Every law with its summary and settings (key, default, description).
 void PrintLaws(const LawRegistry& registry, std::ostream& out);
 
@@ -30,10 +32,12 @@ void PrintNotes(const Scenario& scenario, std::ostream& err);
 // controller's model. "FILE: ok (...)" on `out` and the run's warnings on
 // `err`, or "hbird: error: <one line>" on `err`. kExitBadInput if any file
 // is bad.
-int ValidateCommand(const std::vector<std::string>& files,
-                    const std::vector<std::string>& overrides,
-                    LawRegistry& registry, std::ostream& out,
-                    std::ostream& err);
+struct ValidateOptions {
+  std::vector<std::string> files;      // scenario, sweep or fit files
+  std::vector<std::string> overrides;  // --set, applied to each file
+};
+int ValidateCommand(const ValidateOptions& options, LawRegistry& registry,
+                    std::ostream& out, std::ostream& err);
 
 // Builds the registry of a run: the built-in laws plus every `--plugin`
 // file, in order, with `consent` for the plugins files name (plugin_consent.h).
@@ -74,6 +78,11 @@ using CampaignRunner = std::function<CampaignResult(
 int RunCommand(const RunOptions& options, LawRegistry& registry,
                std::ostream& out, std::ostream& err,
                const CampaignRunner& campaign = RunCampaign);
+
+// `hbird laws`, `hbird validate`, `hbird run` (command_set.h).
+void AddLawsCommand(CommandSet& commands);
+void AddValidateCommand(CommandSet& commands);
+void AddRunCommand(CommandSet& commands);
 
 }  // namespace hbird
 

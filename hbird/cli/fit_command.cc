@@ -1,9 +1,11 @@
 #include "hbird/cli/fit_command.h"
 
 #include <filesystem>
+#include <memory>
 #include <ostream>
 
 #include "hbird/cli/command_errors.h"
+#include "hbird/cli/command_set.h"
 #include "hbird/cli/commands.h"
 #include "hbird/fit/fit_runner.h"
 #include "hbird/fit/fit_spec.h"
@@ -31,6 +33,26 @@ int FitCommand(const FitOptions& options, LawRegistry& registry,
     if (!result.best.failure.empty()) return kExitRuntimeFailure;
     return kExitOk;
   });
+}
+
+void AddFitCommand(CommandSet& commands) {
+  auto options = std::make_shared<FitOptions>();
+  CLI::App* command = commands.Add(
+      "fit",
+      "Fit scenario parameters (a fit: section) to a measured convergence "
+      "curve",
+      [options](CommandContext& context) {
+        return FitCommand(*options, context.laws, context.out, context.err);
+      });
+  command
+      ->add_option("FILE", options->file,
+                   "Fit YAML file (a scenario with a fit: section)")
+      ->required();
+  command->add_option("--out", options->output_directory,
+                      "Output directory (default: <output.directory>_fit)");
+  CommandSet::AddSetOption(command, &options->overrides);
+  command->add_flag("--quiet,-q", options->quiet, "No progress bar");
+  commands.AddLawOptions(command);
 }
 
 }  // namespace hbird

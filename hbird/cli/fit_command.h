@@ -13,6 +13,8 @@
 
 namespace hbird {
 
+class CommandSet;  // command_set.h
+
 struct FitOptions {
   std::string file;
   std::vector<std::string> overrides;  // --set, before every candidate's
@@ -22,6 +24,9 @@ struct FitOptions {
 
 int FitCommand(const FitOptions& options, LawRegistry& registry,
                std::ostream& out, std::ostream& err);
+
+// `hbird fit` (command_set.h).
+void AddFitCommand(CommandSet& commands);
 
 }  // namespace hbird
 

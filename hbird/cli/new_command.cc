@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <ostream>
 #include <regex>
 
@@ -16,6 +17,7 @@
 #include "hbird/base/text_file.h"
 #include "hbird/base/version.h"
 #include "hbird/cli/command_errors.h"
+#include "hbird/cli/command_set.h"
 #include "hbird/scenario/scenario_error.h"
 #include "hbird/scenario/scenario_file.h"
 #include "hbird/scenario/shipped_files.h"
@@ -155,6 +157,21 @@ int NewCommand(const NewOptions& options, LawRegistry& registry,
         << ShellQuote(path) << "\n";
     return kExitOk;
   });
+}
+
+void AddNewCommand(CommandSet& commands) {
+  auto options = std::make_shared<NewOptions>();
+  CLI::App* command = commands.Add(
+      "new", "Start a scenario of your own from a shipped one (NAME.yaml)",
+      [options](CommandContext& context) {
+        return NewCommand(*options, context.laws, context.out, context.err);
+      });
+  command->add_option("NAME", options->name, "The scenario's name")->required();
+  command->add_option(
+      "--from", options->from,
+      "A shipped scenario's name (default paper_noilc) or a scenario file");
+  command->add_option("--out", options->output_file,
+                      "The file to write (default NAME.yaml here)");
 }
 
 }  // namespace hbird

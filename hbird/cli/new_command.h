@@ -12,6 +12,8 @@
 
 namespace hbird {
 
+class CommandSet;  // command_set.h
+
 struct NewOptions {
   std::string name;                  // the new scenario's name (and file stem)
   std::string from = "paper_noilc";  // a shipped scenario's name, or a file
@@ -24,6 +26,9 @@ struct NewOptions {
 // is one line and kExitBadInput.
 int NewCommand(const NewOptions& options, LawRegistry& registry,
                std::ostream& out, std::ostream& err);
+
+// `hbird new` (command_set.h).
+void AddNewCommand(CommandSet& commands);
 
 }  // namespace hbird
 

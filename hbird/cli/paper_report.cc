@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "hbird/base/atomic_file.h"
 #include "hbird/base/csv_cell.h"
 #include "hbird/base/text_file.h"
+#include "hbird/cli/command_set.h"
 #include "hbird/cli/commands.h"
 
 namespace hbird {
@@ -146,6 +148,40 @@ int PaperCommand(const PaperOptions& options, LawRegistry& registry,
       "does not.\n";
   out << markdown;
   return kExitOk;
+}
+
+void AddPaperCommand(CommandSet& commands) {
+  auto options = std::make_shared<PaperOptions>();
+  // Installed, the shipped scenarios are in <prefix>/share/hbird/scenarios,
+  // beside bin/hbird; from a source tree, in ./scenarios.
+  {
+    std::error_code error;
+    const std::filesystem::path installed =
+        std::filesystem::read_symlink("/proc/self/exe", error)
+            .parent_path()
+            .parent_path() /
+        "share/hbird/scenarios";
+    if (!std::filesystem::is_directory(options->scenario_directory, error) &&
+        std::filesystem::is_directory(installed, error)) {
+      options->scenario_directory = installed.string();
+    }
+  }
+  CLI::App* command = commands.Add(
+      "paper",
+      "Run the paper scenarios and print Tables 3 and 4 beside the paper's",
+      [options](CommandContext& context) {
+        return PaperCommand(*options, context.laws, context.out, context.err);
+      });
+  command
+      ->add_option("--scenarios", options->scenario_directory,
+                   "Directory of the paper scenarios")
+      ->capture_default_str();
+  command
+      ->add_option(
+          "--out", options->output_directory,
+          "Output directory (a run per scenario, table3.csv, table4.csv)")
+      ->capture_default_str();
+  command->add_flag("--quiet,-q", options->quiet, "No per-trial progress");
 }
 
 }  // namespace hbird

@@ -14,6 +14,8 @@
 
 namespace hbird {
 
+class CommandSet;  // command_set.h
+
 struct PaperOptions {
   std::string scenario_directory = "scenarios";
   std::string output_directory = "runs/paper";
@@ -25,6 +27,9 @@ struct PaperOptions {
 // Returns an ExitCode (commands.h).
 int PaperCommand(const PaperOptions& options, LawRegistry& registry,
                  std::ostream& out, std::ostream& err);
+
+// `hbird paper` (command_set.h).
+void AddPaperCommand(CommandSet& commands);
 
 }  // namespace hbird
 

@@ -7,21 +7,20 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <ostream>
-#include <stdexcept>
 #include <thread>
 
 #include "hbird/base/directory_lock.h"
 #include "hbird/base/progress_bar.h"
 #include "hbird/cli/command_errors.h"
+#include "hbird/cli/command_set.h"
 #include "hbird/cli/commands.h"
 #include "hbird/cli/report_command.h"
 #include "hbird/output/run_directory.h"
-#include "hbird/plant/mjcf_loader.h"
-#include "hbird/plant/mujoco_handles.h"
-#include "hbird/plant/plant.h"
 #include "hbird/render/offscreen_context.h"
+#include "hbird/render/render_model.h"
 #include "hbird/render/trial_video.h"
 #include "hbird/scenario/scenario_file.h"
 
@@ -29,65 +28,6 @@ namespace hbird {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Through plant's loader: every file the model names is bounded there.
-UniqueMjModel LoadModel(const std::string& path) {
-  try {
-    return LoadMjcfModel(path);
-  } catch (const ModelError& error) {
-    throw RenderError(error.what());
-  }
-}
-
-void CheckCamera(const mjModel* model, const std::string& camera) {
-  if (camera != "free" && mj_name2id(model, mjOBJ_CAMERA, camera.c_str()) < 0) {
-    std::string names;
-    for (int i = 0; i < model->ncam; ++i) {
-      const char* name = mj_id2name(model, mjOBJ_CAMERA, i);
-      if (name != nullptr) names += std::string(name) + ", ";
-    }
-    throw RenderError(fmt::format(
-        "render.camera: no camera '{}' in the model (cameras: {}free)", camera,
-        names));
-  }
-}
-
-// A trial file that would replay wrongly: cut short (even at a line
-// boundary), a time column off the sample grid, qpos of the wrong width,
-// or a non-finite pose.
-void CheckRenderable(const TrialRecord& record, const Scenario& scenario,
-                     const std::string& path, const mjModel* model) {
-  const double ts = scenario.timing.sample_period_s;
-  const long samples = std::lround(scenario.timing.trial_length_s / ts);
-  const Eigen::Index rows = record.time_s.size();
-  if (rows < samples) {
-    throw RunDirectoryError(
-        fmt::format("'{}': {} rows, expected at least {} (trial_length_s / "
-                    "sample_period_s): the file is cut off",
-                    path, rows, samples));
-  }
-  for (Eigen::Index n = 0; n < rows; ++n) {
-    if (!(std::abs(record.time_s(n) - n * ts) <= 1e-6 * (1 + n * ts))) {
-      throw RunDirectoryError(fmt::format(
-          "'{}': row {}: t_s = {}, expected {} (one row per sample)", path,
-          n + 2, record.time_s(n), n * ts));
-    }
-  }
-  if (record.qpos.cols() != model->nq) {
-    throw RunDirectoryError(
-        fmt::format("'{}': {} qpos columns, the model has nq = {}", path,
-                    record.qpos.cols(), model->nq));
-  }
-  for (Eigen::Index n = 0; n < rows; ++n) {
-    for (Eigen::Index j = 0; j < record.qpos.cols(); ++j) {
-      if (!std::isfinite(record.qpos(n, j))) {
-        throw RunDirectoryError(fmt::format(
-            "'{}': row {}: qpos_{} = {} is not finite (nothing to draw)", path,
-            n + 2, j, record.qpos(n, j)));
-      }
-    }
-  }
-}
 
 std::string Stem(const RunDirectory& run, int trial) {
   return fs::path(run.trial_files.at(trial)).stem().string();  // trial_016
@@ -103,11 +43,10 @@ void CheckOptionCombinations(const RenderOptions& options,
                              const std::vector<int>& trials) {
   if (!options.still_time_s) return;
   if (options.jobs != 0) {
-    throw std::invalid_argument(
-        "--jobs applies to videos; --still renders one frame");
+    throw UsageError("--jobs applies to videos; --still renders one frame");
   }
   if (settings.layout == RenderLayout::kSingle && trials.size() != 1) {
-    throw std::invalid_argument(fmt::format(
+    throw UsageError(fmt::format(
         "--still with layout single shows one trial, got {} (use --trials N "
         "or --layout side-by-side)",
         trials.size()));
@@ -121,7 +60,7 @@ void CheckStillTime(double time_s,
     const double first = record->time_s(0);
     const double last = record->time_s(record->time_s.size() - 1);
     if (!(time_s >= first && time_s <= last)) {
-      throw std::invalid_argument(
+      throw UsageError(
           fmt::format("--still {}: outside trial {}, which spans [{}, {}] s",
                       time_s, record->trial, first, last));
     }
@@ -146,7 +85,7 @@ std::vector<int> ParseTrialList(const std::string& text, int trials) {
           std::from_chars(item.data(), item.data() + item.size(), value);
       if (item.empty() || error != std::errc() ||
           end != item.data() + item.size() || value < 1 || value > trials) {
-        throw std::invalid_argument(fmt::format(
+        throw UsageError(fmt::format(
             "--trials {}: expected trial numbers in [1, {}] or last, "
             "separated by commas, got '{}'",
             text, trials, item));
@@ -163,7 +102,7 @@ int RenderCommand(const RenderOptions& options, std::ostream& out,
   RunDirectory run;
   RenderSettings settings;
   std::vector<int> trials;
-  UniqueMjModel model;
+  std::optional<RenderModel> model;
   std::map<int, TrialRecord> records;
   std::optional<DirectoryLock> lock;
   // This block only checks what the user asked for: any error is bad input.
@@ -190,7 +129,7 @@ int RenderCommand(const RenderOptions& options, std::ostream& out,
       }
     }
     if (settings.layout == RenderLayout::kSideBySide && trials.size() != 2) {
-      throw std::invalid_argument(fmt::format(
+      throw UsageError(fmt::format(
           "layout side-by-side shows 2 trials, got {} (use --trials A,B or "
           "--layout single)",
           trials.size()));
@@ -212,13 +151,12 @@ int RenderCommand(const RenderOptions& options, std::ostream& out,
   // a model that does not load, an unknown camera or a trial file that
   // would replay wrongly is bad input.
   const int inputs = RunReportingErrors(err, kExitBadInput, [&] {
-    model = LoadModel(run.scenario.plant.model_file);
-    CheckCamera(model.get(), settings.camera);
+    model.emplace(RenderModel::Load(run.scenario.plant.model_file));
+    model->CheckCamera(settings.camera);
     for (int trial : trials) {
       if (records.count(trial)) continue;
       TrialRecord record = ReadTrial(run, trial);  // throws if absent
-      CheckRenderable(record, run.scenario, run.trial_files.at(trial),
-                      model.get());
+      model->CheckRenderable(record, run.scenario, run.trial_files.at(trial));
       records.emplace(trial, std::move(record));
     }
     return kExitOk;
@@ -249,7 +187,7 @@ int RenderCommand(const RenderOptions& options, std::ostream& out,
                                  : "",
                              *options.still_time_s))
                     .string();
-      RenderStill(model.get(), settings, labels, panes, *options.still_time_s,
+      RenderStill(model->get(), settings, labels, panes, *options.still_time_s,
                   path);
       out << "still: " << Absolute(path) << "\n";
       return kExitOk;
@@ -292,7 +230,7 @@ int RenderCommand(const RenderOptions& options, std::ostream& out,
                          IsTerminal(err), ProgressBar::OffTerminal::kSilent,
                          options.quiet);
     const std::vector<VideoStats> stats =
-        RenderVideos(model.get(), settings, labels, requests, jobs, &progress);
+        RenderVideos(model->get(), settings, labels, requests, jobs, &progress);
     for (std::size_t i = 0; i < requests.size(); ++i) {
       out << fmt::format(
           "video: {} ({} frames, {}x{}, {} fps; rendered in {:.1f} s, {:.1f} "
@@ -312,6 +250,55 @@ int RenderCommand(const RenderOptions& options, std::ostream& out,
     }
     return kExitOk;
   });
+}
+
+void AddRenderCommand(CommandSet& commands) {
+  struct Options {
+    RenderOptions render;
+    std::string layout;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = commands.Add(
+      "render", "Render videos of a run directory from its recorded states",
+      [options](CommandContext& context) {
+        RenderOptions render = options->render;
+        if (!options->layout.empty()) {
+          render.layout = options->layout == "single"
+                              ? RenderLayout::kSingle
+                              : RenderLayout::kSideBySide;
+        }
+        render.laws = &context.laws;
+        return RenderCommand(render, context.out, context.err);
+      });
+  commands.AddLawOptions(command);
+  RenderOptions& render = options->render;
+  command
+      ->add_option("RUN_DIR", render.run_directory,
+                   "Run directory written by hbird run")
+      ->required();
+  command->add_option("--trials", render.trials,
+                      "Trials to render, e.g. 1,16 or 1,last (default: "
+                      "render.trials)");
+  command
+      ->add_option("--layout", options->layout,
+                   "single (a video per trial) or side-by-side (two trials "
+                   "in one video); default: render.layout")
+      ->check(CLI::IsMember({"single", "side-by-side"}));
+  command->add_option("--out", render.output_file,
+                      "Output file (one video or still only)");
+  command->add_option("--still", render.still_time_s,
+                      "Write one PNG frame at this time (s, within the "
+                      "trial) instead of a video");
+  command
+      ->add_option("--jobs,-j", render.jobs,
+                   "Videos rendered at once (default: one per 2 cores; not "
+                   "with --still)")
+      ->check(CLI::Range(1, 256));
+  command->add_flag("--quiet,-q", render.quiet,
+                    "No progress bar (shown only when stderr is a terminal)");
+  CommandSet::AddSetOption(command, &render.overrides,
+                           "Override a setting of the run's scenario, e.g. "
+                           "--set render.width_px=1280 (repeatable)");
 }
 
 }  // namespace hbird

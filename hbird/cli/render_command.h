@@ -14,6 +14,8 @@
 
 namespace hbird {
 
+class CommandSet;  // command_set.h
+
 struct RenderOptions {
   std::string run_directory;
   std::string trials;  // --trials "1,16" or "1,last"; empty: render.trials
@@ -37,7 +39,7 @@ struct RenderOptions {
 };
 
 // Parses "1,16,last" against a run of `trials` trials (kLastTrial resolved).
-// Throws std::invalid_argument (one line).
+// Throws UsageError (command_errors.h: bad input), one line.
 std::vector<int> ParseTrialList(const std::string& text, int trials);
 
 // Writes the videos into the run directory (or --out) and names each on
@@ -47,6 +49,9 @@ std::vector<int> ParseTrialList(const std::string& text, int trials);
 // ETA goes to stderr only when stderr is a terminal.
 int RenderCommand(const RenderOptions& options, std::ostream& out,
                   std::ostream& err);
+
+// `hbird render` (command_set.h).
+void AddRenderCommand(CommandSet& commands);
 
 }  // namespace hbird
 

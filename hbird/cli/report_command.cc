@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <ostream>
 
@@ -10,6 +11,7 @@
 #include "hbird/base/directory_lock.h"
 #include "hbird/base/exit_code.h"
 #include "hbird/cli/command_errors.h"
+#include "hbird/cli/command_set.h"
 #include "hbird/cli/paper_report.h"
 #include "hbird/matfile/run_mat.h"
 #include "hbird/matfile/sweep_mat.h"
@@ -128,6 +130,22 @@ void PrintReportPath(const std::string& directory, std::ostream& out) {
   if (std::filesystem::is_regular_file(page, error)) {
     out << "report: " << page.string() << "\n";
   }
+}
+
+void AddReportCommand(CommandSet& commands) {
+  auto options = std::make_shared<ReportOptions>();
+  CLI::App* command =
+      commands.Add("report", "Rewrite report.html of a run or sweep directory",
+                   [options](CommandContext& context) {
+                     return ReportCommand(*options, context.out, context.err);
+                   });
+  command->add_option("DIR", options->directory, "Run or sweep directory")
+      ->required();
+  command->add_flag("--mat", options->mat,
+                    "Also write run.mat or sweep.mat (MATLAB/Octave)");
+  command->add_option("--sweep-file", options->sweep_source.file,
+                      "The sweep's YAML file, for the re-run commands (a "
+                      "sweep directory does not record it)");
 }
 
 }  // namespace hbird

@@ -12,6 +12,8 @@
 
 namespace hbird {
 
+class CommandSet;  // command_set.h
+
 struct ReportOptions {
   std::string directory;     // a run or a sweep directory
   bool mat = false;          // also run.mat / sweep.mat
@@ -43,6 +45,9 @@ int WriteReportsAfterRun(const ReportOptions& options, std::ostream& err);
 // "report: /abs/DIR/report.html" on `out` when the page is there, so a run
 // or sweep ends by saying which file to open.
 void PrintReportPath(const std::string& directory, std::ostream& out);
+
+// `hbird report` (command_set.h).
+void AddReportCommand(CommandSet& commands);
 
 }  // namespace hbird
 

@@ -6,14 +6,17 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <ostream>
 #include <stdexcept>
 
 #include "hbird/base/atomic_file.h"
+#include "hbird/base/error_kinds.h"
 #include "hbird/base/exit_code.h"
 #include "hbird/base/sha256.h"
 #include "hbird/base/text_file.h"
 #include "hbird/cli/command_errors.h"
+#include "hbird/cli/command_set.h"
 #include "hbird/cli/commands.h"
 #include "hbird/disturbances/disturbance_set.h"
 #include "hbird/laws/law_registry.h"
@@ -199,7 +202,7 @@ void LearnFromLog(const LearnOptions& options, const Scenario& scenario,
   const Eigen::VectorXd next =
       law.Update(UpdateInputOf(state, trial, state.input_nm), trial.error_rad);
   if (next.size() != state.input_nm.size() || !next.allFinite()) {
-    throw std::runtime_error(
+    throw RunError(
         fmt::format("the {} update after trial {} produced a non-finite input",
                     scenario.law.name, state.next_trial));
   }
@@ -360,8 +363,8 @@ int Replay(const ReplayOptions& options, LawRegistry& registry,
   const TrialRecord record =
       runner.Run(options.trial, applied, setup.reference);
   if (record.diverged) {
-    throw std::runtime_error(fmt::format("the simulated trial diverged: {}",
-                                         record.divergence_reason));
+    throw RunError(fmt::format("the simulated trial diverged: {}",
+                               record.divergence_reason));
   }
   WriteFileAtomically(options.log_file,
                       FormatRigLog(ts, record.output_rad, torque));
@@ -409,6 +412,62 @@ int ReplayCommand(const ReplayOptions& options, LawRegistry& registry,
   return RunReportingErrors(err, kExitRuntimeFailure, [&] {
     return Replay(options, registry, out, err);
   });
+}
+
+void AddLearnCommand(CommandSet& commands) {
+  auto options = std::make_shared<LearnOptions>();
+  CLI::App* command = commands.Add(
+      "learn", "The rig's learning step: the next trial's input from a log",
+      [options](CommandContext& context) {
+        return LearnCommand(*options, context.laws, context.out, context.err);
+      });
+  command->add_option("FILE", options->scenario_file, "Scenario YAML file")
+      ->required();
+  command
+      ->add_option("--state", options->state_file,
+                   "Learning state (JSON), created by the first call")
+      ->required();
+  command->add_option("--log", options->log_file,
+                      "The trial the rig flew (rig log CSV); omit to start");
+  command
+      ->add_option("--out", options->input_file,
+                   "The next trial's input (CSV), must not exist")
+      ->required();
+  command
+      ->add_option("--input-from", options->input_from,
+                   "The input the law learns with: commanded (the one hbird "
+                   "gave) or log (the torque the rig logged it applied); "
+                   "fixed by the first call")
+      ->check(CLI::IsMember({"commanded", "log"}));
+  CommandSet::AddSetOption(command, &options->overrides);
+  commands.AddLawOptions(command);
+}
+
+void AddReplayCommand(CommandSet& commands) {
+  auto options = std::make_shared<ReplayOptions>();
+  CLI::App* command = commands.Add(
+      "replay", "Fly an input file on the simulated stand",
+      [options](CommandContext& context) {
+        return ReplayCommand(*options, context.laws, context.out, context.err);
+      });
+  command->add_option("FILE", options->scenario_file, "Scenario YAML file")
+      ->required();
+  command
+      ->add_option("--input", options->input_file,
+                   "Input file (CSV, as hbird learn writes it)")
+      ->required();
+  command
+      ->add_option("--out", options->log_file,
+                   "Simulated log (rig log CSV), must not exist")
+      ->required();
+  command->add_option("--compare", options->compare_file,
+                      "A measured rig log to compare with");
+  command
+      ->add_option("--trial", options->trial,
+                   "Trial number whose disturbance realisation to use")
+      ->check(CLI::Range(1, 1000000));
+  CommandSet::AddSetOption(command, &options->overrides);
+  commands.AddLawOptions(command);
 }
 
 }  // namespace hbird

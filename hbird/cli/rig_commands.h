@@ -21,6 +21,8 @@
 
 namespace hbird {
 
+class CommandSet;  // command_set.h
+
 struct LearnOptions {
   std::string scenario_file;
   std::vector<std::string> overrides;
@@ -47,6 +49,10 @@ int LearnCommand(const LearnOptions& options, LawRegistry& registry,
                  std::ostream& out, std::ostream& err);
 int ReplayCommand(const ReplayOptions& options, LawRegistry& registry,
                   std::ostream& out, std::ostream& err);
+
+// `hbird learn`, `hbird replay` (command_set.h).
+void AddLearnCommand(CommandSet& commands);
+void AddReplayCommand(CommandSet& commands);
 
 }  // namespace hbird
 

@@ -5,11 +5,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <memory>
 #include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "hbird/base/exit_code.h"
+#include "hbird/cli/command_set.h"
 #include "hbird/scenario/scenario_keys.h"
 
 namespace hbird {
@@ -97,6 +100,17 @@ void PrintSchema(std::ostream& out, bool markdown, int width) {
                        default_width, key.unit.empty() ? "-" : key.unit,
                        description);
   }
+}
+
+void AddSchemaCommand(CommandSet& commands) {
+  auto markdown = std::make_shared<bool>(false);
+  CLI::App* command = commands.Add(
+      "schema", "List every scenario key with its type, default and unit",
+      [markdown](CommandContext& context) {
+        PrintSchema(context.out, *markdown, *markdown ? 0 : TerminalColumns());
+        return static_cast<int>(kExitOk);
+      });
+  command->add_flag("--markdown", *markdown, "As a Markdown table");
 }
 
 }  // namespace hbird

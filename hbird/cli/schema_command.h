@@ -7,6 +7,8 @@
 
 namespace hbird {
 
+class CommandSet;  // command_set.h
+
 // One key per line: path, type, default, unit, then rule and description.
 // `markdown`: a Markdown table instead. `width` > 0 (a terminal's columns):
 // descriptions are wrapped to it, their lines indented under the first.
@@ -14,6 +16,9 @@ void PrintSchema(std::ostream& out, bool markdown, int width = 0);
 
 // The columns of the terminal on standard output, or 0 when it is not one.
 int TerminalColumns();
+
+// `hbird schema` (command_set.h).
+void AddSchemaCommand(CommandSet& commands);
 
 }  // namespace hbird
 

@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <memory>
 #include <ostream>
 
 #include "hbird/base/atomic_file.h"
 #include "hbird/base/interrupt_watch.h"
 #include "hbird/base/shell_quote.h"
 #include "hbird/cli/command_errors.h"
+#include "hbird/cli/command_set.h"
 #include "hbird/cli/commands.h"
 #include "hbird/cli/report_command.h"
 #include "hbird/plant/plant.h"
@@ -58,11 +60,11 @@ std::string ResumeCommand(const std::vector<std::string>& command_line) {
   return ShellCommand(words);
 }
 
-int SweepCommand(SweepOptions options, const std::string& shard_text,
-                 LawRegistry& registry, std::ostream& out, std::ostream& err,
-                 bool write_mat) {
+int SweepCommand(const SweepCommandOptions& command, LawRegistry& registry,
+                 std::ostream& out, std::ostream& err) {
   return RunReportingErrors(err, kExitRuntimeFailure, [&] {
-    if (!shard_text.empty()) options.shard = ParseShard(shard_text);
+    SweepOptions options = command.sweep;
+    if (!command.shard.empty()) options.shard = ParseShard(command.shard);
     if (options.workers < 0) {
       throw ScenarioError(
           fmt::format("--jobs {}: expected an integer >= 1", options.workers));
@@ -72,7 +74,7 @@ int SweepCommand(SweepOptions options, const std::string& shard_text,
     // Under the sweep's own lock (the outcome holds it until here).
     const int report_code = WriteReportsAfterRun(
         {outcome.directory,
-         write_mat,
+         command.mat,
          {options.file, options.overrides},
          /*directory_already_locked=*/outcome.lock != nullptr},
         err);
@@ -81,21 +83,63 @@ int SweepCommand(SweepOptions options, const std::string& shard_text,
   });
 }
 
-int MergeCommand(const std::vector<std::string>& directories,
-                 const std::string& output, std::ostream& out,
-                 std::ostream& err, bool write_mat) {
+int MergeCommand(const MergeOptions& options, std::ostream& out,
+                 std::ostream& err) {
   return RunReportingErrors(err, kExitRuntimeFailure, [&] {
-    const SweepOutcome outcome = MergeSweepDirectories(directories, output);
+    const SweepOutcome outcome =
+        MergeSweepDirectories(options.directories, options.output);
     const int code = Report(outcome, "", out, err);
     const int report_code = WriteReportsAfterRun(
         {outcome.directory,
-         write_mat,
+         options.mat,
          {},
          /*directory_already_locked=*/outcome.lock != nullptr},
         err);
     PrintReportPath(outcome.directory, out);
     return code != kExitOk ? code : report_code;
   });
+}
+
+void AddSweepCommand(CommandSet& commands) {
+  auto options = std::make_shared<SweepCommandOptions>();
+  CLI::App* command = commands.Add(
+      "sweep", "Run a model-mismatch sweep: many campaigns, in parallel",
+      [options](CommandContext& context) {
+        SweepCommandOptions given = *options;
+        given.sweep.resume_command = ResumeCommand(context.command_line);
+        return SweepCommand(given, context.laws, context.out, context.err);
+      });
+  SweepOptions& sweep = options->sweep;
+  command->add_option("FILE", sweep.file, "Sweep YAML file")->required();
+  command->add_option("--out", sweep.output_directory,
+                      "Output directory (default: <output.directory>_sweep)");
+  // --jobs as render has it; --workers, the first name, stays an alias.
+  command->add_option("--jobs,-j,--workers", sweep.workers,
+                      "Campaigns at once (default: every hardware thread)");
+  command
+      ->add_option("--shard", options->shard,
+                   "Run only shard i of N (cases with index % N == i - 1)")
+      ->type_name("i/N");
+  command->add_flag("--resume", sweep.resume,
+                    "Skip cases whose case file is already written");
+  CommandSet::AddSetOption(command, &sweep.overrides);
+  command->add_flag("--quiet,-q", sweep.quiet, "No progress bar");
+  commands.AddLawOptions(command);
+  command->add_flag("--mat", options->mat,
+                    "Also write sweep.mat (MATLAB/Octave) into the directory");
+}
+
+void AddMergeCommand(CommandSet& commands) {
+  auto options = std::make_shared<MergeOptions>();
+  CLI::App* command = commands.Add(
+      "merge", "Combine the outputs of a sweep's shards into one table",
+      [options](CommandContext& context) {
+        return MergeCommand(*options, context.out, context.err);
+      });
+  command->add_option("DIR", options->directories, "Shard output directories")
+      ->required();
+  command->add_option("--out", options->output, "Output directory")->required();
+  command->add_flag("--mat", options->mat, "Also write sweep.mat");
 }
 
 }  // namespace hbird

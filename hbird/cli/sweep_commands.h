@@ -11,20 +11,37 @@
 
 namespace hbird {
 
+class CommandSet;  // command_set.h
+
 // The command line that resumes a sweep started by `command_line` (argv as
 // typed): the same words, shell-quoted, with --resume added if missing. The
 // output directory is the same one (the same --out, or the same default).
 std::string ResumeCommand(const std::vector<std::string>& command_line);
 
-// `shard_text` is --shard's "i/N" (empty: the whole sweep). Both write
-// report.html into the sweep directory, and sweep.mat if `write_mat`.
-int SweepCommand(SweepOptions options, const std::string& shard_text,
-                 LawRegistry& registry, std::ostream& out, std::ostream& err,
-                 bool write_mat = false);
+// What `hbird sweep` is given: the sweep's own options, --shard's "i/N"
+// (empty: the whole sweep) and --mat.
+struct SweepCommandOptions {
+  SweepOptions sweep;
+  std::string shard;
+  bool mat = false;  // also sweep.mat
+};
 
-int MergeCommand(const std::vector<std::string>& directories,
-                 const std::string& output, std::ostream& out,
-                 std::ostream& err, bool write_mat = false);
+// What `hbird merge` is given.
+struct MergeOptions {
+  std::vector<std::string> directories;  // the shards' output directories
+  std::string output;                    // --out
+  bool mat = false;                      // also sweep.mat
+};
+
+// Both write report.html into the sweep directory (and sweep.mat if asked).
+int SweepCommand(const SweepCommandOptions& options, LawRegistry& registry,
+                 std::ostream& out, std::ostream& err);
+int MergeCommand(const MergeOptions& options, std::ostream& out,
+                 std::ostream& err);
+
+// `hbird sweep`, `hbird merge` (command_set.h).
+void AddSweepCommand(CommandSet& commands);
+void AddMergeCommand(CommandSet& commands);
 
 }  // namespace hbird
 

@@ -9,13 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "hbird/base/error_kinds.h"
+
 namespace hbird {
 
 // Raised for any invalid law setting; what() is one line naming the key and
 // what was expected, e.g. "law.settings.beta: expected a number > 0, got -1".
-class ConfigError : public std::runtime_error {
+class ConfigError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 // Describes one setting a law accepts (for `hbird laws`, defaults, checks).

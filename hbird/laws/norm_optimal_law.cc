@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "hbird/base/error_kinds.h"
 #include "hbird/ilc/task_lifted_model.h"
 
 namespace hbird {
@@ -258,9 +259,8 @@ Eigen::VectorXd NormOptimalLaw::Update(const Eigen::VectorXd& input,
   const int held = std::min(updates_, q_growth_trials_);
   const double scale = q_growth_ == 1.0 ? 1.0 : std::pow(q_growth_, held);
   if (!std::isfinite(scale)) {
-    throw std::runtime_error("norm-optimal: Q_k = Q * q_growth^" +
-                             std::to_string(held) +
-                             " overflows; lower q_growth or q_growth_trials");
+    throw RunError("norm-optimal: Q_k = Q * q_growth^" + std::to_string(held) +
+                   " overflows; lower q_growth or q_growth_trials");
   }
   if (scale != factored_scale_) Factorise(scale);
   ++updates_;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "hbird/base/error_kinds.h"
 #include "hbird/ilc/lifted_model.h"
 #include "hbird/laws/law_config.h"
 #include "hbird/laws/learning_law.h"
@@ -21,9 +22,9 @@ namespace hbird {
 
 // A plugin law failed while running (reset or update, or what it returned):
 // one line naming the law and its file.
-class PluginError : public std::runtime_error {
+class PluginError : public RunError {
  public:
-  using std::runtime_error::runtime_error;
+  using RunError::RunError;
 };
 
 // One law's callbacks, kept together with the library that holds them.

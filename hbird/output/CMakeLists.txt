@@ -4,6 +4,7 @@ add_library(hbird_output STATIC
   paper_tables.cc
   previous_results.cc
   run_directory.cc
+  run_session.cc
   run_writer.cc
   trial_csv_columns.cc
 )
@@ -14,5 +15,6 @@ target_compile_options(hbird_output PRIVATE ${HBIRD_WARNINGS})
 hbird_install_part(output HEADERS
   paper_tables.h
   run_directory.h
+  run_session.h
   run_writer.h
 )

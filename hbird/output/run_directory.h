@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "hbird/base/error_kinds.h"
 #include "hbird/laws/law_registry.h"
 #include "hbird/scenario/scenario.h"
 #include "hbird/trial/campaign.h"
@@ -18,9 +19,9 @@ namespace hbird {
 
 // A run directory or one of its files is missing or malformed; what() is
 // one line naming the file.
-class RunDirectoryError : public std::runtime_error {
+class RunDirectoryError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 struct RunDirectory {

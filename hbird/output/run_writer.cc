@@ -1,7 +1,6 @@
 #include "hbird/output/run_writer.h"
 
 #include <fmt/format.h>
-#include <mujoco/mujoco.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +17,7 @@
 #include "hbird/base/version.h"
 #include "hbird/output/previous_results.h"
 #include "hbird/output/trial_csv_columns.h"
+#include "hbird/plant/mujoco_messages.h"
 #include "hbird/scenario/scenario_file.h"
 
 namespace hbird {
@@ -187,7 +187,7 @@ RunWriter::RunWriter(const Scenario& scenario, std::string directory,
   // Without output.directory: where a run is written is not part of it.
   const std::string resolved =
       EmitResolved(scenario, /*include_output_directory=*/false);
-  provenance_ = Provenance{kVersion, mj_versionString(), Sha256Hex(resolved),
+  provenance_ = Provenance{kVersion, MujocoVersion(), Sha256Hex(resolved),
                            scenario.seed, std::move(plugins)};
   provenance_.model_sha256 = ModelSha256(scenario.plant.model_file);
   WriteFileAtomically(PathOf(kScenarioFile), resolved);
@@ -232,6 +232,13 @@ void RunWriter::AddTrial(const TrialRecord& record,
 void RunWriter::Finish(const CampaignResult& result, double total_elapsed_s) {
   finished_ = true;
   result_ = result;
+  total_elapsed_s_ = total_elapsed_s;
+  WriteTiming();
+  WriteSummary();
+}
+
+void RunWriter::Fail(const std::string& message, double total_elapsed_s) {
+  error_message_ = message.empty() ? "an error without a message" : message;
   total_elapsed_s_ = total_elapsed_s;
   WriteTiming();
   WriteSummary();
@@ -305,6 +312,26 @@ void RunWriter::WriteSummary() const {
   summary["divergence_message"] = result_.divergence_message;
   summary["warnings"] = result_.warnings;
   summary["relative_degrees"] = result_.relative_degrees;
+  // Why the trials end where they do, whoever reads the file: "running"
+  // (written mid-campaign), "finished", "diverged" or "error".
+  const bool diverged = any_diverged || result_.diverged;
+  std::string reason = "running";
+  std::string message;
+  if (!error_message_.empty()) {
+    reason = "error";
+    message = error_message_;
+  } else if (diverged) {
+    reason = "diverged";
+    message = result_.divergence_message;
+    for (const TrialEntry& entry : trials_) {
+      if (message.empty() && entry.metrics.diverged) {
+        message = entry.divergence_reason;
+      }
+    }
+  } else if (finished_) {
+    reason = "finished";
+  }
+  summary["stopped"] = {{"reason", reason}, {"message", message}};
   WriteFileAtomically(PathOf(kSummaryFile), Dump(summary));
 }
 

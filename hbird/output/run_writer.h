@@ -27,7 +27,7 @@ namespace hbird {
 
 struct Provenance {
   std::string hbird_version;    // hbird::kVersion
-  std::string mujoco_version;   // mj_versionString()
+  std::string mujoco_version;   // MujocoVersion() (plant/mujoco_messages.h)
   std::string scenario_sha256;  // of scenario.yaml as written
   std::uint64_t seed = 0;
   std::vector<PluginRecord> plugins;  // law plugins loaded (path, SHA-256)
@@ -57,6 +57,11 @@ class RunWriter {
   // Marks the campaign finished (divergence, warnings, relative degrees) in
   // summary.json and records the total wall time in timing.json.
   void Finish(const CampaignResult& result, double total_elapsed_s);
+
+  // Marks the campaign stopped by an error (a plugin law that threw, a
+  // MuJoCo error, a failed write): summary.json's "stopped" says so with
+  // `message`, the trials so far stay. Throws OutputError.
+  void Fail(const std::string& message, double total_elapsed_s);
 
   const std::string& directory() const { return directory_; }
   std::string summary_path() const;
@@ -93,6 +98,7 @@ class RunWriter {
   std::vector<TrialEntry> trials_;
   std::string trials_csv_;  // header and rows so far (rewritten each trial)
   bool finished_ = false;
+  std::string error_message_;  // Fail's; empty if none
   CampaignResult result_;
   double total_elapsed_s_ = -1.0;  // < 0 until Finish
 };

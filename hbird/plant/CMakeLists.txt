@@ -6,6 +6,7 @@ add_library(hbird_plant STATIC
   mjcf_loader.cc
   model_geometry.cc
   mujoco_handles.cc
+  mujoco_messages.cc
   plant.cc
   plant_linearisation.cc
   plant_perturbation.cc
@@ -20,6 +21,7 @@ hbird_install_part(plant HEADERS
   mjcf_loader.h
   model_geometry.h
   mujoco_handles.h
+  mujoco_messages.h
   plant.h
   plant_linearisation.h
   rotor_set.h

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "hbird/plant/plant.h"
+
 namespace hbird {
 namespace {
 
@@ -109,6 +111,10 @@ std::string ModelGeometryJson(const mjModel& m) {
       "{{\"format\":\"hbird-model-geometry-1\",\"nq\":{},\"left_out\":{},"
       "\"bodies\":[{}],\n\"geoms\":[{}],\n\"cameras\":[{}]}}\n",
       m.nq, left_out, bodies, geoms, cameras);
+}
+
+std::string ModelGeometryJsonOf(const PlantSettings& plant) {
+  return ModelGeometryJson(*Plant::Load(plant).model());
 }
 
 }  // namespace hbird

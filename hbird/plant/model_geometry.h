@@ -10,6 +10,8 @@
 
 #include <string>
 
+#include "hbird/scenario/scenario.h"
+
 namespace hbird {
 
 inline constexpr const char* kModelGeometryFile = "model_geometry.json";
@@ -23,6 +25,10 @@ inline constexpr const char* kModelGeometryFile = "model_geometry.json";
 // fields (no vertices exported) are left out and counted in "left_out".
 // Numbers only: no name from the MJCF reaches the text.
 std::string ModelGeometryJson(const mjModel& model);
+
+// The same, of the stand `plant` describes (loaded as Plant::Load loads
+// it), for callers outside MuJoCo. Throws ModelError (plant.h).
+std::string ModelGeometryJsonOf(const PlantSettings& plant);
 
 }  // namespace hbird
 

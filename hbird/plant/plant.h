@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "hbird/base/error_kinds.h"
 #include "hbird/plant/mujoco_handles.h"
 #include "hbird/plant/rotor_set.h"
 #include "hbird/scenario/scenario.h"
@@ -17,9 +18,9 @@ namespace hbird {
 
 // The model file is missing, does not compile, or is not a stand hbird can
 // fly (body, joint, rotors): bad input. what() is one line naming the file.
-class ModelError : public std::runtime_error {
+class ModelError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 class Plant {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hbird/base/error_kinds.h"
+
 namespace hbird {
 
 RotorSet::RotorSet(const Eigen::Matrix4d& allocation,
@@ -15,7 +17,7 @@ RotorSet::RotorSet(const Eigen::Matrix4d& allocation,
       omega_max_rad_s_(omega_max_rad_s) {
   Eigen::FullPivLU<Eigen::Matrix4d> lu(allocation_);
   if (!lu.isInvertible()) {
-    throw std::runtime_error(
+    throw InputError(
         "rotor allocation matrix is singular: the four rotors cannot produce "
         "independent thrust, roll, pitch and yaw torque");
   }

@@ -16,18 +16,20 @@
 #include <string>
 #include <string_view>
 
+#include "hbird/base/error_kinds.h"
+
 namespace hbird {
 
 // gnuplot is not installed (or not on PATH).
-class PlotToolMissing : public std::runtime_error {
+class PlotToolMissing : public RunError {
  public:
-  using std::runtime_error::runtime_error;
+  using RunError::RunError;
 };
 
 // gnuplot failed, or a picture it wrote is incomplete; what() is one line.
-class PlotError : public std::runtime_error {
+class PlotError : public RunError {
  public:
-  using std::runtime_error::runtime_error;
+  using RunError::RunError;
 };
 
 // `text` as a gnuplot single-quoted string literal, quotes included. With

@@ -22,6 +22,7 @@
 #include "hbird/laws/plugin_law.h"
 #include "hbird/laws/plugin_loader.h"
 #include "hbird/plant/controller_model.h"
+#include "hbird/plant/mujoco_messages.h"
 #include "hbird/plant/plant.h"
 #include "hbird/python/python_law.h"
 #include "hbird/scenario/scenario_file.h"
@@ -160,8 +161,8 @@ py::dict ResultDict(const std::string& law_name,
     attach(error.value());
     throw;
   } catch (const std::exception& error) {
-    const bool input = dynamic_cast<const ScenarioError*>(&error) != nullptr ||
-                       dynamic_cast<const ConfigError*>(&error) != nullptr;
+    // By kind (base/error_kinds.h), as the command line's exit code.
+    const bool input = dynamic_cast<const InputError*>(&error) != nullptr;
     const py::object type =
         py::module_::import("hbird").attr(input ? "InputError" : "Error");
     const py::object value = type(error.what());
@@ -236,6 +237,9 @@ PYBIND11_MODULE(hbird, m) {
   using namespace hbird;
   using namespace hbird::python;
   m.doc() = "hbird: MuJoCo testbench for iterative learning control";
+  // The module is this process's command boundary: a MuJoCo error raises
+  // (RuntimeError "MuJoCo: ...") instead of exiting the interpreter.
+  InstallMujocoMessageHandlers();
   m.attr("__version__") = kVersion;
   m.attr("PLUGIN_ABI_VERSION") = HBIRD_PLUGIN_ABI_VERSION;
 
@@ -246,9 +250,7 @@ PYBIND11_MODULE(hbird, m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const ScenarioError& e) {
-      PyErr_SetString(input_error.ptr(), e.what());
-    } catch (const ConfigError& e) {
+    } catch (const InputError& e) {  // base/error_kinds.h
       PyErr_SetString(input_error.ptr(), e.what());
     } catch (const py::error_already_set&) {
       throw;
@@ -309,8 +311,10 @@ PYBIND11_MODULE(hbird, m) {
       .def_property_readonly("output_size", &LiftedModelHandle::output_size)
       .def_property_readonly("relative_degrees",
                              &LiftedModelHandle::relative_degrees)
-      .def("apply", &LiftedModelHandle::Apply, py::arg("u"), "G u")
-      .def("adjoint", &LiftedModelHandle::Adjoint, py::arg("e"), "G^T e")
+      .def("apply", &LiftedModelHandle::ApplyArray, py::arg("u"),
+           "G u; u flat (N m,) or by sample (N, m), the result alike")
+      .def("adjoint", &LiftedModelHandle::AdjointArray, py::arg("e"),
+           "G^T e; e flat (N p,) or by sample (N, p), the result alike")
       .def("dense", &LiftedModelHandle::Dense,
            py::arg("max_bytes") = HBIRD_PLUGIN_MAX_DENSE_MODEL_BYTES,
            "The (N p) x (N m) matrix; raises hbird.Error above max_bytes");

@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -51,6 +52,47 @@ Eigen::VectorXd LiftedModelHandle::Adjoint(const Eigen::VectorXd& e) const {
   return g.Adjoint(e);
 }
 
+namespace {
+
+using DoubleArray =
+    py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// A lifted vector from numpy: flat (N * channels,) or by sample
+// (N, channels), both the same numbers in the same order (element
+// n * channels + i is channel i at sample n). Sets `by_sample`.
+Eigen::VectorXd LiftedFrom(const py::array& given, int samples, int channels,
+                           const char* what, bool* by_sample) {
+  const DoubleArray array = DoubleArray::ensure(given);
+  if (!array) {
+    PyErr_Clear();
+    throw py::type_error(fmt::format("{}: expected an array of numbers", what));
+  }
+  const bool flat = array.ndim() == 1 && array.shape(0) == samples * channels;
+  *by_sample = array.ndim() == 2 && array.shape(0) == samples &&
+               array.shape(1) == channels;
+  if (!flat && !*by_sample) {
+    std::string shape;
+    for (py::ssize_t d = 0; d < array.ndim(); ++d) {
+      shape += (d ? ", " : "") + std::to_string(array.shape(d));
+    }
+    throw py::value_error(
+        fmt::format("{}: expected shape ({},) or ({}, {}), got ({}{})", what,
+                    samples * channels, samples, channels, shape,
+                    array.ndim() == 1 ? "," : ""));
+  }
+  return Eigen::Map<const Eigen::VectorXd>(array.data(), array.size());
+}
+
+py::array LiftedTo(const Eigen::VectorXd& v, int samples, int channels,
+                   bool by_sample) {
+  DoubleArray out =
+      by_sample ? DoubleArray({samples, channels}) : DoubleArray(v.size());
+  std::copy(v.data(), v.data() + v.size(), out.mutable_data());
+  return std::move(out);
+}
+
+}  // namespace
+
 Eigen::MatrixXd LiftedModelHandle::Dense(double max_bytes) const {
   const LiftedModel& g = Get();
   const double bytes = 8.0 * g.output_size() * g.input_size();
@@ -60,6 +102,22 @@ Eigen::MatrixXd LiftedModelHandle::Dense(double max_bytes) const {
         g.output_size(), g.input_size(), bytes, max_bytes));
   }
   return g.ToDense();
+}
+
+py::array LiftedModelHandle::ApplyArray(const py::array& u) const {
+  const LiftedModel& g = Get();
+  bool by_sample = false;
+  const Eigen::VectorXd flat = LiftedFrom(u, g.num_samples(), g.num_inputs(),
+                                          "LiftedModel.apply: u", &by_sample);
+  return LiftedTo(g.Apply(flat), g.num_samples(), g.num_outputs(), by_sample);
+}
+
+py::array LiftedModelHandle::AdjointArray(const py::array& e) const {
+  const LiftedModel& g = Get();
+  bool by_sample = false;
+  const Eigen::VectorXd flat = LiftedFrom(e, g.num_samples(), g.num_outputs(),
+                                          "LiftedModel.adjoint: e", &by_sample);
+  return LiftedTo(g.Adjoint(flat), g.num_samples(), g.num_inputs(), by_sample);
 }
 
 void CheckPythonLaw(py::handle law) {
@@ -125,17 +183,27 @@ Eigen::VectorXd PythonLaw::Update(const Eigen::VectorXd& input,
   ++updates_;
   Eigen::VectorXd next;
   try {
+    // A law with `by_sample = True` is given (N, channels) arrays; either
+    // layout may come back.
+    const py::handle law(law_);
+    const bool by_sample =
+        py::hasattr(law, "by_sample") && py::bool_(law.attr("by_sample"));
+    const int samples = model_->num_samples();
     const py::object result =
-        py::handle(law_).attr("update")(py::cast(input), py::cast(error));
-    const auto array =
-        py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
-            result);
-    if (!array || array.ndim() != 1) {
+        by_sample ? law.attr("update")(
+                        LiftedTo(input, samples, model_->num_inputs(), true),
+                        LiftedTo(error, samples, model_->num_outputs(), true))
+                  : law.attr("update")(py::cast(input), py::cast(error));
+    const DoubleArray array = DoubleArray::ensure(result);
+    const bool one_row_per_sample = array && array.ndim() == 2 &&
+                                    array.shape(0) == samples &&
+                                    array.shape(1) == model_->num_inputs();
+    if (!array || (array.ndim() != 1 && !one_row_per_sample)) {
       PyErr_Clear();  // ensure() leaves the conversion's error set
       Fail(
           fmt::format("update after trial {} must return a 1-D array of "
-                      "numbers",
-                      updates_));
+                      "numbers or one row per sample ({}, {})",
+                      updates_, samples, model_->num_inputs()));
     }
     next = Eigen::Map<const Eigen::VectorXd>(array.data(), array.size());
   } catch (const py::error_already_set& e) {

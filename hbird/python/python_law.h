@@ -4,6 +4,7 @@
 #ifndef HBIRD_PYTHON_PYTHON_LAW_H_
 #define HBIRD_PYTHON_PYTHON_LAW_H_
 
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include <Eigen/Dense>
@@ -13,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "hbird/base/error_kinds.h"
 #include "hbird/ilc/lifted_model.h"
 #include "hbird/laws/learning_law.h"
 
@@ -37,6 +39,10 @@ class LiftedModelHandle {
   Eigen::VectorXd Apply(const Eigen::VectorXd& u) const;
   Eigen::VectorXd Adjoint(const Eigen::VectorXd& e) const;
   Eigen::MatrixXd Dense(double max_bytes) const;
+  // The same for numpy arrays of either layout: flat (N m,) or by sample
+  // (N, m); the result has the layout given ((N p,) or (N, p)).
+  pybind11::array ApplyArray(const pybind11::array& u) const;
+  pybind11::array AdjointArray(const pybind11::array& e) const;
 
  private:
   const LiftedModel& Get() const;
@@ -56,9 +62,9 @@ struct PendingPythonError {
 
 // Thrown through the campaign when PendingPythonError holds the error: what()
 // says where it happened, for a caller that cannot raise the original.
-class PythonRaised : public std::runtime_error {
+class PythonRaised : public RunError {
  public:
-  using std::runtime_error::runtime_error;
+  using RunError::RunError;
 };
 
 // The names of the methods a Python law must have, checked before trial 1:

@@ -8,11 +8,12 @@ add_library(hbird_render STATIC
   offscreen_context.cc
   plot_lines.cc
   png_image.cc
+  render_model.cc
   trial_renderer.cc
   trial_video.cc
   video_encoder.cc
 )
-target_link_libraries(hbird_render PUBLIC hbird_plant PkgConfig::OSMESA
+target_link_libraries(hbird_render PUBLIC hbird_plant hbird_output PkgConfig::OSMESA
                       PkgConfig::FFMPEG Threads::Threads)
 target_compile_options(hbird_render PRIVATE ${HBIRD_WARNINGS})
 
@@ -20,6 +21,7 @@ target_compile_options(hbird_render PRIVATE ${HBIRD_WARNINGS})
 hbird_install_part(render HEADERS
   offscreen_context.h
   png_image.h
+  render_model.h
   trial_renderer.h
   trial_video.h
   video_encoder.h

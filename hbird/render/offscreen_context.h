@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "hbird/base/error_kinds.h"
 #include "hbird/plant/mujoco_handles.h"
 
 struct osmesa_context;  // GL/osmesa.h's OSMesaContext points to one
@@ -18,9 +19,9 @@ struct osmesa_context;  // GL/osmesa.h's OSMesaContext points to one
 namespace hbird {
 
 // Rendering failed or was asked for something impossible; what() is one line.
-class RenderError : public std::runtime_error {
+class RenderError : public RunError {
  public:
-  using std::runtime_error::runtime_error;
+  using RunError::RunError;
 };
 
 class OffscreenContext {

@@ -8,6 +8,7 @@
 
 #include "hbird/base/atomic_file.h"
 #include "hbird/render/ffmpeg_handles.h"
+#include "hbird/render/offscreen_context.h"
 
 namespace hbird {
 
@@ -21,12 +22,12 @@ void WritePng(const std::string& path, int width_px, int height_px,
                                             rgb_bottom_up.size()));
   }
   const AVCodec* png = avcodec_find_encoder(AV_CODEC_ID_PNG);
-  if (png == nullptr) throw std::runtime_error("FFmpeg has no PNG encoder");
+  if (png == nullptr) throw RenderError("FFmpeg has no PNG encoder");
   const UniqueAvCodecContext encoder(avcodec_alloc_context3(png));
   const UniqueAvFrame frame(av_frame_alloc());
   const UniqueAvPacket packet(av_packet_alloc());
   if (!encoder || !frame || !packet) {
-    throw std::runtime_error("FFmpeg ran out of memory");
+    throw RenderError("FFmpeg ran out of memory");
   }
   encoder->width = width_px;
   encoder->height = height_px;
@@ -34,13 +35,13 @@ void WritePng(const std::string& path, int width_px, int height_px,
   encoder->time_base = AVRational{1, 1};
   encoder->compression_level = 9;  // small files for documents
   if (avcodec_open2(encoder.get(), png, nullptr) < 0) {
-    throw std::runtime_error("cannot open FFmpeg's PNG encoder");
+    throw RenderError("cannot open FFmpeg's PNG encoder");
   }
   frame->format = AV_PIX_FMT_RGB24;
   frame->width = width_px;
   frame->height = height_px;
   if (av_frame_get_buffer(frame.get(), 0) < 0) {
-    throw std::runtime_error("FFmpeg ran out of memory");
+    throw RenderError("FFmpeg ran out of memory");
   }
   for (int row = 0; row < height_px; ++row) {  // GL rows are bottom-up
     std::memcpy(
@@ -49,7 +50,7 @@ void WritePng(const std::string& path, int width_px, int height_px,
   }
   if (avcodec_send_frame(encoder.get(), frame.get()) < 0 ||
       avcodec_receive_packet(encoder.get(), packet.get()) < 0) {
-    throw std::runtime_error("PNG encoding failed");
+    throw RenderError("PNG encoding failed");
   }
   WriteFileAtomically(
       path, std::string_view(reinterpret_cast<const char*>(packet->data),

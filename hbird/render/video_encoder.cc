@@ -17,6 +17,7 @@ extern "C" {
 #include "hbird/base/atomic_file.h"
 #include "hbird/base/private_workspace.h"
 #include "hbird/render/ffmpeg_handles.h"
+#include "hbird/render/offscreen_context.h"
 
 namespace hbird {
 namespace {
@@ -44,8 +45,7 @@ std::unique_ptr<PrivateWorkspace> WorkspaceBeside(const std::string& path) {
     return std::make_unique<PrivateWorkspace>(
         std::filesystem::path(path).parent_path().string());
   } catch (const std::exception& error) {
-    throw std::runtime_error(
-        fmt::format("cannot write '{}': {}", path, error.what()));
+    throw RenderError(fmt::format("cannot write '{}': {}", path, error.what()));
   }
 }
 
@@ -64,20 +64,19 @@ struct VideoEncoder::Codec {
   void Encode(const AVFrame* input) {
     int status = avcodec_send_frame(encoder.get(), input);
     if (status < 0) {
-      throw std::runtime_error("encoding a frame failed: " + AvError(status));
+      throw RenderError("encoding a frame failed: " + AvError(status));
     }
     while (true) {
       status = avcodec_receive_packet(encoder.get(), packet.get());
       if (status == AVERROR(EAGAIN) || status == AVERROR_EOF) return;
       if (status < 0) {
-        throw std::runtime_error("encoding a frame failed: " + AvError(status));
+        throw RenderError("encoding a frame failed: " + AvError(status));
       }
       av_packet_rescale_ts(packet.get(), encoder->time_base, stream->time_base);
       packet->stream_index = stream->index;
       status = av_interleaved_write_frame(format.get(), packet.get());
       if (status < 0) {
-        throw std::runtime_error("writing the video failed: " +
-                                 AvError(status));
+        throw RenderError("writing the video failed: " + AvError(status));
       }
     }
   }
@@ -93,13 +92,12 @@ VideoEncoder::VideoEncoder(std::string path, const VideoFormat& format)
       codec_(std::make_unique<Codec>()) {
   if (format.width_px <= 0 || format.height_px <= 0 ||
       format.width_px % 2 != 0 || format.height_px % 2 != 0) {
-    throw std::runtime_error(
+    throw RenderError(
         fmt::format("video {}x{}: expected even, positive sizes (4:2:0 chroma)",
                     format.width_px, format.height_px));
   }
   if (format.fps <= 0) {
-    throw std::runtime_error(
-        fmt::format("video fps {}: expected > 0", format.fps));
+    throw RenderError(fmt::format("video fps {}: expected > 0", format.fps));
   }
   // FFmpeg's log level is per process; its errors reach the caller as
   // exceptions, so its chatter (x264 statistics, muxer passes) is muted.
@@ -110,19 +108,19 @@ VideoEncoder::VideoEncoder(std::string path, const VideoFormat& format)
   int status = avformat_alloc_output_context2(&format_context, nullptr, "mp4",
                                               temporary_path_.c_str());
   if (status < 0 || format_context == nullptr) {
-    throw std::runtime_error("FFmpeg has no MP4 muxer: " + AvError(status));
+    throw RenderError("FFmpeg has no MP4 muxer: " + AvError(status));
   }
   c.format.reset(format_context);
   const AVCodec* h264 = FindH264Encoder();
   if (h264 == nullptr) {
-    throw std::runtime_error("FFmpeg has no H.264 encoder (install libx264)");
+    throw RenderError("FFmpeg has no H.264 encoder (install libx264)");
   }
   c.stream = avformat_new_stream(c.format.get(), nullptr);
   c.encoder.reset(avcodec_alloc_context3(h264));
   c.frame.reset(av_frame_alloc());
   c.packet.reset(av_packet_alloc());
   if (c.stream == nullptr || !c.encoder || !c.frame || !c.packet) {
-    throw std::runtime_error("FFmpeg ran out of memory");
+    throw RenderError("FFmpeg ran out of memory");
   }
   AVCodecContext& e = *c.encoder;
   e.width = format.width_px;
@@ -144,19 +142,19 @@ VideoEncoder::VideoEncoder(std::string path, const VideoFormat& format)
   status = avcodec_open2(&e, h264, &options);
   av_dict_free(&options);  // what the encoder did not take
   if (status < 0) {
-    throw std::runtime_error(
-        fmt::format("cannot open the H.264 encoder at {}x{}: {}",
-                    format.width_px, format.height_px, AvError(status)));
+    throw RenderError(fmt::format("cannot open the H.264 encoder at {}x{}: {}",
+                                  format.width_px, format.height_px,
+                                  AvError(status)));
   }
   status = avcodec_parameters_from_context(c.stream->codecpar, &e);
   if (status < 0) {
-    throw std::runtime_error("FFmpeg stream set-up failed: " + AvError(status));
+    throw RenderError("FFmpeg stream set-up failed: " + AvError(status));
   }
   c.stream->time_base = e.time_base;
 
   status = avio_open(&c.format->pb, temporary_path_.c_str(), AVIO_FLAG_WRITE);
   if (status < 0) {
-    throw std::runtime_error(
+    throw RenderError(
         fmt::format("cannot write '{}': {}", path_, AvError(status)));
   }
   AVDictionary* muxer_options = nullptr;
@@ -167,7 +165,7 @@ VideoEncoder::VideoEncoder(std::string path, const VideoFormat& format)
   if (status < 0) {
     c.format.reset();
     std::remove(temporary_path_.c_str());
-    throw std::runtime_error(
+    throw RenderError(
         fmt::format("cannot write '{}': {}", path_, AvError(status)));
   }
 
@@ -181,7 +179,7 @@ VideoEncoder::VideoEncoder(std::string path, const VideoFormat& format)
   if (status < 0 || !c.to_yuv) {
     c.format.reset();
     std::remove(temporary_path_.c_str());
-    throw std::runtime_error("FFmpeg frame set-up failed");
+    throw RenderError("FFmpeg frame set-up failed");
   }
   thread_ = std::thread([this] { EncodeLoop(); });
 }
@@ -204,15 +202,15 @@ VideoEncoder::~VideoEncoder() {
 }
 
 void VideoEncoder::ThrowIfFailed() {
-  if (!error_.empty()) throw std::runtime_error(error_);
+  if (!error_.empty()) throw RenderError(error_);
 }
 
 void VideoEncoder::AddFrame(std::span<const std::uint8_t> rgb_bottom_up) {
   const std::size_t bytes =
       static_cast<std::size_t>(format_.width_px) * format_.height_px * 3;
   if (rgb_bottom_up.size() != bytes) {
-    throw std::invalid_argument(fmt::format(
-        "video frame has {} bytes, expected {}", rgb_bottom_up.size(), bytes));
+    throw RenderError(fmt::format("video frame has {} bytes, expected {}",
+                                  rgb_bottom_up.size(), bytes));
   }
   std::vector<std::uint8_t> buffer;
   {
@@ -255,8 +253,7 @@ void VideoEncoder::EncodeLoop() {
       changed_.notify_all();
       int status = av_frame_make_writable(c.frame.get());
       if (status < 0) {
-        throw std::runtime_error("FFmpeg frame not writable: " +
-                                 AvError(status));
+        throw RenderError("FFmpeg frame not writable: " + AvError(status));
       }
       // The last row first with a negative stride flips GL's bottom-up rows.
       const std::uint8_t* source[1] = {
@@ -274,7 +271,7 @@ void VideoEncoder::EncodeLoop() {
     c.Encode(nullptr);  // flush the frames the encoder holds back
     const int status = av_write_trailer(c.format.get());
     if (status < 0) {
-      throw std::runtime_error(
+      throw RenderError(
           fmt::format("cannot write '{}': {}", path_, AvError(status)));
     }
   } catch (const std::exception& error) {
@@ -295,7 +292,7 @@ void VideoEncoder::Finish() {
   if (thread_.joinable()) thread_.join();
   ThrowIfFailed();  // the destructor removes the temporary
   if (avio_closep(&codec_->format->pb) < 0) {
-    throw std::runtime_error(fmt::format("cannot write '{}'", path_));
+    throw RenderError(fmt::format("cannot write '{}'", path_));
   }
   workspace_->Install(kTemporaryName, path_);
   workspace_.reset();  // nothing left in it

@@ -8,14 +8,16 @@
 #include <string>
 #include <vector>
 
+#include "hbird/base/error_kinds.h"
+
 namespace hbird {
 
 // The directory is missing, is neither a run nor a sweep directory, or one
 // of its files is malformed (bad input: exit code 1). what() is one line
 // naming the path and what was expected.
-class ReportInputError : public std::runtime_error {
+class ReportInputError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 enum class ReportKind { kRun, kSweep };

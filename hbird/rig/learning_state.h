@@ -25,11 +25,13 @@
 #include <string>
 #include <vector>
 
+#include "hbird/base/error_kinds.h"
+
 namespace hbird {
 
-class LearningStateError : public std::runtime_error {
+class LearningStateError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 // Which input the law's update is given for a trial: the one hbird handed

@@ -5,11 +5,13 @@
 
 #include <stdexcept>
 
+#include "hbird/base/error_kinds.h"
+
 namespace hbird {
 
-class ScenarioError : public std::runtime_error {
+class ScenarioError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 }  // namespace hbird

@@ -203,9 +203,12 @@ CampaignResult RunCampaign(const Scenario& scenario,
     if (!input.allFinite() || !std::isfinite(input.norm())) {
       result.diverged = true;
       result.divergence_message = fmt::format(
-          "the {} update after trial {} produced a non-finite input "
-          "(law.settings out of range?)",
-          phase->flown.law.name, k);
+          "the {} update after trial {} produced {} (law.settings out of "
+          "range?)",
+          phase->flown.law.name, k,
+          input.allFinite() ? "an input whose 2-norm overflows (finite "
+                              "samples, |u| near 1e308 N m)"
+                            : "a non-finite input");
       break;
     }
   }

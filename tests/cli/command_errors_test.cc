@@ -6,11 +6,22 @@
 
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "hbird/base/atomic_file.h"
+#include "hbird/base/error_kinds.h"
 #include "hbird/base/exit_code.h"
+#include "hbird/base/numeric_csv.h"
+#include "hbird/base/text_file.h"
 #include "hbird/laws/law_config.h"
+#include "hbird/laws/plugin_law.h"
 #include "hbird/output/run_directory.h"
+#include "hbird/plant/mujoco_messages.h"
+#include "hbird/plant/plant.h"
+#include "hbird/plots/gnuplot.h"
+#include "hbird/render/offscreen_context.h"
+#include "hbird/report/report_directory.h"
+#include "hbird/rig/learning_state.h"
 #include "hbird/scenario/scenario_file.h"
 
 namespace hbird {
@@ -32,15 +43,41 @@ TEST(CommandErrorsTest, InputErrorsExitOneWhateverTheBlockDoes) {
   }
 }
 
-TEST(CommandErrorsTest, OtherErrorsExitWithTheBlocksCode) {
+TEST(CommandErrorsTest, RunErrorsExitTwoWhateverTheBlockDoes) {
+  for (int otherwise : {kExitBadInput, kExitRuntimeFailure}) {
+    std::ostringstream err;
+    EXPECT_EQ(ExitCodeOfThrowing<OutputError>(err, otherwise),
+              kExitRuntimeFailure);
+    EXPECT_EQ(ExitCodeOfThrowing<MujocoError>(err, otherwise),
+              kExitRuntimeFailure);
+    EXPECT_EQ(ExitCodeOfThrowing<PluginError>(err, otherwise),
+              kExitRuntimeFailure);
+  }
+}
+
+TEST(CommandErrorsTest, UnclassifiedErrorsExitWithTheBlocksCode) {
   std::ostringstream err;
-  EXPECT_EQ(ExitCodeOfThrowing<OutputError>(err, kExitRuntimeFailure),
-            kExitRuntimeFailure);
   EXPECT_EQ(ExitCodeOfThrowing<std::runtime_error>(err, kExitRuntimeFailure),
             kExitRuntimeFailure);
   EXPECT_EQ(ExitCodeOfThrowing<std::invalid_argument>(err, kExitBadInput),
             kExitBadInput);
 }
+
+// Every hbird exception is one of the two kinds, the one its documentation
+// says (the exit code follows from it).
+template <typename Error>
+constexpr bool kIsInput =
+    std::is_base_of_v<InputError, Error> && !std::is_base_of_v<RunError, Error>;
+template <typename Error>
+constexpr bool kIsRun =
+    std::is_base_of_v<RunError, Error> && !std::is_base_of_v<InputError, Error>;
+static_assert(kIsInput<ScenarioError> && kIsInput<ConfigError> &&
+              kIsInput<ModelError> && kIsInput<RunDirectoryError> &&
+              kIsInput<ReportInputError> && kIsInput<TextFileError> &&
+              kIsInput<CsvError> && kIsInput<LearningStateError>);
+static_assert(kIsRun<OutputError> && kIsRun<PluginError> && kIsRun<PlotError> &&
+              kIsRun<PlotToolMissing> && kIsRun<RenderError> &&
+              kIsRun<MujocoError>);
 
 TEST(CommandErrorsTest, PrintsTheErrorOnceOnOneLine) {
   std::ostringstream err;

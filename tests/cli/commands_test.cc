@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "hbird/plant/mujoco_messages.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/test_support.h"
 
@@ -135,6 +136,44 @@ TEST_F(RunCommandTest, CampaignFailureExitsTwoWithOneLineError) {
   EXPECT_EQ(err_.str(), "hbird: error: model: bad MJCF\n");
 }
 
+// summary.json always says why the trials end where they do.
+TEST_F(RunCommandTest, SummarySaysWhyTheCampaignStopped) {
+  ASSERT_EQ(
+      RunCommand(options_, testing::BuiltinLaws(), out_, err_, Fake(4, false)),
+      kExitOk);
+  EXPECT_EQ(Summary()["stopped"]["reason"], "finished");
+  EXPECT_EQ(Summary()["stopped"]["message"], "");
+  ASSERT_EQ(
+      RunCommand(options_, testing::BuiltinLaws(), out_, err_, Fake(2, true)),
+      kExitDiverged);
+  EXPECT_EQ(Summary()["stopped"]["reason"], "diverged");
+  EXPECT_EQ(Summary()["stopped"]["message"], "trial 2 diverged");
+}
+
+// A law (or MuJoCo) that throws after some trials: the trials flown stay,
+// and summary.json carries the error's own line, not an empty message.
+TEST_F(RunCommandTest, AnErrorAfterTheFirstTrialIsTheSummarysStopReason) {
+  const CampaignRunner two_then_error = [](const Scenario& scenario,
+                                           const LawRegistry& laws,
+                                           const TrialObserver& observer) {
+    Fake(2, false)(scenario, laws, observer);
+    throw MujocoError("MuJoCo: Stack overflow");
+    return CampaignResult{};
+  };
+  EXPECT_EQ(
+      RunCommand(options_, testing::BuiltinLaws(), out_, err_, two_then_error),
+      kExitRuntimeFailure);
+  const nlohmann::json summary = Summary();
+  EXPECT_EQ(summary["trials"].size(), 2u);
+  EXPECT_EQ(summary["finished"], false);
+  EXPECT_EQ(summary["stopped"]["reason"], "error");
+  EXPECT_EQ(summary["stopped"]["message"], "MuJoCo: Stack overflow");
+  EXPECT_NE(err_.str().find("hbird: error: MuJoCo: Stack overflow\n"),
+            std::string::npos)
+      << err_.str();
+  EXPECT_NE(out_.str().find("partial results: "), std::string::npos);
+}
+
 TEST_F(RunCommandTest, BadScenarioExitsOneBeforeRunning) {
   options_.overrides = {"trials=0"};
   bool ran = false;
@@ -164,7 +203,7 @@ TEST_F(RunCommandTest, OutFlagOverridesScenarioDirectory) {
 TEST_F(RunCommandTest, ValidateCompilesTheModel) {
   // The placeholder <mujoco/> has no stand: run would fail at set-up.
   EXPECT_EQ(
-      ValidateCommand({scenario_}, {}, testing::BuiltinLaws(), out_, err_),
+      ValidateCommand({{scenario_}, {}}, testing::BuiltinLaws(), out_, err_),
       kExitBadInput);
   EXPECT_NE(err_.str().find("no body named 'hummingbird'"), std::string::npos)
       << err_.str();
@@ -180,7 +219,7 @@ TEST_F(RunCommandTest, ValidateReportsOkAndErrors) {
   const std::string bad = (root_ / "scenarios/bad.yaml").string();
   std::ofstream(bad) << "trials: 2\nseeed: 1\n";
   EXPECT_EQ(
-      ValidateCommand({good, bad}, {}, testing::BuiltinLaws(), out_, err_),
+      ValidateCommand({{good, bad}, {}}, testing::BuiltinLaws(), out_, err_),
       kExitBadInput);
   EXPECT_EQ(out_.str().rfind(good + ": ok (law norm-optimal, 4 trials", 0), 0u)
       << out_.str();

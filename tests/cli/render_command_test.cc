@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "hbird/cli/command_errors.h"
 #include "hbird/cli/commands.h"
 #include "hbird/output/run_directory.h"
 #include "hbird/output/run_writer.h"
@@ -260,9 +261,9 @@ TEST_F(RenderCommandTest, PlotsAreWrittenAsPngs) {
 TEST(ParseTrialListTest, AcceptsNumbersAndLast) {
   EXPECT_EQ(ParseTrialList("1,16", 16), (std::vector<int>{1, 16}));
   EXPECT_EQ(ParseTrialList("2, last", 9), (std::vector<int>{2, 9}));
-  EXPECT_THROW(ParseTrialList("0", 9), std::invalid_argument);
-  EXPECT_THROW(ParseTrialList("1,", 9), std::invalid_argument);
-  EXPECT_THROW(ParseTrialList("a", 9), std::invalid_argument);
+  EXPECT_THROW(ParseTrialList("0", 9), UsageError);
+  EXPECT_THROW(ParseTrialList("1,", 9), UsageError);
+  EXPECT_THROW(ParseTrialList("a", 9), UsageError);
 }
 
 // --- render: in scenario files -------------------------------------------

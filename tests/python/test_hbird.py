@@ -83,8 +83,41 @@ def test_lifted_model_adjoint_and_dense_agree_with_apply():
     assert np.allclose(dense @ u, gu, rtol=0, atol=1e-14 * np.abs(gu).max())
     with pytest.raises(hbird.Error, match="above max_bytes"):
         g.dense(max_bytes=1000)
-    with pytest.raises(hbird.Error, match="expected 150"):
+    with pytest.raises(ValueError, match=r"expected shape \(150,\) or \(50, 3\)"):
         g.apply(u[:10])
+
+
+def test_lifted_model_takes_arrays_by_sample_as_the_flat_ones():
+    scenario = hbird.load_scenario(PAPER_GILC, ["timing.trial_length_s=0.5"])
+    g = hbird.controller_model(scenario)
+    rng = np.random.default_rng(1)
+    u = rng.normal(size=(50, 3))  # row n: roll, pitch, yaw torque at sample n
+    e = rng.normal(size=(50, 3))
+    gu = g.apply(u)
+    assert gu.shape == (50, 3)
+    np.testing.assert_array_equal(gu.ravel(), g.apply(u.ravel()))
+    np.testing.assert_array_equal(g.adjoint(e).ravel(), g.adjoint(e.ravel()))
+    # element n*m + i of the flat vector is channel i at sample n
+    np.testing.assert_allclose(gu, (g.dense() @ u.ravel()).reshape(50, 3),
+                               rtol=0, atol=1e-14 * np.abs(gu).max())
+
+
+class BySampleGradientLaw(PythonGradientLaw):
+    """The same law, written on (N, 3) arrays: one row per sample."""
+    by_sample = True
+
+    def update(self, u, e):
+        assert u.shape == (self.model.num_samples, 3), u.shape
+        assert e.shape == (self.model.num_samples, 3), e.shape
+        return u + self.beta * self.model.adjoint(e)
+
+
+def test_a_law_by_sample_flies_as_the_flat_one():
+    scenario = hbird.load_scenario(PAPER_GILC, SHORT)
+    flat = hbird.run_campaign(scenario, law=PythonGradientLaw(0.04))
+    by_sample = hbird.run_campaign(scenario, law=BySampleGradientLaw(0.04))
+    np.testing.assert_array_equal(by_sample["error_2norm"],
+                                  flat["error_2norm"])
 
 
 def test_python_gradient_law_equals_the_built_in_one():

@@ -25,8 +25,11 @@ TEST(CampaignSafetyTest, AnInputWhoseNormOverflowsIsDivergence) {
   const CampaignResult result = RunCampaign(scenario, testing::BuiltinLaws());
   EXPECT_TRUE(result.diverged);
   ASSERT_EQ(result.trials.size(), 1u);  // stopped before flying it
-  EXPECT_NE(result.divergence_message.find("non-finite input"),
+  // Named as what it is: finite samples, an overflowing norm.
+  EXPECT_NE(result.divergence_message.find("2-norm overflows"),
             std::string::npos)
+      << result.divergence_message;
+  EXPECT_EQ(result.divergence_message.find("non-finite"), std::string::npos)
       << result.divergence_message;
 }
 
