@@ -57,6 +57,10 @@ fit:
     disturbances: {range: [1.0e-5, 1.0e-3], log: true, start: 1.0e-4, format: "[{type: paper_gust, scale_nm: {}, frame: body, repeating: true}]"}
   target: {table: table4-gilc, channel: pitch}
   optimiser: {algorithm: bobyqa, max_evaluations: 40, seed: 1}
+  # 4 parameters for Table 4's 3 ratios: the data cannot determine them (a
+  # second start finds kp 0.0236 and a 3.4x larger gust that also passes).
+  # Kept, marked, as the record of how the earlier Table 4 scenario was made.
+  allow_underdetermined: true
 
 output:
   directory: runs/fit_table4_gilc

@@ -143,7 +143,9 @@ hbird_part_tests(sweep SOURCES
   LIBS hbird_sweep)
 
 hbird_part_tests(fit SOURCES
+  fit/fit_joint_identifiability_test.cc
   fit/fit_test.cc
+  fit/fit_validation_test.cc
   LIBS hbird_fit)
 hbird_part_tests(render SOURCES
   render/render_test.cc

@@ -13,14 +13,17 @@ namespace hbird {
 int FitCommand(const FitOptions& options, LawRegistry& registry,
                std::ostream& out, std::ostream& err) {
   return RunReportingErrors(err, kExitRuntimeFailure, [&] {
-    const FitSpec spec = LoadFitSpec(options.file, options.overrides, registry);
+    FitSpec spec = LoadFitSpec(options.file, options.overrides, registry);
+    HoldOutTrials(spec, options.holdout_trials);
+    if (options.allow_underdetermined) spec.allow_underdetermined = true;
+    CheckFitIsPosed(spec);  // before the output directory is touched
     std::string directory = options.output_directory;
     if (directory.empty()) {
       std::vector<double> starts;
       for (const FitParameter& p : spec.parameters) starts.push_back(p.start);
       directory = FitScenario(spec, starts, registry).output.directory + "_fit";
     }
-    const FitResult result = RunFit(spec, registry, err, options.quiet);
+    const FitResult result = RunFit(spec, registry, err, options.quiet, options.workers);
     WriteFitResults(spec, result, directory);
     out << FitSummaryText(spec, result);
     out << "fitted scenario: "

@@ -18,6 +18,9 @@ struct FitOptions {
   std::vector<std::string> overrides;  // --set, before every candidate's
   std::string output_directory;        // empty: <output.directory>_fit
   bool quiet = false;                  // no progress bar
+  int workers = 1;                     // -j: starts and replicas in parallel
+  std::vector<int> holdout_trials;     // --holdout-trials
+  bool allow_underdetermined = false;  // --allow-underdetermined
 };
 
 int FitCommand(const FitOptions& options, LawRegistry& registry,

@@ -275,6 +275,18 @@ int main(int argc, char** argv) {
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
   fit->add_flag("--quiet,-q", fit_options.quiet, "No progress bar");
+  fit->add_option("--jobs,-j", fit_options.workers,
+                  "Campaigns at once: starts, bootstrap replicas and the "
+                  "Jacobian's (default 1; the result is the same for any)")
+      ->check(CLI::Range(1, 256));
+  fit->add_option("--holdout-trials", fit_options.holdout_trials,
+                  "Target trials left out of the objective and predicted "
+                  "(with fit.target.holdout_trials)")
+      ->delimiter(',')
+      ->type_name("TRIAL,...");
+  fit->add_flag("--allow-underdetermined", fit_options.allow_underdetermined,
+                "Fit at least as many parameters as fitted ratios (refused "
+                "otherwise: the data cannot determine them)");
   add_plugin_option(fit);
 
   CLI::App* merge = app.add_subcommand(

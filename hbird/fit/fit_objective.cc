@@ -37,7 +37,8 @@ CurveFit CompareCurves(const FitTarget& target,
     if (std::abs(r.log_residual) > kFailedLogResidual) {
       r.log_residual = std::copysign(kFailedLogResidual, r.log_residual);
     }
-    fit.objective += r.log_residual * r.log_residual;
+    r.held_out = target.IsHeldOut(r.trial);
+    if (!r.held_out) fit.objective += r.log_residual * r.log_residual;
     fit.residuals.push_back(r);
   }
   return fit;

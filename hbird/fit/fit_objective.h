@@ -23,12 +23,13 @@ struct TrialResidual {
   double measured_ratio = 0.0;   // m_k / m_first
   double simulated_ratio = 0.0;  // y_k / y_first (NaN if not reached)
   double log_residual = 0.0;     // ln(simulated / measured)
+  bool held_out = false;         // predicted, not in the objective
 };
 
 struct CurveFit {
   std::vector<double> simulated_2norm_rad;  // at the target's trials
   std::vector<TrialResidual> residuals;     // trials after the first
-  double objective = 0.0;                   // sum of log_residual^2
+  double objective = 0.0;  // sum of log_residual^2 over fitted trials
   std::string failure;  // why the campaign did not give a curve, or empty
 };
 

@@ -3,27 +3,26 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
-#include <filesystem>
+#include <exception>
 #include <limits>
-#include <nlohmann/json.hpp>
+#include <mutex>
 #include <nlopt.hpp>
 #include <ostream>
+#include <thread>
 
-#include "hbird/base/atomic_file.h"
-#include "hbird/base/directory_lock.h"
-#include "hbird/base/json_number.h"
 #include "hbird/base/progress_bar.h"
 #include "hbird/base/splitmix64.h"
-#include "hbird/output/previous_results.h"
 #include "hbird/scenario/scenario_emitter.h"
-#include "hbird/scenario/scenario_file.h"
 
 namespace hbird {
-namespace fs = std::filesystem;
 namespace {
 
-using Json = nlohmann::json;
+// Step of the Jacobian's central differences, in ln(value): 2%.
+constexpr double kLogStep = 0.02;
+// A fitted value this close to a range end (search coordinate) is at it.
+constexpr double kBoundTolerance = 1e-3;
 
 nlopt::algorithm AlgorithmOf(const std::string& name, int dimensions) {
   // NLopt's BOBYQA needs a quadratic model of at least two variables.
@@ -52,10 +51,38 @@ std::string StopReason(nlopt::result result) {
   }
 }
 
-// Evaluates candidates (search coordinates in [0, 1]) and keeps the best.
-class Evaluator {
+// Runs `job(i)` for i in [0, count) on up to `workers` threads. Each job
+// writes only its own slot, so the results do not depend on the order.
+template <typename Job>
+void ForEachInParallel(int count, int workers, const Job& job) {
+  workers = std::max(1, std::min(workers, count));
+  std::atomic<int> next{0};
+  std::mutex error_mutex;
+  std::exception_ptr first_error;
+  auto loop = [&] {
+    for (int i = next++; i < count; i = next++) {
+      try {
+        job(i);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!first_error) first_error = std::current_exception();
+      }
+    }
+  };
+  if (workers == 1) {
+    loop();
+  } else {
+    std::vector<std::jthread> pool;
+    for (int w = 0; w < workers; ++w) pool.emplace_back(loop);
+  }  // joins
+  if (first_error) std::rethrow_exception(first_error);
+}
+
+// Campaigns for candidate values: scenarios parsed one at a time (the
+// registry is not for concurrent parsing), campaigns run concurrently.
+class Campaigns {
  public:
-  Evaluator(const FitSpec& spec, LawRegistry& registry, ProgressBar& progress)
+  Campaigns(const FitSpec& spec, LawRegistry& registry, ProgressBar& progress)
       : spec_(spec), registry_(registry), progress_(progress) {}
 
   std::vector<double> Values(const std::vector<double>& t) const {
@@ -66,70 +93,204 @@ class Evaluator {
     return values;
   }
 
-  CurveFit Evaluate(const std::vector<double>& t) {
-    const Scenario scenario = FitScenario(spec_, Values(t), registry_);
-    CurveFit fit = SimulateAndCompare(scenario, registry_, spec_.target);
-    if (!(fit.objective >= best_.objective)) {  // first or better
-      best_ = fit;
-      best_t_ = t;
-    }
+  CurveFit Run(const std::vector<double>& values, const FitTarget& target) {
+    Scenario scenario = [&] {
+      const std::lock_guard<std::mutex> lock(parse_mutex_);
+      return FitScenario(spec_, values, registry_);
+    }();
+    CurveFit fit = SimulateAndCompare(std::move(scenario), registry_, target);
     progress_.Advance(1, fit.failure.empty() ? std::string_view{}
                                              : std::string_view{fit.failure});
     return fit;
   }
 
-  double Objective(const std::vector<double>& t) {
-    const double objective = Evaluate(t).objective;
-    if (optimiser_evaluations_++ == 0) first_objective_ = objective;
-    return objective;
-  }
-  double first_objective() const { return first_objective_; }
-
-  const CurveFit& best() const { return best_; }
-  const std::vector<double>& best_t() const { return best_t_; }
-  int optimiser_evaluations() const { return optimiser_evaluations_; }
-
  private:
   const FitSpec& spec_;
   LawRegistry& registry_;
   ProgressBar& progress_;
-  CurveFit best_{{}, {}, std::numeric_limits<double>::infinity(), ""};
+  std::mutex parse_mutex_;
+};
+
+// One NLopt run against `target` from `start` (search coordinates).
+class Optimisation {
+ public:
+  Optimisation(Campaigns& campaigns, const FitTarget& target)
+      : campaigns_(campaigns), target_(target) {}
+
+  OptimisationOutcome Run(const FitSpec& spec, const std::vector<double>& start,
+                          int budget) {
+    const int n = static_cast<int>(start.size());
+    nlopt::opt opt(AlgorithmOf(spec.algorithm, n), static_cast<unsigned>(n));
+    opt.set_lower_bounds(std::vector<double>(n, 0.0));
+    opt.set_upper_bounds(std::vector<double>(n, 1.0));
+    opt.set_min_objective(&Optimisation::Objective, this);
+    opt.set_maxeval(budget);
+    opt.set_ftol_rel(spec.tolerance);
+    opt.set_stopval(0.0);
+    opt.set_initial_step(std::vector<double>(n, 0.2));
+    OptimisationOutcome outcome;
+    outcome.start_values = campaigns_.Values(start);
+    std::vector<double> t = start;
+    double value = 0.0;
+    try {
+      outcome.stop_reason = StopReason(opt.optimize(t, value));
+    } catch (const nlopt::roundoff_limited&) {
+      outcome.stop_reason = "round-off limited (best point kept)";
+    }
+    outcome.values = campaigns_.Values(best_t_);
+    outcome.best = best_;
+    outcome.evaluations = evaluations_;
+    outcome.first_objective = first_objective_;
+    return outcome;
+  }
+
+ private:
+  static double Objective(const std::vector<double>& t, std::vector<double>&,
+                          void* data) {
+    auto& self = *static_cast<Optimisation*>(data);
+    CurveFit fit = self.campaigns_.Run(self.campaigns_.Values(t), self.target_);
+    const double objective = fit.objective;
+    if (self.evaluations_++ == 0) self.first_objective_ = objective;
+    if (self.best_t_.empty() || objective < self.best_.objective) {
+      self.best_ = std::move(fit);
+      self.best_t_ = t;
+    }
+    return objective;
+  }
+
+  Campaigns& campaigns_;
+  const FitTarget& target_;
+  CurveFit best_;
   std::vector<double> best_t_;
-  int optimiser_evaluations_ = 0;
+  int evaluations_ = 0;
   double first_objective_ = 0.0;
 };
 
-double NloptObjective(const std::vector<double>& t, std::vector<double>&,
-                      void* data) {
-  return static_cast<Evaluator*>(data)->Objective(t);
+double StandardNormal(SplitMix64& draws) {  // Box-Muller
+  const double u1 = 1.0 - draws.Uniform();  // in (0, 1]
+  const double u2 = draws.Uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
 }
 
-Json ResidualsJson(const CurveFit& fit) {
-  Json out = Json::array();
-  for (const TrialResidual& r : fit.residuals) {
-    out.push_back({{"trial", r.trial},
-                   {"measured_ratio", JsonNumber<Json>(r.measured_ratio)},
-                   {"fitted_ratio", JsonNumber<Json>(r.simulated_ratio)},
-                   {"log_residual", JsonNumber<Json>(r.log_residual)}});
+// Replica b of the target: each measured norm times exp(u_k z_k).
+FitTarget BootstrapTarget(const FitTarget& target, std::uint64_t seed, int b) {
+  SplitMix64 draws(seed ^ (0x9E3779B97F4A7C15ull * (b + 1)));
+  FitTarget replica = target;
+  for (std::size_t k = 0; k < replica.error_2norm_rad.size(); ++k) {
+    replica.error_2norm_rad[k] *=
+        std::exp(target.relative_uncertainty[k] * StandardNormal(draws));
   }
-  return out;
+  return replica;
+}
+
+double Quantile(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  const double at = q * (values.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(std::floor(at));
+  const std::size_t above = std::min(below + 1, values.size() - 1);
+  return values[below] + (at - below) * (values[above] - values[below]);
+}
+
+std::vector<double> FittedResiduals(const CurveFit& fit) {
+  std::vector<double> r;
+  for (const TrialResidual& residual : fit.residuals) {
+    if (!residual.held_out) r.push_back(residual.log_residual);
+  }
+  return r;
+}
+
+// The Jacobian of the fitted residuals in c_j = ln(value_j) (the value when
+// it is not positive) by central differences, one-sided at a range end.
+void FillJacobian(const FitSpec& spec, Campaigns& campaigns, int workers,
+                  const std::vector<double>& best_values,
+                  const CurveFit& best, FitResult& result) {
+  const int n = static_cast<int>(spec.parameters.size());
+  struct Probe {
+    int parameter;
+    double value;
+    double coordinate_step;  // signed
+  };
+  std::vector<Probe> probes;
+  for (int j = 0; j < n; ++j) {
+    const FitParameter& p = spec.parameters[j];
+    const double v = best_values[j];
+    const bool log = v > 0.0;
+    result.coordinate_names.push_back(log ? "ln(" + p.key + ")" : p.key);
+    for (const double sign : {+1.0, -1.0}) {
+      const double step = log ? sign * kLogStep
+                              : sign * kLogStep * (p.high - p.low);
+      const double moved = log ? v * std::exp(step) : v + step;
+      if (moved < p.low || moved > p.high) continue;  // one-sided there
+      probes.push_back({j, moved, step});
+    }
+  }
+  std::vector<CurveFit> fits(probes.size());
+  ForEachInParallel(static_cast<int>(probes.size()), workers, [&](int i) {
+    std::vector<double> values = best_values;
+    values[probes[i].parameter] = probes[i].value;
+    fits[i] = campaigns.Run(values, spec.target);
+  });
+  result.identifiability_evaluations += static_cast<int>(probes.size());
+  const std::vector<double> r0 = FittedResiduals(best);
+  result.jacobian = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(r0.size()), n);
+  for (int j = 0; j < n; ++j) {
+    std::vector<std::size_t> mine;
+    for (std::size_t i = 0; i < probes.size(); ++i) {
+      if (probes[i].parameter == j) mine.push_back(i);
+    }
+    for (const std::size_t i : mine) {
+      if (!fits[i].failure.empty() && result.jacobian_note.empty()) {
+        result.jacobian_note = fmt::format(
+            "the campaign at {} = {:.6g} failed ({}): its column is a "
+            "penalty, not a derivative",
+            spec.parameters[j].key, probes[i].value, fits[i].failure);
+      }
+    }
+    if (mine.empty()) {  // range narrower than a step: no derivative
+      if (result.jacobian_note.empty()) {
+        result.jacobian_note = fmt::format(
+            "{}'s range is narrower than the {}% step: its column is 0",
+            spec.parameters[j].key, 100 * kLogStep);
+      }
+      continue;
+    }
+    const std::vector<double> r_a = FittedResiduals(fits[mine[0]]);
+    if (mine.size() == 2) {
+      const std::vector<double> r_b = FittedResiduals(fits[mine[1]]);
+      for (std::size_t k = 0; k < r0.size(); ++k) {
+        result.jacobian(k, j) =
+            (r_a[k] - r_b[k]) / (probes[mine[0]].coordinate_step -
+                                 probes[mine[1]].coordinate_step);
+      }
+    } else {
+      for (std::size_t k = 0; k < r0.size(); ++k) {
+        result.jacobian(k, j) =
+            (r_a[k] - r0[k]) / probes[mine[0]].coordinate_step;
+      }
+    }
+  }
 }
 
 }  // namespace
 
 FitResult RunFit(const FitSpec& spec, LawRegistry& registry, std::ostream& err,
-                 bool quiet) {
+                 bool quiet, int workers) {
+  CheckFitIsPosed(spec);
   const int n = static_cast<int>(spec.parameters.size());
-  ProgressBar progress(err, spec.max_evaluations + 2 * n, "campaigns",
-                       StderrIsTerminal(),
+  const int replicas = spec.bootstrap_replicas;
+  ProgressBar progress(err,
+                       spec.starts * spec.max_evaluations + 4 * n +
+                           replicas * spec.bootstrap_max_evaluations,
+                       "campaigns", StderrIsTerminal(),
                        ProgressBar::OffTerminal::kLinePerStep, quiet);
-  Evaluator evaluator(spec, registry, progress);
+  Campaigns campaigns(spec, registry, progress);
   FitResult result;
-  const nlopt::algorithm algorithm = AlgorithmOf(spec.algorithm, n);
-  result.algorithm = nlopt::algorithm_name(algorithm);
+  result.workers = std::max(1, workers);
+  result.algorithm = nlopt::algorithm_name(AlgorithmOf(spec.algorithm, n));
   nlopt::srand(spec.seed);  // for NLopt's own draws, if any
 
-  // Start 1 at `start` (mid-range by default); the others seeded draws.
+  // Start 1 at `start` (mid-range by default); the others seeded draws,
+  // all drawn before any runs (the same starts for any worker count).
   SplitMix64 draws(spec.seed);
   std::vector<std::vector<double>> starts;
   std::vector<double> first;
@@ -142,137 +303,123 @@ FitResult RunFit(const FitSpec& spec, LawRegistry& registry, std::ostream& err,
     for (double& coordinate : t) coordinate = draws.Uniform();
     starts.push_back(t);
   }
-  const int per_start = std::max(1, spec.max_evaluations / spec.starts);
-  for (std::size_t s = 0; s < starts.size(); ++s) {
-    const int budget = spec.max_evaluations - evaluator.optimiser_evaluations();
-    if (budget <= 0) break;
-    nlopt::opt opt(algorithm, static_cast<unsigned>(n));
-    opt.set_lower_bounds(std::vector<double>(n, 0.0));
-    opt.set_upper_bounds(std::vector<double>(n, 1.0));
-    opt.set_min_objective(NloptObjective, &evaluator);
-    opt.set_maxeval(s + 1 == starts.size() ? budget
-                                           : std::min(budget, per_start));
-    opt.set_ftol_rel(spec.tolerance);
-    opt.set_stopval(0.0);
-    opt.set_initial_step(std::vector<double>(n, 0.2));
-    std::vector<double> t = starts[s];
-    double value = 0.0;
-    try {
-      result.stop_reason = StopReason(opt.optimize(t, value));
-    } catch (const nlopt::roundoff_limited&) {
-      result.stop_reason = "round-off limited (best point kept)";
+  result.starts.resize(starts.size());
+  ForEachInParallel(static_cast<int>(starts.size()), result.workers,
+                    [&](int s) {
+                      Optimisation optimisation(campaigns, spec.target);
+                      result.starts[s] = optimisation.Run(
+                          spec, starts[s], spec.max_evaluations);
+                    });
+  for (std::size_t s = 0; s < result.starts.size(); ++s) {
+    result.evaluations += result.starts[s].evaluations;
+    if (result.starts[s].best.objective <
+        result.starts[result.best_start].best.objective) {
+      result.best_start = static_cast<int>(s);
     }
   }
-  result.evaluations = evaluator.optimiser_evaluations();
-  result.start_objective = evaluator.first_objective();
-  result.best = evaluator.best();
-  const std::vector<double> best_t = evaluator.best_t();
-  const std::vector<double> best_values = evaluator.Values(best_t);
+  const OptimisationOutcome& best = result.starts[result.best_start];
+  result.start_objective = result.starts[0].first_objective;
+  result.best = best.best;
+  result.stop_reason = best.stop_reason;
+  const std::vector<double>& best_values = best.values;
+  std::vector<double> best_t;
+  for (int i = 0; i < n; ++i) {
+    best_t.push_back(spec.parameters[i].CoordinateOf(best_values[i]));
+  }
 
-  // Identifiability: each parameter at both ends of its range.
+  // Each parameter alone at both ends of its range.
+  std::vector<CurveFit> ends(2 * n);
+  ForEachInParallel(2 * n, result.workers, [&](int i) {
+    std::vector<double> values = best_values;
+    values[i / 2] = spec.parameters[i / 2].ValueAt(i % 2 == 0 ? 0.0 : 1.0);
+    ends[i] = campaigns.Run(values, spec.target);
+  });
+  result.identifiability_evaluations = 2 * n;
   for (int i = 0; i < n; ++i) {
     const FitParameter& p = spec.parameters[i];
-    FittedParameter fitted{p.key, best_values[i], p.low, p.high, 0.0, true};
-    for (const double end : {0.0, 1.0}) {
-      std::vector<double> t = best_t;
-      t[i] = end;
-      const CurveFit moved = evaluator.Evaluate(t);
-      ++result.identifiability_evaluations;
-      fitted.objective_spread = std::max(
-          fitted.objective_spread, moved.objective - result.best.objective);
+    FittedParameter fitted;
+    fitted.key = p.key;
+    fitted.value = best_values[i];
+    fitted.low = p.low;
+    fitted.high = p.high;
+    for (int end = 0; end < 2; ++end) {
+      fitted.objective_spread =
+          std::max(fitted.objective_spread,
+                   ends[2 * i + end].objective - result.best.objective);
     }
     fitted.identifiable =
         fitted.objective_spread >= spec.identifiability_threshold;
+    if (best_t[i] <= kBoundTolerance) fitted.at_bound = "low";
+    if (best_t[i] >= 1.0 - kBoundTolerance) fitted.at_bound = "high";
+    for (const OptimisationOutcome& s : result.starts) {
+      fitted.start_spread = std::max(
+          fitted.start_spread,
+          std::abs(s.values[i] - fitted.value) /
+              std::max(std::abs(fitted.value),
+                       std::numeric_limits<double>::min()));
+    }
+    if (fitted.start_spread > kStartAgreement) result.starts_agree = false;
     result.parameters.push_back(fitted);
   }
-  // An end that is better than the optimum (a non-converged search) makes
-  // that the reported best: the fitted values stay the optimiser's.
-  result.best = SimulateAndCompare(FitScenario(spec, best_values, registry),
-                                   registry, spec.target);
+
+  // Jointly: the Jacobian's singular values and the linearised intervals.
+  FillJacobian(spec, campaigns, result.workers, best_values, result.best,
+               result);
+  Eigen::MatrixXd covariance;
+  if (!spec.target.relative_uncertainty.empty()) {
+    std::vector<double> u{spec.target.relative_uncertainty[0]};
+    for (std::size_t k = 1; k < spec.target.trials.size(); ++k) {
+      if (!spec.target.IsHeldOut(spec.target.trials[k])) {
+        u.push_back(spec.target.relative_uncertainty[k]);
+      }
+    }
+    covariance = LogRatioCovariance(u);
+  }
+  result.joint = AnalyseJacobian(result.jacobian, result.coordinate_names,
+                                 covariance, spec.identifiability_threshold);
+  for (int i = 0; i < n; ++i) {
+    FittedParameter& p = result.parameters[i];
+    const double nan = std::nan("");
+    p.linear_low = p.linear_high = nan;
+    if (result.joint.coordinate_sigma.empty()) continue;
+    const double half = 1.96 * result.joint.coordinate_sigma[i];
+    const bool log = p.value > 0.0;
+    p.linear_low = log ? p.value * std::exp(-half) : p.value - half;
+    p.linear_high = log ? p.value * std::exp(half) : p.value + half;
+  }
+
+  // Bootstrap: the fit against replicas of the target, from the optimum.
+  result.replicas.resize(replicas);
+  ForEachInParallel(replicas, result.workers, [&](int b) {
+    const FitTarget target = BootstrapTarget(spec.target, spec.seed, b);
+    Optimisation optimisation(campaigns, target);
+    result.replicas[b] =
+        optimisation.Run(spec, best_t, spec.bootstrap_max_evaluations);
+  });
+  for (int i = 0; i < n; ++i) {
+    FittedParameter& p = result.parameters[i];
+    p.bootstrap_low = p.bootstrap_high = std::nan("");
+    if (replicas == 0) continue;
+    std::vector<double> values;
+    for (const OptimisationOutcome& r : result.replicas) {
+      values.push_back(r.values[i]);
+      const double t = spec.parameters[i].CoordinateOf(r.values[i]);
+      if (t <= kBoundTolerance || t >= 1.0 - kBoundTolerance) {
+        ++p.bootstrap_at_bound;
+      }
+    }
+    p.bootstrap_low = Quantile(values, 0.025);
+    p.bootstrap_high = Quantile(values, 0.975);
+  }
+  for (const OptimisationOutcome& r : result.replicas) {
+    result.bootstrap_evaluations += r.evaluations;
+  }
+
   Scenario fitted = FitScenario(spec, best_values, registry);
   fitted.name += "_fitted";
   fitted.output.directory += "_fitted";
   result.fitted_yaml = EmitResolved(fitted);
   return result;
-}
-
-std::string FitSummaryText(const FitSpec& spec, const FitResult& result) {
-  std::string text =
-      fmt::format("fit: {} against {} ({} campaigns, {}; {})\n", spec.file,
-                  spec.target.description, result.evaluations, result.algorithm,
-                  result.stop_reason);
-  text += fmt::format("objective sum (ln ratio residual)^2 = {:.4g}\n",
-                      result.best.objective);
-  for (const FittedParameter& p : result.parameters) {
-    text += fmt::format(
-        "  {} = {:.6g}  (range {:.4g} .. {:.4g}; objective spread {:.3g}{})\n",
-        p.key, p.value, p.low, p.high, p.objective_spread,
-        p.identifiable ? ""
-                       : fmt::format(" < {:.3g}: not identifiable",
-                                     spec.identifiability_threshold));
-  }
-  text += "  trial | measured e_k/e_1 | fitted e_k/e_1 | ln residual\n";
-  for (const TrialResidual& r : result.best.residuals) {
-    text += fmt::format("  {:5} | {:16.4g} | {:14.4g} | {:+.4f}\n", r.trial,
-                        r.measured_ratio, r.simulated_ratio, r.log_residual);
-  }
-  if (!result.best.failure.empty()) {
-    text += "  the fitted campaign failed: " + result.best.failure + "\n";
-  }
-  return text;
-}
-
-void WriteFitResults(const FitSpec& spec, const FitResult& result,
-                     const std::string& directory) {
-  const DirectoryLock lock(directory);
-  MovePreviousResultsAside(directory, FitResultNames());
-  const fs::path dir(directory);
-  Json parameters = Json::array();
-  for (const FittedParameter& p : result.parameters) {
-    parameters.push_back(
-        {{"key", p.key},
-         {"value", JsonNumber<Json>(p.value)},
-         {"range", {p.low, p.high}},
-         {"objective_spread", JsonNumber<Json>(p.objective_spread)},
-         {"identifiable", p.identifiable}});
-  }
-  Json target_trials = Json::array();
-  for (std::size_t i = 0; i < spec.target.trials.size(); ++i) {
-    target_trials.push_back(
-        {{"trial", spec.target.trials[i]},
-         {"error_2norm_rad", JsonNumber<Json>(spec.target.error_2norm_rad[i])},
-         {"fitted_2norm_rad",
-          JsonNumber<Json>(i < result.best.simulated_2norm_rad.size()
-                               ? result.best.simulated_2norm_rad[i]
-                               : std::nan(""))}});
-  }
-  const Json out = {
-      {"fit_file", spec.file},
-      {"overrides", spec.overrides},
-      {"target",
-       {{"description", spec.target.description},
-        {"channel", spec.target.channel},
-        {"trials", target_trials}}},
-      {"algorithm", result.algorithm},
-      {"stop_reason", result.stop_reason},
-      {"evaluations", result.evaluations},
-      {"identifiability_evaluations", result.identifiability_evaluations},
-      {"identifiability_threshold", spec.identifiability_threshold},
-      {"objective", JsonNumber<Json>(result.best.objective)},
-      {"parameters", parameters},
-      {"residuals", ResidualsJson(result.best)},
-      {"failure", result.best.failure}};
-  WriteFileAtomically((dir / "fit.json").string(), out.dump(1) + "\n");
-  std::string csv = "trial,measured_ratio,fitted_ratio,log_residual\n";
-  for (const TrialResidual& r : result.best.residuals) {
-    csv += fmt::format("{},{},{},{}\n", r.trial, r.measured_ratio,
-                       r.simulated_ratio, r.log_residual);
-  }
-  WriteFileAtomically((dir / "residuals.csv").string(), csv);
-  WriteFileAtomically(
-      (dir / "fitted.yaml").string(),
-      fmt::format("# Written by hbird fit from {} (target: {}).\n{}", spec.file,
-                  spec.target.description, result.fitted_yaml));
 }
 
 }  // namespace hbird

@@ -1,6 +1,7 @@
 #include "hbird/fit/fit_spec.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -114,7 +115,9 @@ FitParameter ReadParameter(const FitReader& reader, const std::string& key,
 
 FitTarget ReadTarget(const FitReader& reader, const YAML::Node& node,
                      const std::string& file) {
-  reader.CheckKeys(node, "fit.target", {"table", "csv", "channel", "trials"});
+  reader.CheckKeys(node, "fit.target",
+                   {"table", "csv", "channel", "trials", "holdout_trials",
+                    "relative_uncertainty"});
   const YAML::Node channel_node = node["channel"];
   std::string channel = "pitch";
   if (channel_node) {
@@ -163,6 +166,7 @@ FitTarget ReadTarget(const FitReader& reader, const YAML::Node& node,
     FitTarget subset = target;
     subset.trials.clear();
     subset.error_2norm_rad.clear();
+    subset.relative_uncertainty.clear();
     for (std::size_t i = 0; i < trials.size(); ++i) {
       const std::string path = fmt::format("fit.target.trials[{}]", i);
       const int trial = reader.Integer(trials[i], path, 1, 1000000);
@@ -178,13 +182,91 @@ FitTarget ReadTarget(const FitReader& reader, const YAML::Node& node,
       subset.trials.push_back(trial);
       subset.error_2norm_rad.push_back(
           target.error_2norm_rad[at - target.trials.begin()]);
+      if (!target.relative_uncertainty.empty()) {
+        subset.relative_uncertainty.push_back(
+            target.relative_uncertainty[at - target.trials.begin()]);
+      }
     }
     target = subset;
+  }
+  if (const YAML::Node u = node["relative_uncertainty"]) {
+    const double value = reader.Number(u, "fit.target.relative_uncertainty");
+    if (!(value > 0.0 && value < 1.0)) {
+      reader.Fail(u, "fit.target.relative_uncertainty",
+                  "expected a 1-sigma fraction in (0, 1), e.g. 0.05");
+    }
+    target.relative_uncertainty.assign(target.trials.size(), value);
+    target.uncertainty_source =
+        fmt::format("fit.target.relative_uncertainty = {}", value);
+  }
+  if (const YAML::Node holdout = node["holdout_trials"]) {
+    if (!holdout.IsSequence()) {
+      reader.Fail(holdout, "fit.target.holdout_trials",
+                  "expected a list of trials");
+    }
+    for (std::size_t i = 0; i < holdout.size(); ++i) {
+      const std::string path = fmt::format("fit.target.holdout_trials[{}]", i);
+      const int trial = reader.Integer(holdout[i], path, 1, 1000000);
+      if (std::find(target.trials.begin() + 1, target.trials.end(), trial) ==
+          target.trials.end()) {
+        reader.Fail(holdout[i], path,
+                    fmt::format("trial {} is not a target trial after the "
+                                "first (the reference)",
+                                trial));
+      }
+      target.holdout_trials.push_back(trial);
+    }
   }
   return target;
 }
 
 }  // namespace
+
+bool FitTarget::IsHeldOut(int trial) const {
+  return std::find(holdout_trials.begin(), holdout_trials.end(), trial) !=
+         holdout_trials.end();
+}
+
+int FitTarget::FittedRatios() const {
+  int count = 0;
+  for (std::size_t i = 1; i < trials.size(); ++i) {
+    if (!IsHeldOut(trials[i])) ++count;
+  }
+  return count;
+}
+
+void HoldOutTrials(FitSpec& spec, const std::vector<int>& trials) {
+  const std::vector<int>& all = spec.target.trials;
+  for (const int trial : trials) {
+    if (std::find(all.begin() + 1, all.end(), trial) == all.end()) {
+      throw ScenarioError(fmt::format(
+          "{}: --holdout-trials: trial {} is not a target trial after the "
+          "first (the reference; the target has trials {})",
+          spec.file, trial, fmt::join(all, ", ")));
+    }
+    if (!spec.target.IsHeldOut(trial)) {
+      spec.target.holdout_trials.push_back(trial);
+    }
+  }
+}
+
+void CheckFitIsPosed(const FitSpec& spec) {
+  const int parameters = static_cast<int>(spec.parameters.size());
+  const int ratios = spec.target.FittedRatios();
+  if (ratios == 0) {
+    throw ScenarioError(fmt::format(
+        "{}: fit.target: every ratio is held out; nothing left to fit",
+        spec.file));
+  }
+  if (parameters >= ratios && !spec.allow_underdetermined) {
+    throw ScenarioError(fmt::format(
+        "{}: fit.parameters: {} parameters for {} fitted ratios: the data "
+        "cannot determine them (expected fewer parameters than ratios; to fit "
+        "anyway set fit.allow_underdetermined: true or pass "
+        "--allow-underdetermined)",
+        spec.file, parameters, ratios));
+  }
+}
 
 double FitParameter::ValueAt(double t) const {
   t = std::clamp(t, 0.0, 1.0);
@@ -247,7 +329,8 @@ FitSpec LoadFitSpec(const std::string& path,
   }
   reader.CheckKeys(
       fit, "fit",
-      {"parameters", "target", "optimiser", "identifiability_threshold"});
+      {"parameters", "target", "optimiser", "identifiability_threshold",
+       "bootstrap", "allow_underdetermined"});
   const YAML::Node parameters = fit["parameters"];
   if (!parameters || !parameters.IsMap() || parameters.size() == 0) {
     reader.Fail(parameters ? parameters : fit, "fit.parameters",
@@ -307,6 +390,32 @@ FitSpec LoadFitSpec(const std::string& path,
       reader.Fail(threshold, "fit.identifiability_threshold",
                   "expected a number > 0");
     }
+  }
+  if (const YAML::Node bootstrap = fit["bootstrap"]) {
+    reader.CheckKeys(bootstrap, "fit.bootstrap",
+                     {"replicas", "max_evaluations"});
+    if (const YAML::Node n = bootstrap["replicas"]) {
+      spec.bootstrap_replicas =
+          reader.Integer(n, "fit.bootstrap.replicas", 0, kMaxStarts * 10);
+    }
+    if (const YAML::Node n = bootstrap["max_evaluations"]) {
+      spec.bootstrap_max_evaluations = reader.Integer(
+          n, "fit.bootstrap.max_evaluations", 1, kMaxEvaluations);
+    }
+    if (spec.bootstrap_replicas > 0 &&
+        spec.target.relative_uncertainty.empty()) {
+      reader.Fail(bootstrap, "fit.bootstrap",
+                  "the target states no uncertainty to draw replicas from "
+                  "(expected fit.target.relative_uncertainty)");
+    }
+  }
+  if (const YAML::Node allow = fit["allow_underdetermined"]) {
+    const std::optional<bool> flag = ParseBool(allow);
+    if (!flag) {
+      reader.Fail(allow, "fit.allow_underdetermined",
+                  "expected true or false");
+    }
+    spec.allow_underdetermined = *flag;
   }
   // Every range end must make a valid scenario (a wrong key or format fails
   // here, naming the parameter, before the first campaign).

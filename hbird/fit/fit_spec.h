@@ -14,6 +14,10 @@
 //       # csv: rig_trials.csv  columns trial, error_2norm_<channel> (rad)
 //       channel: pitch       # roll, pitch or yaw
 //       trials: [1, 3, 7, 10]  # optional subset; the first is the reference
+//       holdout_trials: [10]   # left out of the objective, then predicted
+//       relative_uncertainty: 0.05  # 1-sigma of each measured norm
+//                            # (default: the table's printed rounding; a
+//                            # CSV states none unless given)
 //     optimiser:
 //       algorithm: bobyqa    # bobyqa, cobyla, neldermead, sbplx
 //       max_evaluations: 60
@@ -21,11 +25,17 @@
 //       starts: 1            # the first start is `start` or mid-range
 //       tolerance: 1.0e-6    # relative change of the objective that stops
 //     identifiability_threshold: 0.01
+//     bootstrap: {replicas: 20, max_evaluations: 30}  # intervals; 0: off
+//     allow_underdetermined: false  # true: fit >= as many parameters as
+//                                   # fitted ratios (refused otherwise)
 // clang-format on
 //
 // The objective is sum_k (ln(y_k / y_1) - ln(m_k / m_1))^2 over the target's
 // trials k after its first (y: simulated, m: measured error 2-norm of the
 // channel): ratios, so the reference amplitude and sample count drop out.
+// `max_evaluations` is per start: every start (and every bootstrap replica)
+// is an independent optimisation, so they can run in parallel and give the
+// same result in any order.
 #ifndef HBIRD_FIT_FIT_SPEC_H_
 #define HBIRD_FIT_FIT_SPEC_H_
 
@@ -59,6 +69,16 @@ struct FitTarget {
   std::string channel;      // roll, pitch or yaw
   std::vector<int> trials;  // ascending; trials[0] is the reference
   std::vector<double> error_2norm_rad;
+  // Trials left out of the objective (never trials[0]); predicted only.
+  std::vector<int> holdout_trials;
+  // 1-sigma relative uncertainty of each measured norm (as error_2norm_rad);
+  // empty when the target states none.
+  std::vector<double> relative_uncertainty;
+  std::string uncertainty_source;  // how it was stated
+
+  bool IsHeldOut(int trial) const;
+  // The ratios the objective fits: trials after the first, not held out.
+  int FittedRatios() const;
 };
 
 struct FitSpec {
@@ -73,8 +93,20 @@ struct FitSpec {
   int starts = 1;
   double tolerance = 1e-6;
   double identifiability_threshold = 0.01;
+  int bootstrap_replicas = 0;  // 0: no bootstrap intervals
+  int bootstrap_max_evaluations = 30;
+  bool allow_underdetermined = false;
   int scenario_trials = 0;  // the base scenario's trials
 };
+
+// Leaves `trials` out of spec's objective (`--holdout-trials`, added to any
+// fit.target.holdout_trials). Throws ScenarioError naming the file for a
+// trial not in the target or the target's first (reference) trial.
+void HoldOutTrials(FitSpec& spec, const std::vector<int>& trials);
+
+// Refuses (ScenarioError, one line naming fit.parameters) a fit with at
+// least as many parameters as fitted ratios unless allow_underdetermined.
+void CheckFitIsPosed(const FitSpec& spec);
 
 // Reads the fit section of `path`; the base scenario, and the scenario at
 // every parameter's range ends, are parsed and validated. Throws

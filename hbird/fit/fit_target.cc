@@ -20,6 +20,17 @@ constexpr TargetId kTargetIds[] = {{"table3-gilc", "table3", 0},
                                    {"table4-gilc", "table4", 0},
                                    {"table4-noilc", "table4", 1}};
 
+// 1-sigma of the rounding of a value printed with the digits `value` has
+// in shortest form (1.92: +-0.005, uniform, so 0.005 / sqrt(3)), relative.
+double PrintedRoundingUncertainty(double value) {
+  const std::string text = fmt::format("{}", value);
+  const std::size_t point = text.find('.');
+  const int decimals = point == std::string::npos
+                           ? 0
+                           : static_cast<int>(text.size() - point - 1);
+  return 0.5 * std::pow(10.0, -decimals) / std::sqrt(3.0) / std::abs(value);
+}
+
 }  // namespace
 
 std::string PaperTargetNames() {
@@ -39,9 +50,21 @@ std::optional<FitTarget> PaperTarget(const std::string& id,
       const PaperTableEntry& entry = table.entries.at(t.entry);
       for (int c = 0; c < 2; ++c) {
         if (entry.channels[c] != channel) continue;
-        return FitTarget{fmt::format("paper {}, {}, {}", table.title,
-                                     entry.law_label, entry.channel_labels[c]),
-                         channel, entry.trials, entry.paper_values[c]};
+        FitTarget target;
+        target.description = fmt::format("paper {}, {}, {}", table.title,
+                                         entry.law_label,
+                                         entry.channel_labels[c]);
+        target.channel = channel;
+        target.trials = entry.trials;
+        target.error_2norm_rad = entry.paper_values[c];
+        for (const double value : target.error_2norm_rad) {
+          target.relative_uncertainty.push_back(
+              PrintedRoundingUncertainty(value));
+        }
+        target.uncertainty_source =
+            "the rounding of the printed digits (the paper states no "
+            "uncertainty)";
+        return target;
       }
     }
   }
@@ -51,7 +74,9 @@ std::optional<FitTarget> PaperTarget(const std::string& id,
 FitTarget CsvTarget(const NumericCsv& csv, const std::string& channel) {
   const std::vector<double>& trials = csv.Column("trial");
   const std::vector<double>& norms = csv.Column("error_2norm_" + channel);
-  FitTarget target{csv.source, channel, {}, {}};
+  FitTarget target;
+  target.description = csv.source;
+  target.channel = channel;
   for (std::size_t row = 0; row < csv.rows(); ++row) {
     const double trial = trials[row];
     const std::string where =
