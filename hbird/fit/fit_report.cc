@@ -92,6 +92,17 @@ std::string FitSummaryText(const FitSpec& spec, const FitResult& result) {
                               : "");
     }
   }
+  int unconverged = 0;
+  for (const OptimisationOutcome& r : result.replicas) {
+    if (r.stop_reason == "max_evaluations reached") ++unconverged;
+  }
+  if (unconverged > 0) {
+    text += fmt::format(
+        "  note: {} of {} bootstrap replicas stopped at "
+        "fit.bootstrap.max_evaluations: their spread understates the "
+        "interval\n",
+        unconverged, result.replicas.size());
+  }
   if (!spec.target.relative_uncertainty.empty()) {
     text += "  intervals from the target's uncertainty: " +
             spec.target.uncertainty_source + "\n";

@@ -73,7 +73,10 @@ std::optional<FitTarget> PaperTarget(const std::string& id,
 
 FitTarget CsvTarget(const NumericCsv& csv, const std::string& channel) {
   const std::vector<double>& trials = csv.Column("trial");
-  const std::vector<double>& norms = csv.Column("error_2norm_" + channel);
+  // hbird's own trials.csv names the column with its unit.
+  const std::string with_unit = "error_2norm_" + channel + "_rad";
+  const std::vector<double>& norms = csv.Column(
+      csv.Find(with_unit) ? with_unit : "error_2norm_" + channel);
   FitTarget target;
   target.description = csv.source;
   target.channel = channel;

@@ -21,7 +21,8 @@ std::optional<FitTarget> PaperTarget(const std::string& id,
                                      const std::string& channel);
 
 // A CSV with a column `trial` (1-based, ascending, whole numbers) and a
-// column `error_2norm_<channel>` (rad; the columns of hbird's trials.csv).
+// column `error_2norm_<channel>_rad` (hbird's trials.csv) or
+// `error_2norm_<channel>` (rad).
 // Other numeric columns are ignored. Throws CsvError (one line, naming the
 // file and row) for a missing column, a trial that is not a whole ascending
 // number, or a norm that is not > 0.

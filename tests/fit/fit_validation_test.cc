@@ -54,7 +54,7 @@ class FitValidationTest : public ::testing::Test {
     const CampaignResult result = RunCampaign(truth, testing::BuiltinLaws());
     ASSERT_EQ(result.trials.size(), 6u);
     std::ofstream csv(dir_ / "made.csv");
-    csv << "trial,error_2norm_pitch\n";
+    csv << "trial,error_2norm_pitch_rad\n";  // as trials.csv names it
     csv.precision(17);
     for (const TrialMetrics& m : result.trials) {
       csv << m.trial << "," << m.error_2norm[1] << "\n";
@@ -109,8 +109,8 @@ TEST_F(FitValidationTest, ParametersThatTradeOffAreNotJointlyIdentifiable) {
 TEST_F(FitValidationTest, WellPosedPairRecoveredFromEveryStartAndPredictsHeldOutTrial) {
   const FitSpec spec = Load(R"(fit:
   parameters:
-    law.settings.r: {range: [0.05, 5], log: true}
-    law.settings.q_growth: {range: [1, 3]}
+    law.settings.r: {range: [0.05, 5], log: true, start: 2.0}
+    law.settings.q_growth: {range: [1, 3], start: 1.2}
   target: {csv: made.csv, channel: pitch, holdout_trials: [6]}
   optimiser: {algorithm: bobyqa, max_evaluations: 40, seed: 3, starts: 3}
 )");
