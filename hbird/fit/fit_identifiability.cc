@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -41,6 +42,7 @@ Eigen::MatrixXd LogRatioCovariance(const std::vector<double>& u) {
 JointIdentifiability AnalyseJacobian(const Eigen::MatrixXd& jacobian,
                                      const std::vector<std::string>& names,
                                      const Eigen::MatrixXd& covariance,
+                                     const Eigen::VectorXd& residuals,
                                      double threshold) {
   const Eigen::Index n = jacobian.cols();
   JointIdentifiability out;
@@ -60,11 +62,18 @@ JointIdentifiability AnalyseJacobian(const Eigen::MatrixXd& jacobian,
       out.undetermined.push_back(CombinationOf(v.col(i), s(i), names));
     }
   }
+  out.chi_square = out.reduced_chi_square = std::nan("");
   if (covariance.size() == 0) return out;
+  const auto llt = covariance.llt();
+  out.chi_square = residuals.dot(llt.solve(residuals));
+  const Eigen::Index dof = jacobian.rows() - n;
+  if (dof > 0) {
+    out.reduced_chi_square = out.chi_square / static_cast<double>(dof);
+    out.misfit_scale = std::sqrt(std::max(1.0, out.reduced_chi_square));
+  }
 
   // Whitened: C = L L^T, J_w = L^-1 J; Cov(c) = V_w S_w^-2 V_w^T.
-  const Eigen::MatrixXd whitened =
-      covariance.llt().matrixL().solve(jacobian);
+  const Eigen::MatrixXd whitened = llt.matrixL().solve(jacobian);
   const Eigen::JacobiSVD<Eigen::MatrixXd> wsvd(whitened, Eigen::ComputeFullV);
   Eigen::VectorXd ws = Eigen::VectorXd::Zero(n);
   ws.head(wsvd.singularValues().size()) = wsvd.singularValues();
@@ -79,7 +88,7 @@ JointIdentifiability AnalyseJacobian(const Eigen::MatrixXd& jacobian,
       }
       variance += weight / (ws(i) * ws(i));
     }
-    out.coordinate_sigma.push_back(std::sqrt(variance));
+    out.coordinate_sigma.push_back(out.misfit_scale * std::sqrt(variance));
   }
   return out;
 }

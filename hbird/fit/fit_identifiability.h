@@ -6,7 +6,10 @@
 // less than the threshold, (s ln 2)^2 < threshold, is not determined. With
 // the target's uncertainty, the linearised (Gauss-Newton) covariance
 // (J^T C^-1 J)^-1 gives first-order intervals; a singular direction makes
-// them unbounded. Eigen only (the campaigns that fill J are fit_runner's).
+// them unbounded. When the residuals at the optimum are larger than the
+// stated uncertainty explains (reduced chi-square above 1: the model, not
+// the measurement, limits the fit), the intervals are widened by
+// sqrt(reduced chi-square), the usual correction. Eigen only (the campaigns that fill J are fit_runner's).
 #ifndef HBIRD_FIT_FIT_IDENTIFIABILITY_H_
 #define HBIRD_FIT_FIT_IDENTIFIABILITY_H_
 
@@ -30,6 +33,11 @@ struct JointIdentifiability {
   // Linearised 1-sigma of c_j (inf: along an undetermined direction); empty
   // when the target states no uncertainty.
   std::vector<double> coordinate_sigma;
+  // r^T C^-1 r at the optimum, / (residuals - parameters); NaN without an
+  // uncertainty or without degrees of freedom.
+  double chi_square = 0.0;
+  double reduced_chi_square = 0.0;
+  double misfit_scale = 1.0;  // applied to coordinate_sigma (>= 1)
 };
 
 // The covariance of the log-ratio residuals r_k = ln(y_k/y_1) - ln(m_k/m_1)
@@ -38,11 +46,13 @@ struct JointIdentifiability {
 // C_kl = u_k^2 delta_kl + u_0^2 (the shared reference).
 Eigen::MatrixXd LogRatioCovariance(const std::vector<double>& u);
 
-// `jacobian` rows: fitted residuals; columns: parameters (names for the
-// text). `covariance` may be empty (no uncertainty stated).
+// `jacobian` rows: fitted residuals (`residuals`, their values at the
+// optimum); columns: parameters (names for the text). `covariance` may be
+// empty (no uncertainty stated).
 JointIdentifiability AnalyseJacobian(const Eigen::MatrixXd& jacobian,
                                      const std::vector<std::string>& names,
                                      const Eigen::MatrixXd& covariance,
+                                     const Eigen::VectorXd& residuals,
                                      double threshold);
 
 }  // namespace hbird

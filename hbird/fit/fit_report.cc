@@ -47,9 +47,10 @@ Json OutcomesJson(const std::vector<OptimisationOutcome>& outcomes) {
   return out;
 }
 
-std::string Interval(double low, double high) {
+std::string Interval(double low, double high, const FittedParameter& p) {
   if (std::isnan(low)) return "-";
-  if (std::isinf(high) || !(low > 0.0 || low <= 0.0)) return "unbounded";
+  if (std::isinf(high) || std::isinf(low)) return "unbounded";
+  if (low < p.low && high > p.high) return "wider than the range";
   return fmt::format("[{:.4g}, {:.4g}]", low, high);
 }
 
@@ -82,8 +83,8 @@ std::string FitSummaryText(const FitSpec& spec, const FitResult& result) {
                           p.at_bound == "low" ? "LOW" : "HIGH"));
     if (!std::isnan(p.linear_low) || !std::isnan(p.bootstrap_low)) {
       text += fmt::format("      95% interval: linearised {}, bootstrap {}{}\n",
-                          Interval(p.linear_low, p.linear_high),
-                          Interval(p.bootstrap_low, p.bootstrap_high),
+                          Interval(p.linear_low, p.linear_high, p),
+                          Interval(p.bootstrap_low, p.bootstrap_high, p),
                           p.bootstrap_at_bound > 0
                               ? fmt::format(" ({} of {} replicas at a range "
                                             "end)",
@@ -106,6 +107,16 @@ std::string FitSummaryText(const FitSpec& spec, const FitResult& result) {
   if (!spec.target.relative_uncertainty.empty()) {
     text += "  intervals from the target's uncertainty: " +
             spec.target.uncertainty_source + "\n";
+    if (result.joint.misfit_scale > 1.0) {
+      text += fmt::format(
+          "  the residuals are {:.3g} times what that uncertainty explains "
+          "(reduced chi-square {:.3g}): the model, not the data, limits the "
+          "fit; the linearised intervals are widened by that factor\n",
+          result.joint.misfit_scale, result.joint.reduced_chi_square);
+    } else if (std::isnan(result.joint.reduced_chi_square)) {
+      text += "  no degrees of freedom left (parameters = fitted ratios): "
+              "the misfit cannot be judged\n";
+    }
   } else {
     text += "  no intervals: the target states no uncertainty "
             "(fit.target.relative_uncertainty)\n";
@@ -228,6 +239,10 @@ void WriteFitResults(const FitSpec& spec, const FitResult& result,
         {"jacobian", jacobian},
         {"singular_values", NumbersJson(result.joint.singular_values)},
         {"condition_number", JsonNumber<Json>(result.joint.condition_number)},
+        {"chi_square", JsonNumber<Json>(result.joint.chi_square)},
+        {"reduced_chi_square",
+         JsonNumber<Json>(result.joint.reduced_chi_square)},
+        {"misfit_scale", JsonNumber<Json>(result.joint.misfit_scale)},
         {"undetermined", undetermined},
         {"note", result.jacobian_note}}},
       {"starts", OutcomesJson(result.starts)},

@@ -375,8 +375,12 @@ FitResult RunFit(const FitSpec& spec, LawRegistry& registry, std::ostream& err,
     }
     covariance = LogRatioCovariance(u);
   }
-  result.joint = AnalyseJacobian(result.jacobian, result.coordinate_names,
-                                 covariance, spec.identifiability_threshold);
+  const std::vector<double> r0 = FittedResiduals(result.best);
+  result.joint = AnalyseJacobian(
+      result.jacobian, result.coordinate_names, covariance,
+      Eigen::Map<const Eigen::VectorXd>(r0.data(),
+                                        static_cast<Eigen::Index>(r0.size())),
+      spec.identifiability_threshold);
   for (int i = 0; i < n; ++i) {
     FittedParameter& p = result.parameters[i];
     const double nan = std::nan("");

@@ -12,6 +12,8 @@
 #include <sstream>
 
 #include "hbird/cli/commands.h"
+#include "hbird/scenario/scenario_file.h"
+#include "tests/support/hummingbird_values.h"
 #include "tests/support/test_support.h"
 
 namespace hbird {
@@ -119,22 +121,94 @@ TEST_F(PaperReportTest, CsvHoldsThePaperFaithfulAndFastSideBySide) {
       << markdown_->str();
 }
 
-// The targets for the paper-faithful scenarios: Table 3's pitch
-// ratios at trials 3, 6 and 16 within 20% for both laws; Table 4's at
-// trials 3, 7 and 10 within 25% (its scenarios are `hbird fit` output).
+// The columns a faithful scenario does not reproduce on a plausible stand,
+// each a finding docs/explanation/faithful.md states with its best figure
+// (so a change that makes one reproduce shows up here too).
+struct UnreproducedColumn {
+  const char* scenario;
+  const char* channel;
+};
+constexpr UnreproducedColumn kFindings[] = {
+    {"paper_table3_gilc", "pitch"},  // eq. 35: 31% fast at 3, 26% slow at 16
+    {"paper_table3_gilc", "roll"},
+};
+
+bool IsFinding(const std::string& scenario, const std::string& channel) {
+  for (const UnreproducedColumn& f : kFindings) {
+    if (scenario == f.scenario && channel == f.channel) return true;
+  }
+  return false;
+}
+
+// The targets for the paper-faithful scenarios: Table 3's ratios at
+// trials 3, 6 and 16 within 20% for both laws; Table 4's at trials 3, 7 and
+// 10 within 25%; both columns (Table 4's second read as roll), each on its
+// declared stand (the test below).
 TEST_F(PaperReportTest, FaithfulScenariosReproduceThePaperRatios) {
   ASSERT_EQ(status_, kExitOk);
   for (const PaperTable& table : PaperTables()) {
     const double tolerance = table.file_stem == "table3" ? 0.20 : 0.25;
     for (const PaperTableEntry& entry : table.entries) {
-      const std::vector<double>& paper = entry.paper_values[0];  // pitch
-      for (std::size_t i = 1; i < entry.trials.size(); ++i) {
-        const double expected = paper[i] / paper[0];
-        const double hbird =
-            Ratio(entry.faithful_scenario, "pitch", entry.trials[i]);
-        EXPECT_NEAR(hbird / expected, 1.0, tolerance)
-            << entry.faithful_scenario << " trial " << entry.trials[i]
-            << ": hbird " << hbird << ", paper " << expected;
+      for (int c = 0; c < 2; ++c) {
+        // Table 4's second column, printed e_psi, is roll (faithful.md).
+        const std::string channel =
+            table.file_stem == "table4" && c == 1 ? "roll" : entry.channels[c];
+        const bool finding = IsFinding(entry.faithful_scenario, channel);
+        int outside = 0;
+        const std::vector<double>& paper = entry.paper_values[c];
+        for (std::size_t i = 1; i < entry.trials.size(); ++i) {
+          const double expected = paper[i] / paper[0];
+          const double hbird =
+              Ratio(entry.faithful_scenario, channel, entry.trials[i]);
+          if (std::abs(hbird / expected - 1.0) > tolerance) ++outside;
+          if (!finding) {
+            EXPECT_NEAR(hbird / expected, 1.0, tolerance)
+                << entry.faithful_scenario << " " << channel << " trial "
+                << entry.trials[i] << ": hbird " << hbird << ", paper "
+                << expected;
+          }
+        }
+        if (finding) {
+          EXPECT_GT(outside, 0) << entry.faithful_scenario << " " << channel
+                                << " now reproduces: drop it from kFindings";
+        }
+      }
+    }
+  }
+}
+
+// Each faithful scenario flies a stand that could exist: the realistic
+// preset's imperfections on, and a stabilising loop that holds it (kp at
+// least twice the inverted pendulum's m g h) at a bandwidth a real attitude
+// loop of this vehicle could have (3 to 10 rad/s, faithful.md's argument).
+TEST(FaithfulStandTest, EveryFaithfulScenarioDeclaresAPlausibleStand) {
+  for (const PaperTable& table : PaperTables()) {
+    for (const PaperTableEntry& entry : table.entries) {
+      const std::string file = std::string(HBIRD_SOURCE_DIR) + "/scenarios/" +
+                               entry.faithful_scenario + ".yaml";
+      const Scenario s = LoadScenarioFile(file, testing::BuiltinLaws());
+      SCOPED_TRACE(file);
+      EXPECT_EQ(s.stand.preset, StandPreset::kRealistic);
+      const double h = s.plant.com_offset_m[2];
+      EXPECT_GT(h, 0.0);  // above the pivot: an inverted pendulum
+      EXPECT_GT(s.plant.joint_frictionloss_nm, 0.0);
+      EXPECT_GT(s.plant.joint_damping_nms_per_rad, 0.0);
+      EXPECT_GT(s.measurement.noise_std_rad[1], 0.0);
+      EXPECT_NE(s.measurement.bias_rad[1], 0.0);
+      EXPECT_GT(s.stand.initial_angle_std_rad[1], 0.0);
+      ASSERT_TRUE(s.feedback.enabled);
+      const double mgh = testing::kMass * testing::kGravity * h;
+      const double inertia = testing::kIyy + testing::kMass * h * h;
+      for (int axis = 0; axis < 2; ++axis) {
+        const double kp = s.feedback.kp_nm_per_rad[axis];
+        const double kd = s.feedback.kd_nms_per_rad[axis];
+        EXPECT_GE(kp, 2.0 * mgh) << "axis " << axis;
+        const double wn = std::sqrt((kp - mgh) / inertia);
+        EXPECT_GE(wn, 3.0) << "axis " << axis;
+        EXPECT_LE(wn, 10.0) << "axis " << axis;
+        const double damping = kd / (2.0 * wn * inertia);
+        EXPECT_GE(damping, 0.3) << "axis " << axis;
+        EXPECT_LE(damping, 1.5) << "axis " << axis;
       }
     }
   }

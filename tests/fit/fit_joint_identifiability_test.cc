@@ -15,7 +15,7 @@ TEST(JointIdentifiabilityTest, TwoColumnsThatCancelLeaveTheirProductUndetermined
   Eigen::MatrixXd jacobian(3, 2);
   jacobian << 0.5, -0.5, 1.0, -1.0, -0.3, 0.3;
   const JointIdentifiability joint =
-      AnalyseJacobian(jacobian, {"ln(a)", "ln(b)"}, {}, 0.01);
+      AnalyseJacobian(jacobian, {"ln(a)", "ln(b)"}, {}, Eigen::VectorXd::Zero(3), 0.01);
   ASSERT_EQ(joint.singular_values.size(), 2u);
   EXPECT_NEAR(joint.singular_values[0],
               std::sqrt(2.0) * std::sqrt(0.25 + 1.0 + 0.09), 1e-12);
@@ -33,7 +33,7 @@ TEST(JointIdentifiabilityTest, MoreParametersThanResidualsHaveANullSpace) {
   Eigen::MatrixXd jacobian(1, 2);
   jacobian << 1.0, 2.0;
   const JointIdentifiability joint =
-      AnalyseJacobian(jacobian, {"a", "b"}, {}, 0.01);
+      AnalyseJacobian(jacobian, {"a", "b"}, {}, Eigen::VectorXd::Zero(1), 0.01);
   ASSERT_EQ(joint.singular_values.size(), 2u);
   EXPECT_EQ(joint.singular_values[1], 0.0);
   ASSERT_EQ(joint.undetermined.size(), 1u);
@@ -50,9 +50,18 @@ TEST(JointIdentifiabilityTest, LinearisedSigmaIsResidualSigmaOverTheColumnNorm) 
   jacobian << 3.0, 4.0;
   const Eigen::MatrixXd c = LogRatioCovariance({0.0, 0.02, 0.02});
   const JointIdentifiability joint =
-      AnalyseJacobian(jacobian, {"ln(a)"}, c, 0.01);
+      AnalyseJacobian(jacobian, {"ln(a)"}, c, Eigen::Vector2d(0.01, 0.0), 0.01);
   ASSERT_EQ(joint.coordinate_sigma.size(), 1u);
   EXPECT_NEAR(joint.coordinate_sigma[0], 0.02 / 5.0, 1e-12);
+  // Residuals the uncertainty explains (chi^2 = 0.25 over 1 dof) leave the
+  // interval as it is (never narrowed); residuals of chi^2 = 5 widen it by
+  // sqrt(5): the model, not the data, limits the fit.
+  EXPECT_NEAR(joint.chi_square, 0.25, 1e-12);
+  EXPECT_NEAR(joint.reduced_chi_square, 0.25, 1e-12);
+  const JointIdentifiability large = AnalyseJacobian(
+      jacobian, {"ln(a)"}, c, Eigen::Vector2d(0.04, 0.02), 0.01);
+  EXPECT_NEAR(large.reduced_chi_square, 5.0, 1e-12);
+  EXPECT_NEAR(large.coordinate_sigma[0], std::sqrt(5.0) * 0.02 / 5.0, 1e-12);
   // The shared reference trial correlates the residuals: C = u_k^2 I + u_0^2.
   const Eigen::MatrixXd shared = LogRatioCovariance({0.1, 0.2, 0.3});
   EXPECT_NEAR(shared(0, 0), 0.01 + 0.04, 1e-15);
@@ -62,7 +71,8 @@ TEST(JointIdentifiabilityTest, LinearisedSigmaIsResidualSigmaOverTheColumnNorm) 
   Eigen::MatrixXd flat(2, 2);
   flat << 1.0, -1.0, 2.0, -2.0;
   const JointIdentifiability none = AnalyseJacobian(
-      flat, {"a", "b"}, LogRatioCovariance({0.01, 0.01, 0.01}), 0.01);
+      flat, {"a", "b"}, LogRatioCovariance({0.01, 0.01, 0.01}),
+      Eigen::VectorXd::Zero(2), 0.01);
   EXPECT_TRUE(std::isinf(none.coordinate_sigma[0]));
   EXPECT_TRUE(std::isinf(none.coordinate_sigma[1]));
 }
