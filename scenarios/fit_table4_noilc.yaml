@@ -1,18 +1,25 @@
-# `hbird fit` against the paper's Table 4 (the experiment, with the gust),
-# NO-ILC with Q = 0.1 (the paper's) and Q_k = Q q_growth^(k-1): fits R (the
-# paper gives none) and the growth of Q_k, on the stand as fitted for
-# Table 4's G-ILC (scenarios/paper_table4_gilc.yaml: loop and gust scale).
+# `hbird fit` of Table 4's NO-ILC R (the paper: Q = 0.1, no R) on the stand,
+# loop and injected torque of paper_table4_gilc.yaml, from Table 3's R.
 # The result is scenarios/paper_table4_noilc.yaml.
-#   build/hbird fit scenarios/fit_table4_noilc.yaml
+#   build/hbird fit scenarios/fit_table4_noilc.yaml -j 2
 name: fit_table4_noilc
-description: Calibrates paper_table4_noilc against Table 4 (NO-ILC, with disturbance), on the Table 4 G-ILC stand
+description: Fits R of paper_table4_noilc (Q = 0.1 fixed; realistic stand, 4 rad/s loop, injected torque from trial 1) to Table 4 (NO-ILC)
 seed: 0
+paper_table: 4
 trials: 10
+
+# The stand as a real one would be (docs/faithful.md): stand.preset
+# realistic - CoM 2 cm above the ball, bearing friction and damping, IMU
+# noise and bias, a hand-released start - each a key that can be switched
+# off on its own (docs/explanation/stand.md gives the sources).
+stand:
+  preset: realistic
 
 plant:
   model_file: ../models/hummingbird_stand.xml
   timestep_s: 0.001
   integrator: euler
+  omega_max_rad_s: 838  # RotorS; Table 2's 200 is AscTec's command scale
 
 timing:
   sample_period_s: 0.01
@@ -23,33 +30,49 @@ reference:
   pitch: {type: sine, amplitude_rad: 0.096, start_s: 1.0, period_s: 8.0}
   yaw:   {type: zero}
 
+# The attitude hold, not fitted: natural frequency 4 rad/s and damping ratio
+# 0.7 about the pivot (I = 10.7e-3 + m h^2 = 10.92e-3 kg m^2), so
+# kp = I wn^2 + m g h = 0.175 + 0.107 = 0.282 N m/rad (2.6 times the
+# inverted pendulum's m g h) and kd = 2 zeta wn I = 0.0612 N m s/rad.
+# Why 4 rad/s (docs/faithful.md): above sqrt(m g h / I) = 3.1 rad/s, where
+# the stand falls away from level without the loop, and well below what the
+# rotors allow (RotorS's motor time constants 12.5 / 25 ms put their corner
+# at 40 rad/s; a loop a decade below keeps its phase margin).
 feedback:
   enabled: true
-  kp_nm_per_rad: [0.00350618, 0.00350618, 0.2]
-  kd_nms_per_rad: [0.000500383, 0.000500383, 0.085]
+  kp_nm_per_rad: [0.282, 0.282, 0.2]
+  kd_nms_per_rad: [0.0612, 0.0612, 0.085]
 
+# The experimenter's model: the nominal stand (CoM on the pivot, no
+# friction), as the paper's; the true stand differs from it.
 controller_model:
   source: analytic
   discretisation: zoh
 
 law:
   name: norm-optimal
-  settings: {q: 0.1, r: 2.5e4, q_growth: 1.1, solver: riccati}
+  settings:
+    q: 0.1          # 1/rad^2, the paper's Q
+    r: 7.23394      # 1/(N m)^2, Table 3's: the start
+    q_growth: 1.0   # Q fixed, as the paper states it
+    solver: riccati
 
 disturbances:
   # The paper's injected torque, exp(-0.1 t) (sin t, cos t, 0) for 2..6 s,
-  # repeating; scale as fitted for Table 4's G-ILC.
+  # repeating (the realistic stand makes 10% of it new each trial). Scale
+  # from trial 1: hbird's roll and pitch norms 2.72 / 1.38 against the
+  # paper's 2.834 / 1.277 (faithful.md has the scan).
   - type: paper_gust
-    scale_nm: 1.71193e-4
+    scale_nm: -0.0325
     frame: body
     repeating: true
 
 fit:
   parameters:
-    law.settings.r: {range: [1.0e2, 1.0e7], log: true, start: 2.5e4}   # 1/(N m)^2
-    law.settings.q_growth: {range: [1.0, 3.0], start: 1.1}            # Q_{k+1} / Q_k
+    # 1/(N m)^2: every R that learns at all (fit_table3_noilc.yaml).
+    law.settings.r: {range: [1.0e-2, 1.0e4], log: true, start: 7.23394}
   target: {table: table4-noilc, channel: pitch}
-  optimiser: {algorithm: bobyqa, max_evaluations: 25, seed: 1}
+  optimiser: {algorithm: cobyla, max_evaluations: 14, seed: 1}
 
 output:
   directory: runs/fit_table4_noilc

@@ -1,31 +1,30 @@
-# The paper's Table 4, G-ILC (its experiment on the real stand, with the
-# injected torque), with the paper's law: fixed-gain gradient ILC (eq. 28;
-# the paper: "the best performance was found with beta = 0.1"). hbird tuned
-# for speed in the same setting is scenarios/paper_gilc_gust.yaml.
-#
-# Fitted with `hbird fit scenarios/fit_table4_gilc.yaml` (40 campaigns,
-# every parameter identifiable), since the paper gives neither its stand's
-# loop nor the torque's scale nor beta's units:
-# - step beta_relative = 0.333 (G normalised to sigma_max = 1, so 2 is the
-#   monotone bound; the paper's 0.1 in its own units);
-# - PD loop: natural frequency sqrt(kp / I) = 0.57 rad/s, close to the
-#   0.50 rad/s calibrated on Table 3's simulation; damping ratio 0.04, kd at
-#   the lower end of its range (a bare stand's own damping is 2e-4 N m s/rad):
-#   the data asks for the least damping the fit allowed;
-# - injected torque scale 1.71e-4 N m (peak 1.4e-4 N m at 2 s).
-# No non-repeating disturbance is needed: Table 4's slowing curve (per-trial
-# ratio 0.85, 0.90, 0.98) is what a fixed gain does on a G whose singular
-# values spread, learning the weak directions slowly.
+# The paper's Table 4, G-ILC (its experiment, with the injected torque), with
+# the paper's law on a stand that could exist (the stand and loop of Table
+# 3's faithful scenarios): fixed-gain gradient ILC, eq. 28, beta fitted
+# inside the range the paper says it searched (0.01..1.0) by
+# `hbird fit scenarios/fit_table4_gilc.yaml`. The injected torque's scale
+# and sign, which the paper does not give, come from Table 4's trial 1 (both
+# columns' norms; docs/explanation/faithful.md). Table 4's second column,
+# printed e_psi, is read as roll (faithful.md says why).
+# hbird tuned for speed in the same setting is scenarios/paper_gilc_gust.yaml.
 name: paper_table4_gilc
-description: Table 4 G-ILC as the paper ran it (fixed beta, eq. 28), stand loop, step and torque scale fitted to Table 4
+description: Table 4 G-ILC as the paper ran it (fixed beta, eq. 28, beta fitted in the paper's range) on the realistic stand, 4 rad/s loop, injected torque from trial 1
 seed: 0
 paper_table: 4
 trials: 10
+
+# The stand as a real one would be (docs/faithful.md): stand.preset
+# realistic - CoM 2 cm above the ball, bearing friction and damping, IMU
+# noise and bias, a hand-released start - each a key that can be switched
+# off on its own (docs/explanation/stand.md gives the sources).
+stand:
+  preset: realistic
 
 plant:
   model_file: ../models/hummingbird_stand.xml
   timestep_s: 0.001
   integrator: euler
+  omega_max_rad_s: 838  # RotorS; Table 2's 200 is AscTec's command scale
 
 timing:
   sample_period_s: 0.01
@@ -36,24 +35,37 @@ reference:
   pitch: {type: sine, amplitude_rad: 0.096, start_s: 1.0, period_s: 8.0}
   yaw:   {type: zero}
 
+# The attitude hold, not fitted: natural frequency 4 rad/s and damping ratio
+# 0.7 about the pivot (I = 10.7e-3 + m h^2 = 10.92e-3 kg m^2), so
+# kp = I wn^2 + m g h = 0.175 + 0.107 = 0.282 N m/rad (2.6 times the
+# inverted pendulum's m g h) and kd = 2 zeta wn I = 0.0612 N m s/rad.
+# Why 4 rad/s (docs/faithful.md): above sqrt(m g h / I) = 3.1 rad/s, where
+# the stand falls away from level without the loop, and well below what the
+# rotors allow (RotorS's motor time constants 12.5 / 25 ms put their corner
+# at 40 rad/s; a loop a decade below keeps its phase margin).
 feedback:
   enabled: true
-  kp_nm_per_rad: [0.00350618, 0.00350618, 0.2]
-  kd_nms_per_rad: [0.000500383, 0.000500383, 0.085]
+  kp_nm_per_rad: [0.282, 0.282, 0.2]
+  kd_nms_per_rad: [0.0612, 0.0612, 0.085]
 
+# The experimenter's model: the nominal stand (CoM on the pivot, no
+# friction), as the paper's; the true stand differs from it.
 controller_model:
   source: analytic
   discretisation: zoh
 
 law:
   name: gradient
-  settings: {beta_relative: 0.33331}
+  settings:
+    beta_relative: 0.17403  # fitted; G normalised, so 2 is the monotone bound
 
 disturbances:
   # The paper's injected torque, exp(-0.1 t) (sin t, cos t, 0) for 2..6 s,
-  # repeating; its scale (N m) fitted.
+  # repeating (the realistic stand makes 10% of it new each trial). Scale
+  # from trial 1: hbird's roll and pitch norms 2.72 / 1.38 against the
+  # paper's 2.834 / 1.277 (faithful.md has the scan).
   - type: paper_gust
-    scale_nm: 1.71193e-4
+    scale_nm: -0.0325
     frame: body
     repeating: true
 

@@ -150,8 +150,16 @@ std::string FitSummaryText(const FitSpec& spec, const FitResult& result) {
       for (const double v : result.starts[s].values) {
         values += fmt::format("{}{:.4g}", values.empty() ? "" : ", ", v);
       }
-      text += fmt::format("    start {}: objective {:.4g} at {}\n", s + 1,
-                          result.starts[s].best.objective, values);
+      const double excess = result.starts[s].best.objective -
+                            result.best.objective;
+      std::string verdict;
+      if (!result.starts_agree && static_cast<int>(s) != result.best_start) {
+        verdict = excess >= spec.identifiability_threshold
+                      ? ": a worse local minimum"
+                      : ": as good, elsewhere (see the joint analysis)";
+      }
+      text += fmt::format("    start {}: objective {:.4g} at {}{}\n", s + 1,
+                          result.starts[s].best.objective, values, verdict);
     }
   }
   text += "  trial | measured e_k/e_1 | fitted e_k/e_1 | ln residual\n";

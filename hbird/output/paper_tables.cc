@@ -34,7 +34,10 @@ const std::vector<PaperTable>& PaperTables() {
          "paper_gilc_gust",
          "paper_table4_gilc",
          {1, 3, 7, 10},
-         {"pitch", "yaw"},
+         // The paper prints the second column "e_psi"; it is read as roll
+         // (docs/explanation/faithful.md: the torque is injected in phi and
+         // theta, yaw has no reference and no torque).
+         {"pitch", "roll"},
          {"e_theta", "e_psi"},
          {{{1.277, 0.920, 0.612, 0.574}, {2.834, 1.281, 0.705, 0.534}}}});
     table4.entries.push_back(
@@ -43,7 +46,7 @@ const std::vector<PaperTable>& PaperTables() {
          "paper_noilc_gust",
          "paper_table4_noilc",
          {1, 3, 7, 10},
-         {"pitch", "yaw"},
+         {"pitch", "roll"},
          {"e_theta", "e_psi"},
          {{{1.283, 0.926, 0.562, 0.434}, {3.214, 1.212, 0.633, 0.446}}}});
     return std::vector<PaperTable>{table3, table4};

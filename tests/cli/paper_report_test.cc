@@ -151,8 +151,7 @@ TEST_F(PaperReportTest, FaithfulScenariosReproduceThePaperRatios) {
     for (const PaperTableEntry& entry : table.entries) {
       for (int c = 0; c < 2; ++c) {
         // Table 4's second column, printed e_psi, is roll (faithful.md).
-        const std::string channel =
-            table.file_stem == "table4" && c == 1 ? "roll" : entry.channels[c];
+        const std::string& channel = entry.channels[c];
         const bool finding = IsFinding(entry.faithful_scenario, channel);
         int outside = 0;
         const std::vector<double>& paper = entry.paper_values[c];

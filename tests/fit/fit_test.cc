@@ -130,7 +130,10 @@ TEST(FitTargetTest, PaperTableFourIsBuiltIn) {
   ASSERT_TRUE(target.has_value());
   EXPECT_EQ(target->trials, (std::vector<int>{1, 3, 7, 10}));
   EXPECT_DOUBLE_EQ(target->error_2norm_rad[3], 0.434);
-  EXPECT_FALSE(PaperTarget("table4-noilc", "roll").has_value());  // not given
+  // Its second column, printed e_psi, is read as roll (faithful.md).
+  EXPECT_DOUBLE_EQ(PaperTarget("table4-noilc", "roll")->error_2norm_rad[0],
+                   3.214);
+  EXPECT_FALSE(PaperTarget("table4-noilc", "yaw").has_value());  // not given
   EXPECT_FALSE(PaperTarget("table5-noilc", "pitch").has_value());
 }
 
