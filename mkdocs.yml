@@ -42,6 +42,7 @@ nav:
       - Point-to-point learning: point-to-point.md
       - Learning within the limits: constrained.md
       - Reproducing the paper: explanation/paper-results.md
+      - How faithful is the twin: explanation/faithful.md
       - The model: explanation/model.md
       - The stand: explanation/stand.md
       - Disturbances: explanation/disturbances.md

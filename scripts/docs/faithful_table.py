@@ -51,6 +51,7 @@ def main():
           "residual | within target |")
     print("|---|---|---|---|---|---|---|")
     failures = 0
+    trial_one = []
     for name, _table, trials, paper, tolerance in ROWS:
         scenario = os.path.join(root, "scenarios", name + ".yaml")
         run_dir = os.path.join(out, name)
@@ -60,6 +61,7 @@ def main():
             summary = json.load(f)
         norms = {c: [t["error_2norm"][c] for t in summary["trials"]]
                  for c in ("roll", "pitch", "yaw")}
+        trial_one.append((name, {c: norms[c][0] for c in norms}, paper))
         columns = [("pitch", "pitch"), ("roll", "second (as roll)"),
                    ("yaw", "second (as yaw)")] if _table == 4 else \
             [("pitch", "pitch"), ("roll", "roll")]
@@ -74,7 +76,15 @@ def main():
                 print(f"| {name} | {label} | {trial} | {want:.3f} | {got:.3f} | "
                       f"{residual:+.0%} | {'yes' if ok else 'no'} |")
     print(f"\n{failures} of the pitch/roll cells outside the targets "
-          "(Table 3: 20%, Table 4: 25%).")
+          "(Table 3: 20%, Table 4: 25%).\n")
+    print("Trial 1, error 2-norm (rad): paper (pitch, second column) and "
+          "hbird (pitch, roll, yaw)\n")
+    print("| scenario | paper pitch | paper second | hbird pitch | hbird roll "
+          "| hbird yaw |")
+    print("|---|---|---|---|---|---|")
+    for name, hbird, paper in trial_one:
+        print(f"| {name} | {paper['pitch'][0]} | {paper['roll'][0]} | "
+              f"{hbird['pitch']:.3f} | {hbird['roll']:.3f} | {hbird['yaw']:.4f} |")
     return 0
 
 
