@@ -65,7 +65,7 @@ fit:
     # trials) over the range: every R that learns at all.
     law.settings.r: {range: [1.0e-2, 1.0e4], log: true}
   target: {table: table3-noilc, channel: pitch}
-  optimiser: {algorithm: cobyla, max_evaluations: 14, seed: 1}
+  optimiser: {algorithm: cobyla, max_evaluations: 14, seed: 1, starts: 2}
 
 output:
   directory: runs/fit_table3_noilc

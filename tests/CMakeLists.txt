@@ -143,6 +143,7 @@ hbird_part_tests(sweep SOURCES
   LIBS hbird_sweep)
 
 hbird_part_tests(fit SOURCES
+  fit/fit_faithful_gate_test.cc
   fit/fit_joint_identifiability_test.cc
   fit/fit_test.cc
   fit/fit_validation_test.cc
