@@ -23,7 +23,8 @@ int FitCommand(const FitOptions& options, LawRegistry& registry,
       for (const FitParameter& p : spec.parameters) starts.push_back(p.start);
       directory = FitScenario(spec, starts, registry).output.directory + "_fit";
     }
-    const FitResult result = RunFit(spec, registry, err, options.quiet, options.workers);
+    const FitResult result =
+        RunFit(spec, registry, err, options.quiet, options.workers);
     WriteFitResults(spec, result, directory);
     out << FitSummaryText(spec, result);
     out << "fitted scenario: "

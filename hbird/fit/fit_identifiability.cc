@@ -23,9 +23,9 @@ ParameterCombination CombinationOf(const Eigen::VectorXd& direction,
   for (Eigen::Index j = 0; j < scaled.size(); ++j) {
     combination.exponents.push_back(scaled(j));
     if (std::abs(scaled(j)) < 0.01) continue;  // does not take part
-    combination.text += fmt::format("{}{}^{:.3g}",
-                                    combination.text.empty() ? "" : " * ",
-                                    names[j], scaled(j));
+    combination.text +=
+        fmt::format("{}{}^{:.3g}", combination.text.empty() ? "" : " * ",
+                    names[j], scaled(j));
   }
   return combination;
 }

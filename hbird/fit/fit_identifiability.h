@@ -9,7 +9,8 @@
 // them unbounded. When the residuals at the optimum are larger than the
 // stated uncertainty explains (reduced chi-square above 1: the model, not
 // the measurement, limits the fit), the intervals are widened by
-// sqrt(reduced chi-square), the usual correction. Eigen only (the campaigns that fill J are fit_runner's).
+// sqrt(reduced chi-square), the usual correction. Eigen only (the campaigns
+// that fill J are fit_runner's).
 #ifndef HBIRD_FIT_FIT_IDENTIFIABILITY_H_
 #define HBIRD_FIT_FIT_IDENTIFIABILITY_H_
 

@@ -30,7 +30,7 @@ struct CurveFit {
   std::vector<double> simulated_2norm_rad;  // at the target's trials
   std::vector<TrialResidual> residuals;     // trials after the first
   double objective = 0.0;  // sum of log_residual^2 over fitted trials
-  std::string failure;  // why the campaign did not give a curve, or empty
+  std::string failure;     // why the campaign did not give a curve, or empty
 };
 
 // The residuals of `simulated` (error 2-norms at target.trials, NaN where

@@ -58,21 +58,24 @@ std::string Interval(double low, double high, const FittedParameter& p) {
 
 std::string FitSummaryText(const FitSpec& spec, const FitResult& result) {
   std::string text = fmt::format(
-      "fit: {} against {} ({} campaigns over {} start(s), {}; {})\n",
-      spec.file, spec.target.description, result.evaluations,
-      result.starts.size(), result.algorithm, result.stop_reason);
-  text += fmt::format("objective sum (ln ratio residual)^2 = {:.4g} over {} "
-                      "fitted ratios, {} parameters\n",
-                      result.best.objective, spec.target.FittedRatios(),
-                      spec.parameters.size());
+      "fit: {} against {} ({} campaigns over {} start(s), {}; {})\n", spec.file,
+      spec.target.description, result.evaluations, result.starts.size(),
+      result.algorithm, result.stop_reason);
+  text += fmt::format(
+      "objective sum (ln ratio residual)^2 = {:.4g} over {} "
+      "fitted ratios, {} parameters\n",
+      result.best.objective, spec.target.FittedRatios(),
+      spec.parameters.size());
   if (spec.allow_underdetermined &&
       static_cast<int>(spec.parameters.size()) >= spec.target.FittedRatios()) {
-    text += "  WARNING: at least as many parameters as fitted ratios "
-            "(allow_underdetermined): the values are one of many fits\n";
+    text +=
+        "  WARNING: at least as many parameters as fitted ratios "
+        "(allow_underdetermined): the values are one of many fits\n";
   }
   for (const FittedParameter& p : result.parameters) {
     text += fmt::format(
-        "  {} = {:.6g}  (range {:.4g} .. {:.4g}; objective spread {:.3g}{}{})\n",
+        "  {} = {:.6g}  (range {:.4g} .. {:.4g}; objective spread "
+        "{:.3g}{}{})\n",
         p.key, p.value, p.low, p.high, p.objective_spread,
         p.identifiable ? ""
                        : fmt::format(" < {:.3g}: not identifiable alone",
@@ -82,15 +85,15 @@ std::string FitSummaryText(const FitSpec& spec, const FitResult& result) {
             : fmt::format("; AT THE {} END OF ITS RANGE: the range chose it",
                           p.at_bound == "low" ? "LOW" : "HIGH"));
     if (!std::isnan(p.linear_low) || !std::isnan(p.bootstrap_low)) {
-      text += fmt::format("      95% interval: linearised {}, bootstrap {}{}\n",
-                          Interval(p.linear_low, p.linear_high, p),
-                          Interval(p.bootstrap_low, p.bootstrap_high, p),
-                          p.bootstrap_at_bound > 0
-                              ? fmt::format(" ({} of {} replicas at a range "
-                                            "end)",
-                                            p.bootstrap_at_bound,
-                                            result.replicas.size())
-                              : "");
+      text += fmt::format(
+          "      95% interval: linearised {}, bootstrap {}{}\n",
+          Interval(p.linear_low, p.linear_high, p),
+          Interval(p.bootstrap_low, p.bootstrap_high, p),
+          p.bootstrap_at_bound > 0
+              ? fmt::format(" ({} of {} replicas at a range "
+                            "end)",
+                            p.bootstrap_at_bound, result.replicas.size())
+              : "");
     }
   }
   int unconverged = 0;
@@ -114,12 +117,14 @@ std::string FitSummaryText(const FitSpec& spec, const FitResult& result) {
           "fit; the linearised intervals are widened by that factor\n",
           result.joint.misfit_scale, result.joint.reduced_chi_square);
     } else if (std::isnan(result.joint.reduced_chi_square)) {
-      text += "  no degrees of freedom left (parameters = fitted ratios): "
-              "the misfit cannot be judged\n";
+      text +=
+          "  no degrees of freedom left (parameters = fitted ratios): "
+          "the misfit cannot be judged\n";
     }
   } else {
-    text += "  no intervals: the target states no uncertainty "
-            "(fit.target.relative_uncertainty)\n";
+    text +=
+        "  no intervals: the target states no uncertainty "
+        "(fit.target.relative_uncertainty)\n";
   }
   std::string singular;
   for (const double s : result.joint.singular_values) {
@@ -130,12 +135,14 @@ std::string FitSummaryText(const FitSpec& spec, const FitResult& result) {
       "condition number {:.3g}\n",
       singular, result.joint.condition_number);
   if (result.joint.undetermined.empty()) {
-    text += "  every parameter combination is determined (a factor of 2 in "
-            "any moves the objective by at least the threshold)\n";
+    text +=
+        "  every parameter combination is determined (a factor of 2 in "
+        "any moves the objective by at least the threshold)\n";
   }
   for (const ParameterCombination& c : result.joint.undetermined) {
-    text += fmt::format("  NOT DETERMINED jointly: {} (singular value {:.3g})\n",
-                        c.text, c.singular_value);
+    text +=
+        fmt::format("  NOT DETERMINED jointly: {} (singular value {:.3g})\n",
+                    c.text, c.singular_value);
   }
   if (!result.jacobian_note.empty()) {
     text += "  note: " + result.jacobian_note + "\n";
@@ -150,8 +157,8 @@ std::string FitSummaryText(const FitSpec& spec, const FitResult& result) {
       for (const double v : result.starts[s].values) {
         values += fmt::format("{}{:.4g}", values.empty() ? "" : ", ", v);
       }
-      const double excess = result.starts[s].best.objective -
-                            result.best.objective;
+      const double excess =
+          result.starts[s].best.objective - result.best.objective;
       std::string verdict;
       if (!result.starts_agree && static_cast<int>(s) != result.best_start) {
         verdict = excess >= spec.identifiability_threshold
@@ -221,9 +228,10 @@ void WriteFitResults(const FitSpec& spec, const FitResult& result,
   }
   Json undetermined = Json::array();
   for (const ParameterCombination& c : result.joint.undetermined) {
-    undetermined.push_back({{"combination", c.text},
-                            {"exponents", NumbersJson(c.exponents)},
-                            {"singular_value", JsonNumber<Json>(c.singular_value)}});
+    undetermined.push_back(
+        {{"combination", c.text},
+         {"exponents", NumbersJson(c.exponents)},
+         {"singular_value", JsonNumber<Json>(c.singular_value)}});
   }
   const Json out = {
       {"fit_file", spec.file},

@@ -202,8 +202,8 @@ std::vector<double> FittedResiduals(const CurveFit& fit) {
 // The Jacobian of the fitted residuals in c_j = ln(value_j) (the value when
 // it is not positive) by central differences, one-sided at a range end.
 void FillJacobian(const FitSpec& spec, Campaigns& campaigns, int workers,
-                  const std::vector<double>& best_values,
-                  const CurveFit& best, FitResult& result) {
+                  const std::vector<double>& best_values, const CurveFit& best,
+                  FitResult& result) {
   const int n = static_cast<int>(spec.parameters.size());
   struct Probe {
     int parameter;
@@ -217,8 +217,8 @@ void FillJacobian(const FitSpec& spec, Campaigns& campaigns, int workers,
     const bool log = v > 0.0;
     result.coordinate_names.push_back(log ? "ln(" + p.key + ")" : p.key);
     for (const double sign : {+1.0, -1.0}) {
-      const double step = log ? sign * kLogStep
-                              : sign * kLogStep * (p.high - p.low);
+      const double step =
+          log ? sign * kLogStep : sign * kLogStep * (p.high - p.low);
       const double moved = log ? v * std::exp(step) : v + step;
       if (moved < p.low || moved > p.high) continue;  // one-sided there
       probes.push_back({j, moved, step});
@@ -232,7 +232,8 @@ void FillJacobian(const FitSpec& spec, Campaigns& campaigns, int workers,
   });
   result.identifiability_evaluations += static_cast<int>(probes.size());
   const std::vector<double> r0 = FittedResiduals(best);
-  result.jacobian = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(r0.size()), n);
+  result.jacobian =
+      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(r0.size()), n);
   for (int j = 0; j < n; ++j) {
     std::vector<std::size_t> mine;
     for (std::size_t i = 0; i < probes.size(); ++i) {
@@ -259,8 +260,8 @@ void FillJacobian(const FitSpec& spec, Campaigns& campaigns, int workers,
       const std::vector<double> r_b = FittedResiduals(fits[mine[1]]);
       for (std::size_t k = 0; k < r0.size(); ++k) {
         result.jacobian(k, j) =
-            (r_a[k] - r_b[k]) / (probes[mine[0]].coordinate_step -
-                                 probes[mine[1]].coordinate_step);
+            (r_a[k] - r_b[k]) /
+            (probes[mine[0]].coordinate_step - probes[mine[1]].coordinate_step);
       }
     } else {
       for (std::size_t k = 0; k < r0.size(); ++k) {
@@ -304,12 +305,12 @@ FitResult RunFit(const FitSpec& spec, LawRegistry& registry, std::ostream& err,
     starts.push_back(t);
   }
   result.starts.resize(starts.size());
-  ForEachInParallel(static_cast<int>(starts.size()), result.workers,
-                    [&](int s) {
-                      Optimisation optimisation(campaigns, spec.target);
-                      result.starts[s] = optimisation.Run(
-                          spec, starts[s], spec.max_evaluations);
-                    });
+  ForEachInParallel(
+      static_cast<int>(starts.size()), result.workers, [&](int s) {
+        Optimisation optimisation(campaigns, spec.target);
+        result.starts[s] =
+            optimisation.Run(spec, starts[s], spec.max_evaluations);
+      });
   for (std::size_t s = 0; s < result.starts.size(); ++s) {
     result.evaluations += result.starts[s].evaluations;
     if (result.starts[s].best.objective <
@@ -352,11 +353,11 @@ FitResult RunFit(const FitSpec& spec, LawRegistry& registry, std::ostream& err,
     if (best_t[i] <= kBoundTolerance) fitted.at_bound = "low";
     if (best_t[i] >= 1.0 - kBoundTolerance) fitted.at_bound = "high";
     for (const OptimisationOutcome& s : result.starts) {
-      fitted.start_spread = std::max(
-          fitted.start_spread,
-          std::abs(s.values[i] - fitted.value) /
-              std::max(std::abs(fitted.value),
-                       std::numeric_limits<double>::min()));
+      fitted.start_spread =
+          std::max(fitted.start_spread,
+                   std::abs(s.values[i] - fitted.value) /
+                       std::max(std::abs(fitted.value),
+                                std::numeric_limits<double>::min()));
     }
     if (fitted.start_spread > kStartAgreement) result.starts_agree = false;
     result.parameters.push_back(fitted);
@@ -376,11 +377,11 @@ FitResult RunFit(const FitSpec& spec, LawRegistry& registry, std::ostream& err,
     covariance = LogRatioCovariance(u);
   }
   const std::vector<double> r0 = FittedResiduals(result.best);
-  result.joint = AnalyseJacobian(
-      result.jacobian, result.coordinate_names, covariance,
-      Eigen::Map<const Eigen::VectorXd>(r0.data(),
-                                        static_cast<Eigen::Index>(r0.size())),
-      spec.identifiability_threshold);
+  result.joint =
+      AnalyseJacobian(result.jacobian, result.coordinate_names, covariance,
+                      Eigen::Map<const Eigen::VectorXd>(
+                          r0.data(), static_cast<Eigen::Index>(r0.size())),
+                      spec.identifiability_threshold);
   for (int i = 0; i < n; ++i) {
     FittedParameter& p = result.parameters[i];
     const double nan = std::nan("");

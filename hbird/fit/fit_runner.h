@@ -78,7 +78,7 @@ struct FitResult {
   int best_start = 0;
   bool starts_agree = true;
   std::vector<OptimisationOutcome> replicas;
-  Eigen::MatrixXd jacobian;  // fitted residuals x parameters
+  Eigen::MatrixXd jacobian;                   // fitted residuals x parameters
   std::vector<std::string> coordinate_names;  // "ln(key)" or "key"
   JointIdentifiability joint;
   std::string jacobian_note;  // a campaign of the Jacobian failed, or empty

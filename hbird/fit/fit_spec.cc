@@ -412,8 +412,7 @@ FitSpec LoadFitSpec(const std::string& path,
   if (const YAML::Node allow = fit["allow_underdetermined"]) {
     const std::optional<bool> flag = ParseBool(allow);
     if (!flag) {
-      reader.Fail(allow, "fit.allow_underdetermined",
-                  "expected true or false");
+      reader.Fail(allow, "fit.allow_underdetermined", "expected true or false");
     }
     spec.allow_underdetermined = *flag;
   }

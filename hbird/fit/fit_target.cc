@@ -51,9 +51,9 @@ std::optional<FitTarget> PaperTarget(const std::string& id,
       for (int c = 0; c < 2; ++c) {
         if (entry.channels[c] != channel) continue;
         FitTarget target;
-        target.description = fmt::format("paper {}, {}, {}", table.title,
-                                         entry.law_label,
-                                         entry.channel_labels[c]);
+        target.description =
+            fmt::format("paper {}, {}, {}", table.title, entry.law_label,
+                        entry.channel_labels[c]);
         target.channel = channel;
         target.trials = entry.trials;
         target.error_2norm_rad = entry.paper_values[c];
@@ -75,8 +75,8 @@ FitTarget CsvTarget(const NumericCsv& csv, const std::string& channel) {
   const std::vector<double>& trials = csv.Column("trial");
   // hbird's own trials.csv names the column with its unit.
   const std::string with_unit = "error_2norm_" + channel + "_rad";
-  const std::vector<double>& norms = csv.Column(
-      csv.Find(with_unit) ? with_unit : "error_2norm_" + channel);
+  const std::vector<double>& norms =
+      csv.Column(csv.Find(with_unit) ? with_unit : "error_2norm_" + channel);
   FitTarget target;
   target.description = csv.source;
   target.channel = channel;

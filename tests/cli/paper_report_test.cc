@@ -131,7 +131,7 @@ struct UnreproducedColumn {
 constexpr UnreproducedColumn kFindings[] = {
     {"paper_table3_gilc", "pitch"},  // eq. 35: 31% fast at 3, 26% slow at 16
     {"paper_table3_gilc", "roll"},
-    {"paper_table4_gilc", "roll"},  // Table 4's second column: 78-88% slow
+    {"paper_table4_gilc", "roll"},   // Table 4's second column: 78-88% slow
     {"paper_table4_noilc", "roll"},  // 83-101% slow
 };
 

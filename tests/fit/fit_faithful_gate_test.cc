@@ -17,7 +17,8 @@
 namespace hbird {
 namespace {
 
-TEST(FaithfulLeaveOneOutTest, TableThreeNoIlcFittedOnTrialsOneToSixPredictsSixteen) {
+TEST(FaithfulLeaveOneOutTest,
+     TableThreeNoIlcFittedOnTrialsOneToSixPredictsSixteen) {
   FitSpec spec = LoadFitSpec(
       testing::ShippedScenarioPath("fit_table3_noilc"),
       {"fit.optimiser.starts=1", "fit.optimiser.max_evaluations=10"},
@@ -34,9 +35,9 @@ TEST(FaithfulLeaveOneOutTest, TableThreeNoIlcFittedOnTrialsOneToSixPredictsSixte
       << held.measured_ratio;
   EXPECT_TRUE(result.parameters[0].at_bound.empty());
   // The shipped scenario's R, fitted on all three ratios.
-  const Scenario shipped = LoadScenarioFile(
-      testing::ShippedScenarioPath("paper_table3_noilc"),
-      testing::BuiltinLaws());
+  const Scenario shipped =
+      LoadScenarioFile(testing::ShippedScenarioPath("paper_table3_noilc"),
+                       testing::BuiltinLaws());
   const double shipped_r = shipped.law.settings.at("r").at(0);
   EXPECT_NEAR(result.parameters[0].value / shipped_r, 1.0, 0.10);
 }

@@ -10,12 +10,13 @@
 namespace hbird {
 namespace {
 
-TEST(JointIdentifiabilityTest, TwoColumnsThatCancelLeaveTheirProductUndetermined) {
+TEST(JointIdentifiabilityTest,
+     TwoColumnsThatCancelLeaveTheirProductUndetermined) {
   // Residuals that depend on ln a - ln b only: J = [g, -g].
   Eigen::MatrixXd jacobian(3, 2);
   jacobian << 0.5, -0.5, 1.0, -1.0, -0.3, 0.3;
-  const JointIdentifiability joint =
-      AnalyseJacobian(jacobian, {"ln(a)", "ln(b)"}, {}, Eigen::VectorXd::Zero(3), 0.01);
+  const JointIdentifiability joint = AnalyseJacobian(
+      jacobian, {"ln(a)", "ln(b)"}, {}, Eigen::VectorXd::Zero(3), 0.01);
   ASSERT_EQ(joint.singular_values.size(), 2u);
   EXPECT_NEAR(joint.singular_values[0],
               std::sqrt(2.0) * std::sqrt(0.25 + 1.0 + 0.09), 1e-12);
@@ -38,12 +39,13 @@ TEST(JointIdentifiabilityTest, MoreParametersThanResidualsHaveANullSpace) {
   EXPECT_EQ(joint.singular_values[1], 0.0);
   ASSERT_EQ(joint.undetermined.size(), 1u);
   // The null direction is orthogonal to (1, 2): (1, -0.5) scaled.
-  EXPECT_NEAR(joint.undetermined[0].exponents[1] /
-                  joint.undetermined[0].exponents[0],
-              -0.5, 1e-9);
+  EXPECT_NEAR(
+      joint.undetermined[0].exponents[1] / joint.undetermined[0].exponents[0],
+      -0.5, 1e-9);
 }
 
-TEST(JointIdentifiabilityTest, LinearisedSigmaIsResidualSigmaOverTheColumnNorm) {
+TEST(JointIdentifiabilityTest,
+     LinearisedSigmaIsResidualSigmaOverTheColumnNorm) {
   // One parameter, independent residuals of sigma 0.02 each (u_0 = 0):
   // sigma_c = sigma / |J|.
   Eigen::MatrixXd jacobian(2, 1);
@@ -70,9 +72,9 @@ TEST(JointIdentifiabilityTest, LinearisedSigmaIsResidualSigmaOverTheColumnNorm) 
   // An undetermined direction makes both parameters' intervals unbounded.
   Eigen::MatrixXd flat(2, 2);
   flat << 1.0, -1.0, 2.0, -2.0;
-  const JointIdentifiability none = AnalyseJacobian(
-      flat, {"a", "b"}, LogRatioCovariance({0.01, 0.01, 0.01}),
-      Eigen::VectorXd::Zero(2), 0.01);
+  const JointIdentifiability none =
+      AnalyseJacobian(flat, {"a", "b"}, LogRatioCovariance({0.01, 0.01, 0.01}),
+                      Eigen::VectorXd::Zero(2), 0.01);
   EXPECT_TRUE(std::isinf(none.coordinate_sigma[0]));
   EXPECT_TRUE(std::isinf(none.coordinate_sigma[1]));
 }

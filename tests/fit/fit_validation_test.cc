@@ -106,7 +106,8 @@ TEST_F(FitValidationTest, ParametersThatTradeOffAreNotJointlyIdentifiable) {
       << summary;
 }
 
-TEST_F(FitValidationTest, WellPosedPairRecoveredFromEveryStartAndPredictsHeldOutTrial) {
+TEST_F(FitValidationTest,
+       WellPosedPairRecoveredFromEveryStartAndPredictsHeldOutTrial) {
   const FitSpec spec = Load(R"(fit:
   parameters:
     law.settings.r: {range: [0.05, 5], log: true, start: 2.0}
@@ -176,8 +177,8 @@ TEST_F(FitValidationTest, UnderdeterminedFitIsRefusedUnlessAsked) {
   EXPECT_THROW(Fit(spec), ScenarioError);  // RunFit checks too
   spec.allow_underdetermined = true;
   EXPECT_NO_THROW(CheckFitIsPosed(spec));
-  EXPECT_NO_THROW(CheckFitIsPosed(
-      Load(section + "  allow_underdetermined: true\n")));
+  EXPECT_NO_THROW(
+      CheckFitIsPosed(Load(section + "  allow_underdetermined: true\n")));
   // Holding trial 3 out leaves 1 ratio for 2 parameters.
   FitSpec held = Load(section);
   HoldOutTrials(held, {3});
@@ -186,7 +187,8 @@ TEST_F(FitValidationTest, UnderdeterminedFitIsRefusedUnlessAsked) {
   EXPECT_THROW(HoldOutTrials(held, {4}), ScenarioError);  // not a target trial
 }
 
-TEST_F(FitValidationTest, BootstrapIntervalsContainTheTruthAndAnyWorkerCountGivesTheSameFit) {
+TEST_F(FitValidationTest,
+       BootstrapIntervalsContainTheTruthAndAnyWorkerCountGivesTheSameFit) {
   const FitSpec spec = Load(R"(fit:
   parameters:
     law.settings.r: {range: [0.05, 5], log: true}
