@@ -102,6 +102,7 @@ hbird_part_tests(scenario SOURCES
   LIBS hbird_scenario)
 hbird_part_tests(plant SOURCES
   plant/actuator_authority_test.cc
+  plant/attitude_test.cc
   plant/mjcf_loader_test.cc
   plant/model_geometry_test.cc
   plant/plant_linearisation_test.cc

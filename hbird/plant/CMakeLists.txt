@@ -1,6 +1,7 @@
 # plant: the MJCF stand in MuJoCo (rotors, mixer, perturbations) and the
 # controller's model of it (analytic or linearised).
 add_library(hbird_plant STATIC
+  attitude.cc
   controller_model.cc
   mjcf_error.cc
   mjcf_loader.cc
@@ -16,6 +17,7 @@ target_compile_options(hbird_plant PRIVATE ${HBIRD_WARNINGS})
 
 # Installed as hbird::plant (hbirdConfig.cmake), headers under include/hbird/plant.
 hbird_install_part(plant HEADERS
+  attitude.h
   controller_model.h
   mjcf_loader.h
   model_geometry.h

@@ -105,13 +105,6 @@ class Plant {
 // otherwise keep ignoring the new CoM.
 void InvalidateInertialShortcuts(mjModel* model, int body);
 
-// ZYX (aerospace) Euler angles roll, pitch, yaw of a unit quaternion
-// (w, x, y, z) that maps body to world axes.
-Eigen::Vector3d EulerZyxFromQuaternion(const double* quaternion);
-
-// Angle between body z and world z (rad).
-double TiltAngle(const double* quaternion);
-
 }  // namespace hbird
 
 #endif  // HBIRD_PLANT_PLANT_H_

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "hbird/base/channels.h"
+#include "hbird/plant/attitude.h"
 #include "hbird/render/plot_lines.h"
 
 namespace hbird {
@@ -28,19 +29,6 @@ constexpr double kGhostScale = 1.0;
 constexpr double kGhostMarginM = 0.0005;
 constexpr int kFontCharPx = 8;      // mjFONT_NORMAL at font scale 100, about
 constexpr int kTitleHeightPx = 34;  // a line of mjFONT_BIG and its margin
-
-// q = Rz(yaw) Ry(pitch) Rx(roll), MuJoCo's (w, x, y, z).
-void ZyxEulerToQuat(const std::array<double, 3>& rpy, mjtNum quat[4]) {
-  const mjtNum x_axis[3] = {1, 0, 0};
-  const mjtNum y_axis[3] = {0, 1, 0};
-  const mjtNum z_axis[3] = {0, 0, 1};
-  mjtNum qx[4], qy[4], qz[4], qzy[4];
-  mju_axisAngle2Quat(qx, x_axis, rpy[0]);
-  mju_axisAngle2Quat(qy, y_axis, rpy[1]);
-  mju_axisAngle2Quat(qz, z_axis, rpy[2]);
-  mju_mulQuat(qzy, qz, qy);
-  mju_mulQuat(quat, qzy, qx);
-}
 
 std::string CameraNames(const mjModel* m) {
   std::string names;
@@ -212,7 +200,10 @@ void TrialRenderer::RemoveBody() {
 
 void TrialRenderer::AddGhost(const TrialReplay::Sample& sample) {
   mjtNum* qpos = ghost_data_->qpos + ball_qpos_address_;
-  ZyxEulerToQuat(sample.reference_rad, qpos);
+  EulerZyxToWxyz(
+      Eigen::Vector3d(sample.reference_rad[0], sample.reference_rad[1],
+                      sample.reference_rad[2]),
+      qpos);
   mj_kinematics(model_, ghost_data_.get());
   for (int g : body_geoms_) {
     mjvGeom* geom = AppendGeom(scene_.get());

@@ -7,15 +7,10 @@
 #include "hbird/base/channels.h"
 #include "hbird/ilc/lifted_model.h"
 #include "hbird/laws/predicted_convergence.h"
+#include "hbird/plant/attitude.h"
 
 namespace hbird {
 namespace {
-
-Eigen::Quaterniond QuaternionFromZyx(const Eigen::Vector3d& angles) {
-  return Eigen::AngleAxisd(angles[2], Eigen::Vector3d::UnitZ()) *
-         Eigen::AngleAxisd(angles[1], Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(angles[0], Eigen::Vector3d::UnitX());
-}
 
 // Body angular velocity that turns `from` into `to` over `dt`.
 Eigen::Vector3d BodyRate(const Eigen::Quaterniond& from,
@@ -39,7 +34,7 @@ Eigen::MatrixXd ReferenceTorque(const Plant& plant,
   UniqueMjData data = MakeData(model.get());
   std::vector<Eigen::Quaterniond> q(rows);
   for (int n = 0; n < rows; ++n) {
-    q[n] = QuaternionFromZyx(reference_rad.row(n).transpose());
+    q[n] = QuaternionFromEulerZyx(reference_rad.row(n).transpose());
   }
   std::vector<Eigen::Vector3d> rate(rows);
   for (int n = 0; n < rows; ++n) {

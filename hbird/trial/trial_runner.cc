@@ -7,6 +7,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "hbird/plant/attitude.h"
 #include "hbird/trial/mujoco_warnings.h"
 
 namespace hbird {
@@ -62,12 +63,8 @@ Eigen::Matrix<double, 6, 1> TrialRunner::ScatterInitialState(
   for (int i = 0; i < 3; ++i) {
     drawn[3 + i] = settings_.initial_rate_std_radps[i] * normal(rng);
   }
-  const Eigen::Quaterniond q =
-      Eigen::AngleAxisd(drawn[2], Eigen::Vector3d::UnitZ()) *
-      Eigen::AngleAxisd(drawn[1], Eigen::Vector3d::UnitY()) *
-      Eigen::AngleAxisd(drawn[0], Eigen::Vector3d::UnitX());
-  double* quat = data->qpos + plant_.qpos_address();
-  quat[0] = q.w(), quat[1] = q.x(), quat[2] = q.y(), quat[3] = q.z();
+  EulerZyxToWxyz(Eigen::Vector3d(drawn[0], drawn[1], drawn[2]),
+                 data->qpos + plant_.qpos_address());
   for (int i = 0; i < 3; ++i) {
     data->qvel[plant_.dof_address() + i] = drawn[3 + i];
   }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "hbird/plant/attitude.h"
 #include "hbird/trial/trial_runner.h"
 #include "tests/support/hummingbird_values.h"
 #include "tests/support/test_support.h"

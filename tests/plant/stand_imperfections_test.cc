@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "hbird/plant/attitude.h"
 #include "hbird/plant/plant.h"
 #include "hbird/trial/trial_runner.h"
 #include "tests/support/hummingbird_values.h"
