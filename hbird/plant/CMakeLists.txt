@@ -21,6 +21,7 @@ hbird_install_part(plant HEADERS
   controller_model.h
   mjcf_loader.h
   model_geometry.h
+  model_names.h
   mujoco_handles.h
   plant.h
   plant_linearisation.h

@@ -8,15 +8,10 @@
 #include <limits>
 
 #include "hbird/plant/mjcf_loader.h"
+#include "hbird/plant/model_names.h"
 
 namespace hbird {
 namespace {
-
-constexpr const char* kBodyName = "hummingbird";
-constexpr const char* kJointName = "stand_ball";
-constexpr std::array<const char*, 4> kRotorNames = {"rotor1", "rotor2",
-                                                    "rotor3", "rotor4"};
-constexpr const char* kRotorInertiaNumeric = "hbird_rotor_inertia_kgm2";
 
 int RequireId(const mjModel* m, mjtObj type, const char* name,
               const std::string& file, const char* what) {
@@ -65,13 +60,14 @@ Plant Plant::Load(const PlantSettings& settings) {
 
   Plant plant;
   plant.settings_ = settings;
-  plant.body_id_ = RequireId(m, mjOBJ_BODY, kBodyName, file, "body");
-  const int joint = RequireId(m, mjOBJ_JOINT, kJointName, file, "joint");
+  plant.body_id_ = RequireId(m, mjOBJ_BODY, model_names::kBody, file, "body");
+  const int joint =
+      RequireId(m, mjOBJ_JOINT, model_names::kBallJoint, file, "joint");
   if (m->jnt_type[joint] != mjJNT_BALL ||
       m->jnt_bodyid[joint] != plant.body_id_) {
     throw ModelError(
         fmt::format("{}: joint '{}' must be a ball joint of body '{}'", file,
-                    kJointName, kBodyName));
+                    model_names::kBallJoint, model_names::kBody));
   }
   if (m->nv != 3 || m->nq != 4) {
     throw ModelError(fmt::format(
@@ -99,7 +95,7 @@ Plant Plant::Load(const PlantSettings& settings) {
   }
   plant.ApplyJointFriction(m);
   if (settings.omega_max_rad_s > 0) {
-    for (const char* name : kRotorNames) {
+    for (const char* name : model_names::kRotors) {
       const int a = mj_name2id(m, mjOBJ_ACTUATOR, name);
       if (a >= 0) {
         m->actuator_ctrlrange[2 * a + 1] =
@@ -114,16 +110,16 @@ Plant Plant::Load(const PlantSettings& settings) {
   double max_control = -1.0;
   for (int i = 0; i < 4; ++i) {
     const int a =
-        RequireId(m, mjOBJ_ACTUATOR, kRotorNames[i], file, "actuator");
+        RequireId(m, mjOBJ_ACTUATOR, model_names::kRotors[i], file, "actuator");
     if (m->actuator_trntype[a] != mjTRN_SITE) {
       throw ModelError(
           fmt::format("{}: actuator '{}' must use a site transmission", file,
-                      kRotorNames[i]));
+                      model_names::kRotors[i]));
     }
     if (!m->actuator_ctrllimited[a] || m->actuator_ctrlrange[2 * a] != 0.0) {
       throw ModelError(
           fmt::format("{}: actuator '{}' needs ctrlrange=\"0 Omega_max^2\"",
-                      file, kRotorNames[i]));
+                      file, model_names::kRotors[i]));
     }
     const double upper = m->actuator_ctrlrange[2 * a + 1];
     if (max_control >= 0 && upper != max_control) {
@@ -136,7 +132,8 @@ Plant Plant::Load(const PlantSettings& settings) {
     // The drag torque reacts against the spin direction.
     spin[i] = allocation(3, i) > 0 ? -1.0 : 1.0;
   }
-  const int numeric = mj_name2id(m, mjOBJ_NUMERIC, kRotorInertiaNumeric);
+  const int numeric =
+      mj_name2id(m, mjOBJ_NUMERIC, model_names::kRotorInertiaNumeric);
   const double rotor_inertia =
       numeric >= 0 ? m->numeric_data[m->numeric_adr[numeric]] : 0.0;
   plant.rotors_ =

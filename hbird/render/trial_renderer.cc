@@ -9,13 +9,12 @@
 
 #include "hbird/base/channels.h"
 #include "hbird/plant/attitude.h"
+#include "hbird/plant/model_names.h"
 #include "hbird/render/plot_lines.h"
 
 namespace hbird {
 namespace {
 
-constexpr const char* kBodyName = "hummingbird";
-constexpr const char* kJointName = "stand_ball";
 constexpr int kMaxSceneGeoms = 500;
 // Magenta: no material of the model is near it (the props are blue and
 // green), so the ghost reads as the reference, not as a part of the body.
@@ -150,12 +149,12 @@ TrialRenderer::TrialRenderer(const mjModel* model,
       ghost_data_(MakeData(model)),
       context_(model, settings.width_px, settings.height_px),
       figure_(std::make_unique<mjvFigure>()) {
-  body_id_ = mj_name2id(model, mjOBJ_BODY, kBodyName);
-  const int joint = mj_name2id(model, mjOBJ_JOINT, kJointName);
+  body_id_ = mj_name2id(model, mjOBJ_BODY, model_names::kBody);
+  const int joint = mj_name2id(model, mjOBJ_JOINT, model_names::kBallJoint);
   if (body_id_ < 0 || joint < 0 || model->jnt_type[joint] != mjJNT_BALL) {
     throw RenderError(
         fmt::format("model has no body '{}' on a ball joint '{}' to render",
-                    kBodyName, kJointName));
+                    model_names::kBody, model_names::kBallJoint));
   }
   ball_qpos_address_ = model->jnt_qposadr[joint];
   for (int g = 0; g < model->ngeom; ++g) {
