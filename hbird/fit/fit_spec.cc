@@ -12,6 +12,7 @@
 #include "hbird/base/text_file.h"
 #include "hbird/fit/fit_target.h"
 #include "hbird/scenario/scenario_file.h"
+#include "hbird/scenario/section_reader.h"
 #include "hbird/scenario/yaml_document.h"
 #include "hbird/scenario/yaml_scalars.h"
 
@@ -24,55 +25,7 @@ constexpr int kMaxParameters = 16;
 constexpr int kMaxEvaluations = 100000;
 constexpr int kMaxStarts = 100;
 
-class FitReader {
- public:
-  explicit FitReader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& path,
-                         const std::string& message) const {
-    std::string where = file_;
-    if (node.IsDefined() && !node.Mark().is_null()) {
-      where +=
-          fmt::format(":{}:{}", node.Mark().line + 1, node.Mark().column + 1);
-    }
-    throw ScenarioError(fmt::format("{}: {}: {}", where, path, message));
-  }
-
-  double Number(const YAML::Node& node, const std::string& path) const {
-    const std::optional<double> value = ParseDouble(node);
-    if (value && std::isfinite(*value)) return *value;
-    Fail(node, path, "expected a finite number");
-  }
-
-  int Integer(const YAML::Node& node, const std::string& path, long long low,
-              long long high) const {
-    const auto value = ParseInteger<long long>(node);
-    if (!value || *value < low || *value > high) {
-      Fail(node, path,
-           fmt::format("expected a whole number in {}..{}", low, high));
-    }
-    return static_cast<int>(*value);
-  }
-
-  void CheckKeys(const YAML::Node& map, const std::string& path,
-                 const std::vector<std::string>& keys) const {
-    if (!map.IsMap()) Fail(map, path, "expected a map");
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      const std::string key = it->first.Scalar();
-      if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
-      std::string known;
-      for (const std::string& k : keys)
-        known += (known.empty() ? "" : ", ") + k;
-      Fail(it->first, path + "." + key,
-           fmt::format("unknown key '{}' (expected one of {})", key, known));
-    }
-  }
-
- private:
-  std::string file_;
-};
-
-FitParameter ReadParameter(const FitReader& reader, const std::string& key,
+FitParameter ReadParameter(const SectionReader& reader, const std::string& key,
                            const YAML::Node& node) {
   const std::string path = "fit.parameters." + key;
   reader.CheckKeys(node, path, {"range", "log", "start", "format"});
@@ -112,7 +65,7 @@ FitParameter ReadParameter(const FitReader& reader, const std::string& key,
   return p;
 }
 
-FitTarget ReadTarget(const FitReader& reader, const YAML::Node& node,
+FitTarget ReadTarget(const SectionReader& reader, const YAML::Node& node,
                      const std::string& file) {
   reader.CheckKeys(node, "fit.target", {"table", "csv", "channel", "trials"});
   const YAML::Node channel_node = node["channel"];
@@ -240,7 +193,7 @@ FitSpec LoadFitSpec(const std::string& path,
   spec.scenario_trials = base.trials;
   YAML::Node root = LoadYamlDocument(spec.text, path);
   for (const std::string& o : overrides) ApplyOverride(root, o);  // fit.* too
-  const FitReader reader(path);
+  const SectionReader reader(path);
   const YAML::Node fit = root["fit"];
   if (!fit || fit.IsNull()) {
     reader.Fail(root, "fit", "expected a fit: section (see hbird fit --help)");

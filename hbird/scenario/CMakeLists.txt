@@ -15,6 +15,7 @@ add_library(hbird_scenario STATIC
   scenario_limits.cc
   scenario_overrides.cc
   scenario_reader.cc
+  section_reader.cc
   stand_preset.cc
   yaml_context.cc
   yaml_document.cc
@@ -38,6 +39,7 @@ hbird_install_part(scenario HEADERS
   scenario_error.h
   scenario_events.h
   scenario_file.h
+  section_reader.h
   scenario_keys.h
   scenario_overrides.h
   scenario_schema.h

@@ -13,6 +13,7 @@
 #include "hbird/base/splitmix64.h"
 #include "hbird/base/text_file.h"
 #include "hbird/scenario/scenario_file.h"
+#include "hbird/scenario/section_reader.h"
 #include "hbird/scenario/yaml_document.h"
 #include "hbird/scenario/yaml_scalars.h"
 
@@ -20,45 +21,6 @@ namespace hbird {
 namespace {
 
 constexpr int kMaxCases = 1000000;
-
-class SpecReader {
- public:
-  explicit SpecReader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& path,
-                         const std::string& message) const {
-    std::string where = file_;
-    if (node.IsDefined() && !node.Mark().is_null()) {
-      where +=
-          fmt::format(":{}:{}", node.Mark().line + 1, node.Mark().column + 1);
-    }
-    throw ScenarioError(fmt::format("{}: {}: {}", where, path, message));
-  }
-
-  double Number(const YAML::Node& node, const std::string& path) const {
-    const std::optional<double> value = ParseDouble(node);
-    if (value && std::isfinite(*value)) return *value;
-    Fail(node, path, "expected a finite number");
-  }
-
-  // [a, b] or [a, b, n].
-  std::vector<double> Numbers(const YAML::Node& node, const std::string& path,
-                              std::size_t count) const {
-    if (!node.IsSequence() || node.size() != count) {
-      Fail(node, path, fmt::format("expected a list of {} numbers", count));
-    }
-    std::vector<double> out;
-    for (std::size_t i = 0; i < count; ++i) {
-      out.push_back(Number(node[i], fmt::format("{}[{}]", path, i)));
-    }
-    return out;
-  }
-
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
 
 std::string FlowYaml(const YAML::Node& node) {
   YAML::Emitter out;
@@ -122,7 +84,7 @@ AxisValue FromNode(const YAML::Node& node) {
   return value;
 }
 
-std::string FormatOf(const SpecReader& reader, const YAML::Node& map,
+std::string FormatOf(const SectionReader& reader, const YAML::Node& map,
                      const std::string& path) {
   const YAML::Node format = map["format"];
   if (!format) return "";
@@ -133,22 +95,7 @@ std::string FormatOf(const SpecReader& reader, const YAML::Node& map,
   return format.Scalar();
 }
 
-void CheckKeys(const SpecReader& reader, const YAML::Node& map,
-               const std::string& path, const std::vector<std::string>& keys) {
-  for (auto it = map.begin(); it != map.end(); ++it) {
-    const std::string key = it->first.Scalar();
-    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
-      std::string known;
-      for (const std::string& k : keys)
-        known += (known.empty() ? "" : ", ") + k;
-      reader.Fail(
-          it->first, path + "." + key,
-          fmt::format("unknown key '{}' (expected one of {})", key, known));
-    }
-  }
-}
-
-std::vector<AxisValue> GridAxis(const SpecReader& reader,
+std::vector<AxisValue> GridAxis(const SectionReader& reader,
                                 const YAML::Node& node,
                                 const std::string& path) {
   std::vector<AxisValue> values;
@@ -161,7 +108,7 @@ std::vector<AxisValue> GridAxis(const SpecReader& reader,
       values.push_back(FromNode(element));
     }
   } else if (node.IsMap()) {
-    CheckKeys(reader, node, path, {"linspace", "logspace", "format"});
+    reader.CheckKeys(node, path, {"linspace", "logspace", "format"});
     const bool log = static_cast<bool>(node["logspace"]);
     const YAML::Node range = log ? node["logspace"] : node["linspace"];
     if (!range || (node["logspace"] && node["linspace"])) {
@@ -198,15 +145,15 @@ std::vector<AxisValue> GridAxis(const SpecReader& reader,
 // A Monte-Carlo draw rule, checked once, applied per case.
 using Draw = std::function<AxisValue(SplitMix64&)>;
 
-Draw ParseDraw(const SpecReader& reader, const YAML::Node& node,
+Draw ParseDraw(const SectionReader& reader, const YAML::Node& node,
                const std::string& path) {
   if (!node.IsMap()) {
     reader.Fail(node, path,
                 "expected {uniform|log_uniform|normal|uniform_int: [a, b]} or "
                 "{choice: [...]}");
   }
-  CheckKeys(
-      reader, node, path,
+  reader.CheckKeys(
+      node, path,
       {"uniform", "log_uniform", "normal", "uniform_int", "choice", "format"});
   const std::string format = FormatOf(reader, node, path);
   int kinds = 0;
@@ -285,15 +232,6 @@ std::string ReadText(const std::string& path) {
   }
 }
 
-int PositiveInt(const SpecReader& reader, const YAML::Node& node,
-                const std::string& path, int max) {
-  const auto value = ParseInteger<long long>(node);
-  if (!value || *value < 1 || *value > max) {
-    reader.Fail(node, path, fmt::format("expected an integer in [1, {}]", max));
-  }
-  return static_cast<int>(*value);
-}
-
 }  // namespace
 
 bool IsSweepFile(const std::string& path) {
@@ -347,7 +285,7 @@ SweepSpec LoadSweepSpec(const std::string& path,
   for (const std::string& o : overrides) identity += "\n--set " + o;
   spec.id = Sha256Hex(identity);
 
-  const SpecReader reader(path);
+  const SectionReader reader(path);
   YAML::Node root = LoadYamlDocument(spec.text, path);
   for (const std::string& o : overrides) ApplyOverride(root, o);  // sweep.* too
   const YAML::Node sweep = root["sweep"];
@@ -355,13 +293,14 @@ SweepSpec LoadSweepSpec(const std::string& path,
     reader.Fail(root, "sweep",
                 "expected a sweep section (a map with grid or monte_carlo)");
   }
-  CheckKeys(reader, sweep, "sweep", {"grid", "monte_carlo", "prediction"});
-  if (const YAML::Node prediction = sweep["prediction"]) {
-    CheckKeys(reader, prediction, "sweep.prediction", {"max_dense_size"});
+  reader.CheckKeys(sweep, "sweep", {"grid", "monte_carlo", "prediction"});
+  const YAML::Node prediction = sweep["prediction"];
+  if (prediction && !prediction.IsNull()) {
+    reader.CheckKeys(prediction, "sweep.prediction", {"max_dense_size"});
     if (prediction["max_dense_size"]) {
       spec.max_dense_size =
-          PositiveInt(reader, prediction["max_dense_size"],
-                      "sweep.prediction.max_dense_size", 100000);
+          reader.Integer(prediction["max_dense_size"],
+                         "sweep.prediction.max_dense_size", 1, 100000);
     }
   }
   // A null section (e.g. --set sweep.grid=) counts as absent.
@@ -409,10 +348,10 @@ SweepSpec LoadSweepSpec(const std::string& path,
   } else {
     spec.mode = SweepSpec::Mode::kMonteCarlo;
     const YAML::Node mc = sweep["monte_carlo"];
-    CheckKeys(reader, mc, "sweep.monte_carlo", {"cases", "seed", "parameters"});
+    reader.CheckKeys(mc, "sweep.monte_carlo", {"cases", "seed", "parameters"});
     if (!mc["cases"]) reader.Fail(mc, "sweep.monte_carlo.cases", "missing");
     const int count =
-        PositiveInt(reader, mc["cases"], "sweep.monte_carlo.cases", kMaxCases);
+        reader.Integer(mc["cases"], "sweep.monte_carlo.cases", 1, kMaxCases);
     std::uint64_t seed = 0;
     if (mc["seed"]) {
       const auto value = ParseInteger<std::uint64_t>(mc["seed"]);

@@ -160,7 +160,7 @@ TEST_F(FitTest, BadFitInputGetsOneLineNamingTheKey) {
        "fit.optimiser.algorithm: expected bobyqa, cobyla, neldermead or sbplx"},
       {"fit:\n  parameters: {law.settings.r: {range: [0.1, 1]}}\n  target: "
        "{csv: measured.csv}\n  optimiser: {max_evaluations: 0}\n",
-       "fit.optimiser.max_evaluations: expected a whole number in 1..100000"},
+       "fit.optimiser.max_evaluations: expected an integer in [1, 100000]"},
   };
   for (const auto& [section, expected] : cases) {
     const std::string file = WriteFitFile(section);
