@@ -19,6 +19,7 @@ function(hbird_part_tests part)
 endfunction()
 
 hbird_part_tests(base SOURCES
+  base/csv_split_test.cc
   base/directory_lock_test.cc
   base/json_number_test.cc
   base/plain_file_output_test.cc

@@ -4,6 +4,7 @@
 configure_file(version.h.in ${HBIRD_GENERATED_DIR}/hbird/base/version.h @ONLY)
 add_library(hbird_base STATIC
   atomic_file.cc
+  csv_split.cc
   directory_lock.cc
   interrupt_watch.cc
   numeric_csv.cc
@@ -26,6 +27,7 @@ hbird_install_part(base HEADERS
   atomic_file.h
   channels.h
   csv_cell.h
+  csv_split.h
   directory_lock.h
   exit_code.h
   interrupt_watch.h

@@ -7,34 +7,12 @@
 #include <sstream>
 #include <string_view>
 
+#include "hbird/base/csv_split.h"
 #include "hbird/base/sha256.h"
 #include "hbird/base/text_file.h"
 
 namespace hbird {
 namespace {
-
-std::string_view Trim(std::string_view cell) {
-  while (!cell.empty() && (cell.front() == ' ' || cell.front() == '\t')) {
-    cell.remove_prefix(1);
-  }
-  while (!cell.empty() &&
-         (cell.back() == ' ' || cell.back() == '\t' || cell.back() == '\r')) {
-    cell.remove_suffix(1);
-  }
-  return cell;
-}
-
-std::vector<std::string_view> SplitCells(std::string_view line) {
-  std::vector<std::string_view> cells;
-  std::size_t begin = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', begin);
-    cells.push_back(Trim(line.substr(
-        begin, comma == std::string_view::npos ? line.npos : comma - begin)));
-    if (comma == std::string_view::npos) return cells;
-    begin = comma + 1;
-  }
-}
 
 // What a cell that is not a finite number holds, in words: never its
 // text, which may be a line of any file a scenario names (docs/trust.md).
@@ -86,8 +64,8 @@ NumericCsv ParseNumericCsv(const std::string& text, const std::string& source) {
     ++line_number;
     const std::string_view view(line);
     if (view.find_first_not_of(" \t\r") == std::string_view::npos) continue;
-    if (Trim(view).front() == '#') continue;
-    const std::vector<std::string_view> cells = SplitCells(view);
+    if (TrimCsvCell(view).front() == '#') continue;
+    const std::vector<std::string_view> cells = SplitCsvLine(view);
     if (!have_header) {
       for (std::string_view cell : cells) {
         if (cell.empty()) throw fail("expected a name for every column");

@@ -9,6 +9,7 @@
 #include <regex>
 #include <string_view>
 
+#include "hbird/base/csv_split.h"
 #include "hbird/base/text_file.h"
 #include "hbird/output/trial_csv_columns.h"
 #include "hbird/scenario/scenario_file.h"
@@ -68,17 +69,6 @@ std::vector<TrialMetrics> ReadSummary(const fs::path& path) {
   return trials;
 }
 
-std::vector<std::string_view> SplitCommas(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma - start));
-    if (comma == std::string_view::npos) return fields;
-    start = comma + 1;
-  }
-}
-
 }  // namespace
 
 RunDirectory ReadRunDirectory(const std::string& path,
@@ -123,7 +113,7 @@ TrialRecord ReadTrialCsv(const std::string& path, int trial) {
                                          : rest.substr(end + 1);
     return line;
   };
-  const std::vector<std::string_view> header = SplitCommas(next_line());
+  const std::vector<std::string_view> header = SplitCsvLine(next_line());
   std::map<std::string_view, std::size_t> column;
   int nq = 0;
   for (std::size_t j = 0; j < header.size(); ++j) {
@@ -143,7 +133,7 @@ TrialRecord ReadTrialCsv(const std::string& path, int trial) {
     const std::string_view line = next_line();
     ++line_number;
     if (line.empty()) continue;
-    const std::vector<std::string_view> fields = SplitCommas(line);
+    const std::vector<std::string_view> fields = SplitCsvLine(line);
     if (fields.size() != header.size()) {
       throw RunDirectoryError(fmt::format("'{}':{}: expected {} fields, got {}",
                                           path, line_number, header.size(),
