@@ -135,6 +135,7 @@ hbird_part_tests(plots SOURCES
   LIBS hbird_plots)
 hbird_part_tests(report SOURCES
   report/report_test.cc
+  report/sweep_table_file_test.cc
   LIBS hbird_report)
 hbird_part_tests(matfile SOURCES
   matfile/mat_file_test.cc

@@ -9,6 +9,7 @@
 #include "hbird/matfile/mat_json.h"
 #include "hbird/matfile/mat_variable.h"
 #include "hbird/report/report_directory.h"
+#include "hbird/report/sweep_table_file.h"
 
 namespace hbird {
 namespace {
@@ -28,22 +29,10 @@ std::string Text(const Json& value) {
 }  // namespace
 
 std::string WriteSweepMat(const std::string& directory) {
-  if (DetectReportKind(directory) != ReportKind::kSweep) {
-    throw ReportInputError(fmt::format(
-        "'{}': expected a sweep directory (sweep.json)", directory));
-  }
-  const std::string json_path = (fs::path(directory) / "sweep.json").string();
-  const Json table = ReadJsonFile(json_path);
-  if (!table.is_object() || !table.contains("cases") ||
-      !table["cases"].is_array()) {
-    throw ReportInputError(fmt::format(
-        "'{}': key 'cases': expected an array of cases", json_path));
-  }
-  const Json& cases = table["cases"];
-  std::vector<std::string> keys;
-  for (const Json& key : table.value("keys", Json::array())) {
-    keys.push_back(Text(key));
-  }
+  const SweepTableFile file = ReadSweepTableFile(directory);
+  const Json& table = file.table;
+  const Json& cases = file.cases();
+  const std::vector<std::string>& keys = file.keys;
   const std::size_t n = cases.size();
   const std::size_t p = keys.size();
   std::size_t max_trials = 0;

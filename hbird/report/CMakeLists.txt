@@ -9,6 +9,7 @@ add_library(hbird_report STATIC
   report_page.cc
   run_report.cc
   sweep_report.cc
+  sweep_table_file.cc
   ${HBIRD_GENERATED_DIR}/hbird/report/replay_assets.inc
 )
 
@@ -52,4 +53,5 @@ hbird_install_part(report HEADERS
   report_page.h
   run_report.h
   sweep_report.h
+  sweep_table_file.h
 )

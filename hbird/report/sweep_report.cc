@@ -14,6 +14,7 @@
 #include "hbird/report/ratio_chart.h"
 #include "hbird/report/report_directory.h"
 #include "hbird/report/report_page.h"
+#include "hbird/report/sweep_table_file.h"
 
 namespace hbird {
 namespace {
@@ -142,29 +143,10 @@ std::vector<std::string> SeriesOfCases(const Json& cases,
 
 std::string SweepReportHtml(const std::string& directory,
                             const SweepSource& source) {
-  if (DetectReportKind(directory) != ReportKind::kSweep) {
-    throw ReportInputError(fmt::format(
-        "'{}': expected a sweep directory (sweep.json)", directory));
-  }
-  const std::string path = (fs::path(directory) / "sweep.json").string();
-  const Json table = ReadJsonFile(path);
-  if (!table.is_object() || !table.contains("cases") ||
-      !table["cases"].is_array()) {
-    throw ReportInputError(
-        fmt::format("'{}': key 'cases': expected an array of cases", path));
-  }
-  const Json& cases = table["cases"];
-  for (const Json& c : cases) {
-    if (!c.is_object() || !c.contains("case") ||
-        !c["case"].is_number_integer()) {
-      throw ReportInputError(fmt::format(
-          "'{}': key 'cases': expected objects with an integer 'case'", path));
-    }
-  }
-  std::vector<std::string> keys;
-  for (const Json& key : table.value("keys", Json::array())) {
-    keys.push_back(key.is_string() ? key.get<std::string>() : key.dump());
-  }
+  const SweepTableFile file = ReadSweepTableFile(directory);
+  const Json& table = file.table;
+  const Json& cases = file.cases();
+  const std::vector<std::string>& keys = file.keys;
   const std::string name = TextOf(table, "name");
 
   std::string html = PageBegin("hbird sweep: " + name);
