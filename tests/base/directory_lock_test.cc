@@ -1,6 +1,7 @@
 // One writer per directory, and temporaries nobody else can hijack.
 #include "hbird/base/directory_lock.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <unistd.h>
@@ -10,30 +11,23 @@
 #include <sstream>
 
 #include "hbird/base/atomic_file.h"
+#include "tests/support/file_text.h"
+#include "tests/support/temp_dir.h"
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
 class DirectoryLockTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string pattern =
-        (fs::temp_directory_path() / "hbird_lock_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(root_); }
+  void SetUp() override { root_ = temp_.path(); }
+  ::hbird::testing::TemporaryDirectory temp_{"hbird_lock_"};
   fs::path root_;
 };
-
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 TEST_F(DirectoryLockTest, ASecondLockIsRefusedNamingTheHolderUntilReleased) {
   const std::string directory = (root_ / "a/b").string();
@@ -45,11 +39,11 @@ TEST_F(DirectoryLockTest, ASecondLockIsRefusedNamingTheHolderUntilReleased) {
       FAIL() << "expected DirectoryBusy";
     } catch (const DirectoryBusy& error) {
       const std::string message = error.what();
-      EXPECT_NE(message.find("in use by pid " + std::to_string(getpid())),
-                std::string::npos)
+      EXPECT_THAT(message,
+                  HasSubstr("in use by pid " + std::to_string(getpid())))
           << message;
-      EXPECT_NE(message.find(directory), std::string::npos) << message;
-      EXPECT_EQ(message.find('\n'), std::string::npos);
+      EXPECT_THAT(message, HasSubstr(directory)) << message;
+      EXPECT_THAT(message, Not(HasSubstr("\n")));
     }
   }
   EXPECT_NO_THROW(DirectoryLock again(directory));  // released
@@ -62,13 +56,12 @@ TEST_F(DirectoryLockTest, AtomicWritesNeverFollowAPlantedTemporary) {
   const fs::path path = root_ / "summary.json";
   fs::create_symlink(victim, path.string() + ".tmp");
   WriteFileAtomically(path.string(), "new\n");
-  EXPECT_EQ(ReadAll(victim), "precious\n");
-  EXPECT_EQ(ReadAll(path), "new\n");
+  EXPECT_EQ(testing::FileText(victim), "precious\n");
+  EXPECT_EQ(testing::FileText(path), "new\n");
   // Unique per call, naming this process.
   const std::string a = UniqueTemporaryName(path.string());
   EXPECT_NE(a, UniqueTemporaryName(path.string()));
-  EXPECT_NE(a.find(".tmp." + std::to_string(getpid()) + "."),
-            std::string::npos);
+  EXPECT_THAT(a, HasSubstr(".tmp." + std::to_string(getpid()) + "."));
 }
 
 }  // namespace

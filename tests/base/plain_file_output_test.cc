@@ -3,6 +3,7 @@
 // included) is refused with one line, and the file it points at is never
 // written, truncated or replaced.
 #include <fcntl.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <sys/stat.h>
@@ -15,25 +16,25 @@
 #include "hbird/base/directory_lock.h"
 #include "hbird/base/private_workspace.h"
 #include "tests/support/file_text.h"
+#include "tests/support/temp_dir.h"
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
 class PlainFileOutputTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string pattern =
-        (fs::temp_directory_path() / "hbird_plain_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
+    root_ = temp_.path();
     victim_ = root_ / "victim";
     std::ofstream(victim_) << "precious\n";
     run_ = root_ / "run";
     fs::create_directory(run_);
   }
-  void TearDown() override { fs::remove_all(root_); }
 
   // The error of `write`, which must throw OutputError.
   template <typename Write>
@@ -47,6 +48,7 @@ class PlainFileOutputTest : public ::testing::Test {
     return "";
   }
 
+  ::hbird::testing::TemporaryDirectory temp_{"hbird_plain_"};
   fs::path root_, victim_, run_;
 };
 
@@ -55,10 +57,9 @@ TEST_F(PlainFileOutputTest, AnAtomicWriteRefusesALinkPlantedAsItsName) {
   fs::create_symlink(victim_, summary);
   const std::string message =
       ErrorOf([&] { WriteFileAtomically(summary.string(), "{}\n"); });
-  EXPECT_NE(message.find("'" + summary.string() + "'"), std::string::npos)
-      << message;
-  EXPECT_NE(message.find("symbolic link"), std::string::npos) << message;
-  EXPECT_EQ(message.find('\n'), std::string::npos);
+  EXPECT_THAT(message, HasSubstr("'" + summary.string() + "'")) << message;
+  EXPECT_THAT(message, HasSubstr("symbolic link")) << message;
+  EXPECT_THAT(message, Not(HasSubstr("\n")));
   EXPECT_EQ(testing::FileText(victim_), "precious\n");
   EXPECT_TRUE(fs::is_symlink(fs::symlink_status(summary)));  // left alone
   // No temporary left behind either.
@@ -72,15 +73,12 @@ TEST_F(PlainFileOutputTest, AnAtomicWriteRefusesALinkPlantedAsItsName) {
 TEST_F(PlainFileOutputTest, AnAtomicWriteRefusesAFifoOrDirectory) {
   const fs::path fifo = run_ / "trials.csv";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  EXPECT_NE(
-      ErrorOf([&] { WriteFileAtomically(fifo.string(), "x"); }).find("a FIFO"),
-      std::string::npos);
+  EXPECT_THAT(ErrorOf([&] { WriteFileAtomically(fifo.string(), "x"); }),
+              HasSubstr("a FIFO"));
   const fs::path directory = run_ / "report.html";
   fs::create_directory(directory);
-  EXPECT_NE(ErrorOf([&] {
-              WriteFileAtomically(directory.string(), "x");
-            }).find("a directory"),
-            std::string::npos);
+  EXPECT_THAT(ErrorOf([&] { WriteFileAtomically(directory.string(), "x"); }),
+              HasSubstr("a directory"));
   // A plain file is replaced, a hard link's other name keeps the old bytes
   // (the rename replaces the name, it never writes through).
   const fs::path plain = run_ / "timing.json";
@@ -95,28 +93,26 @@ TEST_F(PlainFileOutputTest, TheLockFileIsNeverALinkFifoOrHardLink) {
   // A symbolic link to another file.
   fs::create_symlink(victim_, lock);
   std::string message = ErrorOf([&] { DirectoryLock held(run_.string()); });
-  EXPECT_NE(message.find("symbolic link"), std::string::npos) << message;
-  EXPECT_NE(message.find(lock.string()), std::string::npos) << message;
+  EXPECT_THAT(message, HasSubstr("symbolic link")) << message;
+  EXPECT_THAT(message, HasSubstr(lock.string())) << message;
   EXPECT_EQ(testing::FileText(victim_), "precious\n");
   fs::remove(lock);
   // A hard link: the holder line would have truncated the victim.
   fs::create_hard_link(victim_, lock);
   message = ErrorOf([&] { DirectoryLock held(run_.string()); });
-  EXPECT_NE(message.find("not a plain file of its own"), std::string::npos)
-      << message;
+  EXPECT_THAT(message, HasSubstr("not a plain file of its own")) << message;
   EXPECT_EQ(testing::FileText(victim_), "precious\n");
   fs::remove(lock);
   // A FIFO: refused at once, without blocking.
   ASSERT_EQ(::mkfifo(lock.c_str(), 0600), 0);
   message = ErrorOf([&] { DirectoryLock held(run_.string()); });
-  EXPECT_NE(message.find("not a plain file of its own"), std::string::npos)
-      << message;
+  EXPECT_THAT(message, HasSubstr("not a plain file of its own")) << message;
   fs::remove(lock);
   // Its own plain file: taken, and it names the holder.
   {
     const DirectoryLock held(run_.string());
-    EXPECT_NE(testing::FileText(lock).find("pid " + std::to_string(getpid())),
-              std::string::npos);
+    EXPECT_THAT(testing::FileText(lock),
+                HasSubstr("pid " + std::to_string(getpid())));
   }
 }
 
@@ -135,10 +131,9 @@ TEST_F(PlainFileOutputTest, AWorkspaceIsPrivateAndInstallsOnlyOverPlainFiles) {
     std::ofstream(workspace.PathOf("run.mat")) << "mat\n";
     const fs::path destination = run_ / "run.mat";
     fs::create_symlink(victim_, destination);
-    EXPECT_NE(ErrorOf([&] {
-                workspace.Install("run.mat", destination.string());
-              }).find("symbolic link"),
-              std::string::npos);
+    EXPECT_THAT(
+        ErrorOf([&] { workspace.Install("run.mat", destination.string()); }),
+        HasSubstr("symbolic link"));
     EXPECT_EQ(testing::FileText(victim_), "precious\n");
     fs::remove(destination);
     workspace.Install("run.mat", destination.string());

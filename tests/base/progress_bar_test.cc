@@ -2,6 +2,7 @@
 // nothing elsewhere, and the counts and percentage it shows.
 #include "hbird/base/progress_bar.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +11,8 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
 
 int Count(const std::string& text, char c) {
   return static_cast<int>(std::count(text.begin(), text.end(), c));
@@ -37,11 +40,9 @@ TEST(ProgressBarTest, OffATerminalALineBarWritesALinePerStep) {
   EXPECT_EQ(Count(text, '#'), 0) << text;
   EXPECT_EQ(Count(text, '['), 0) << text;
   EXPECT_EQ(text.rfind("1/4 cases (25%), elapsed ", 0), 0u) << text;
-  EXPECT_NE(text.find("\n2/4 cases (50%), elapsed "), std::string::npos)
-      << text;
-  EXPECT_NE(text.find("\n4/4 cases (100%), elapsed "), std::string::npos)
-      << text;
-  EXPECT_NE(text.find("(case 7 failed)\n"), std::string::npos) << text;
+  EXPECT_THAT(text, HasSubstr("\n2/4 cases (50%), elapsed ")) << text;
+  EXPECT_THAT(text, HasSubstr("\n4/4 cases (100%), elapsed ")) << text;
+  EXPECT_THAT(text, HasSubstr("(case 7 failed)\n")) << text;
 }
 
 TEST(ProgressBarTest, OnlyTheProcessStreamsCanBeTerminals) {
@@ -63,10 +64,10 @@ TEST(ProgressBarTest, OnATerminalOneLineIsRedrawnAndEndedOnce) {
   // and the last are.
   EXPECT_GE(Count(text, '\r'), 2);
   EXPECT_LT(Count(text, '\r'), kTotal / 10);
-  EXPECT_NE(text.find("1/1000 frames"), std::string::npos) << text;
-  EXPECT_NE(text.find("[" + std::string(30, '#') + "] 1000/1000 frames  100%"),
-            std::string::npos);
-  EXPECT_NE(text.find("ETA 0m00s\n"), std::string::npos) << text;
+  EXPECT_THAT(text, HasSubstr("1/1000 frames")) << text;
+  EXPECT_THAT(
+      text, HasSubstr("[" + std::string(30, '#') + "] 1000/1000 frames  100%"));
+  EXPECT_THAT(text, HasSubstr("ETA 0m00s\n")) << text;
 }
 
 TEST(ProgressBarTest, QuietDrawsNothingEvenOnATerminal) {

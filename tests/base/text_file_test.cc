@@ -1,6 +1,7 @@
 // Reading input files: regular files only, size-capped, one-line errors.
 #include "hbird/base/text_file.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <sys/stat.h>
@@ -9,20 +10,19 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tests/support/temp_dir.h"
+
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
 class TextFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string pattern =
-        (fs::temp_directory_path() / "hbird_text_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(root_); }
+  void SetUp() override { root_ = temp_.path(); }
 
   std::string ErrorOf(const std::string& path, std::size_t cap = 1000) {
     try {
@@ -32,6 +32,7 @@ class TextFileTest : public ::testing::Test {
     }
     return "";
   }
+  ::hbird::testing::TemporaryDirectory temp_{"hbird_text_"};
   fs::path root_;
 };
 
@@ -44,34 +45,29 @@ TEST_F(TextFileTest, ReadsARegularFileExactly) {
 TEST_F(TextFileTest, RefusesFilesAboveTheCapBeforeReadingThem) {
   std::ofstream(root_ / "f") << std::string(1001, 'x');
   const std::string message = ErrorOf((root_ / "f").string());
-  EXPECT_NE(message.find("1001 bytes, expected at most 1000"),
-            std::string::npos)
+  EXPECT_THAT(message, HasSubstr("1001 bytes, expected at most 1000"))
       << message;
   // A sparse file far above the cap: refused from its size, not read.
   const fs::path big = root_ / "big";
   std::ofstream(big).close();
   fs::resize_file(big, std::uintmax_t{8} << 30);
-  EXPECT_NE(
-      ErrorOf(big.string(), kMaxScenarioFileBytes).find("expected at most"),
-      std::string::npos);
+  EXPECT_THAT(ErrorOf(big.string(), kMaxScenarioFileBytes),
+              HasSubstr("expected at most"));
 }
 
 TEST_F(TextFileTest, RefusesDevicesDirectoriesAndFifosWithoutBlocking) {
-  EXPECT_NE(ErrorOf("/dev/zero")
-                .find("expected a regular file, got a "
-                      "character device"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf(root_.string()).find("got a directory"), std::string::npos);
+  EXPECT_THAT(ErrorOf("/dev/zero"), HasSubstr("expected a regular file, got a "
+                                              "character device"));
+  EXPECT_THAT(ErrorOf(root_.string()), HasSubstr("got a directory"));
   const fs::path fifo = root_ / "fifo";
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
   // No writer: a blocking open would hang here.
-  EXPECT_NE(ErrorOf(fifo.string()).find("got a FIFO"), std::string::npos);
+  EXPECT_THAT(ErrorOf(fifo.string()), HasSubstr("got a FIFO"));
   const std::string missing = ErrorOf((root_ / "none").string());
-  EXPECT_NE(
-      missing.find((root_ / "none").string() + ": cannot open scenario file"),
-      std::string::npos)
+  EXPECT_THAT(missing, HasSubstr((root_ / "none").string() +
+                                 ": cannot open scenario file"))
       << missing;
-  EXPECT_EQ(missing.find('\n'), std::string::npos);
+  EXPECT_THAT(missing, Not(HasSubstr("\n")));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "hbird/cli/commands.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -14,6 +15,9 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
@@ -77,11 +81,10 @@ TEST(PrintLawsTest, ShowsAliasesAndTheWordsOfAChoice) {
   std::ostringstream out;
   PrintLaws(testing::BuiltinLaws(), out);
   const std::string text = out.str();
-  EXPECT_NE(text.find("monotone  (also: G-ILC)\n"), std::string::npos) << text;
-  EXPECT_NE(text.find("(also: NO-ILC)"), std::string::npos) << text;
-  EXPECT_NE(text.find("solver               default dense "), std::string::npos)
-      << text;
-  EXPECT_NE(text.find("(one of dense | riccati)"), std::string::npos) << text;
+  EXPECT_THAT(text, HasSubstr("monotone  (also: G-ILC)\n")) << text;
+  EXPECT_THAT(text, HasSubstr("(also: NO-ILC)")) << text;
+  EXPECT_THAT(text, HasSubstr("solver               default dense ")) << text;
+  EXPECT_THAT(text, HasSubstr("(one of dense | riccati)")) << text;
 }
 
 TEST_F(RunCommandTest, SuccessfulRunPrintsProgressAndResultsPath) {
@@ -91,13 +94,12 @@ TEST_F(RunCommandTest, SuccessfulRunPrintsProgressAndResultsPath) {
   EXPECT_EQ(out_.str(),
             "results: " + (root_ / "out/summary.json").string() + "\n" +
                 "report: " + (root_ / "out/report.html").string() + "\n");
-  EXPECT_NE(
-      err_.str().find("trial 1/4  error 2-norm roll 1.000e-01 pitch 0.000e+00 "
-                      "yaw 0.000e+00 rad  ("),
-      std::string::npos)
+  EXPECT_THAT(
+      err_.str(),
+      HasSubstr("trial 1/4  error 2-norm roll 1.000e-01 pitch 0.000e+00 "
+                "yaw 0.000e+00 rad  ("))
       << err_.str();
-  EXPECT_NE(err_.str().find("trial 4/4  error 2-norm roll 2.500e-02"),
-            std::string::npos);
+  EXPECT_THAT(err_.str(), HasSubstr("trial 4/4  error 2-norm roll 2.500e-02"));
   EXPECT_EQ(Summary()["trials"].size(), 4u);
   EXPECT_TRUE(fs::exists(root_ / "out/trial_004.csv"));
 }
@@ -109,7 +111,7 @@ TEST_F(RunCommandTest, QuietSuppressesProgress) {
       kExitOk);
   // No progress line (the fixture's stand-in model still gets its one
   // warning: it has no geometry for the replay).
-  EXPECT_EQ(err_.str().find("trial "), std::string::npos) << err_.str();
+  EXPECT_THAT(err_.str(), Not(HasSubstr("trial "))) << err_.str();
 }
 
 TEST_F(RunCommandTest, DivergenceExitsThreeWithOutputsWritten) {
@@ -120,9 +122,8 @@ TEST_F(RunCommandTest, DivergenceExitsThreeWithOutputsWritten) {
   ASSERT_EQ(summary["trials"].size(), 2u);
   EXPECT_EQ(summary["trials"][1]["diverged"], true);
   EXPECT_EQ(summary["diverged"], true);
-  EXPECT_NE(err_.str().find("hbird: error: trial 2 diverged\n"),
-            std::string::npos);
-  EXPECT_NE(out_.str().find("results: "), std::string::npos);
+  EXPECT_THAT(err_.str(), HasSubstr("hbird: error: trial 2 diverged\n"));
+  EXPECT_THAT(out_.str(), HasSubstr("results: "));
 }
 
 TEST_F(RunCommandTest, CampaignFailureExitsTwoWithOneLineError) {
@@ -166,7 +167,7 @@ TEST_F(RunCommandTest, ValidateCompilesTheModel) {
   EXPECT_EQ(
       ValidateCommand({scenario_}, {}, testing::BuiltinLaws(), out_, err_),
       kExitBadInput);
-  EXPECT_NE(err_.str().find("no body named 'hummingbird'"), std::string::npos)
+  EXPECT_THAT(err_.str(), HasSubstr("no body named 'hummingbird'"))
       << err_.str();
   EXPECT_EQ(out_.str(), "");
 }

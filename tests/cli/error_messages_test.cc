@@ -5,6 +5,7 @@
 // line "hbird: error: FILE:LINE:COL: key: expected ..., got ...", exit 1,
 // from `validate` (which never says ok first) and from `run` (which writes
 // nothing).
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -19,6 +20,9 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 using testing::RunHbirdArgs;
@@ -79,13 +83,12 @@ class ErrorMessagesTest : public ::testing::Test {
     ASSERT_EQ(lines.size(), 1u) << validate.output;
     EXPECT_TRUE(std::regex_search(lines[0], std::regex(expected)))
         << lines[0] << "\n  expected: " << expected;
-    EXPECT_EQ(validate.output.find(": ok ("), std::string::npos);
+    EXPECT_THAT(validate.output, Not(HasSubstr(": ok (")));
 
     const auto run = RunHbirdArgs({"run", scenario.string(), "-q"});
     EXPECT_EQ(run.exit_code, 1) << run.output;
-    EXPECT_NE(run.output.find(lines[0]), std::string::npos)
-        << "run and validate differ:\n"
-        << run.output;
+    EXPECT_THAT(run.output, HasSubstr(lines[0])) << "run and validate differ:\n"
+                                                 << run.output;
     EXPECT_EQ(Lines(run.output).size(), 1u) << run.output;
     EXPECT_FALSE(fs::exists(dir_.path() / "out" / "summary.json"));
   }
@@ -125,7 +128,7 @@ TEST_F(ErrorMessagesTest, StiffFeedbackGainBlamesKpNotALawSetting) {
                     R"(kg m\^2 about pitch .*so kp < ([0-9.e+]+) N m/rad\), )"
                     R"(got 100000)");
   const auto validate = RunHbirdArgs({"validate", file.string()});
-  EXPECT_EQ(validate.output.find("law.settings"), std::string::npos);
+  EXPECT_THAT(validate.output, Not(HasSubstr("law.settings")));
   // The bound it names is the one applied: just below it, validate passes.
   std::smatch bound;
   ASSERT_TRUE(std::regex_search(validate.output, bound,
@@ -137,8 +140,7 @@ TEST_F(ErrorMessagesTest, StiffFeedbackGainBlamesKpNotALawSetting) {
                 ", 0.2]\n" + "  kd_nms_per_rad: [0.065, 0.065, 0.085]\n",
             kSine);
   const auto ok = RunHbirdArgs({"validate", below.string()});
-  EXPECT_EQ(ok.output.find("feedback.kp_nm_per_rad"), std::string::npos)
-      << ok.output;
+  EXPECT_THAT(ok.output, Not(HasSubstr("feedback.kp_nm_per_rad"))) << ok.output;
 }
 
 TEST_F(ErrorMessagesTest, HugeDampingNamesKd) {
@@ -281,10 +283,10 @@ TEST_F(ErrorMessagesTest, ANameTooLongForADirectoryIsRefusedByValidate) {
                       << "/" << std::string(300, 'd') << "/run}\n";
   const auto too_deep = RunHbirdArgs({"validate", deep.string()});
   EXPECT_EQ(too_deep.exit_code, 1) << too_deep.output;
-  EXPECT_NE(too_deep.output.find(
-                "output.directory: expected an output directory whose every "
-                "part has at most 255 bytes"),
-            std::string::npos)
+  EXPECT_THAT(
+      too_deep.output,
+      HasSubstr("output.directory: expected an output directory whose every "
+                "part has at most 255 bytes"))
       << too_deep.output;
 }
 

@@ -3,6 +3,7 @@
 // hang, a reference or fit target CSV that is a system file is never quoted,
 // and a YAML file of under 1 KB whose aliases explode is refused at once,
 // wherever hbird reads YAML (scenario, --set, sweep, run directory).
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -10,6 +11,7 @@
 #include <fstream>
 #include <string>
 
+#include "tests/support/billion_laughs.h"
 #include "tests/support/file_text.h"
 #include "tests/support/hbird_process.h"
 #include "tests/support/run_process.h"
@@ -17,6 +19,9 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
@@ -77,20 +82,18 @@ TEST_F(FileBoundsTest, AFifoTextureIsOneLineAndNoHang) {
       RunBounded("validate " + Quoted(Scenario("", model)));
   EXPECT_EQ(result.exit_code, 1) << result.output;
   EXPECT_EQ(Lines(result.output), 1) << result.output;
-  EXPECT_NE(result.output.find(model + ":"), std::string::npos)
-      << result.output;
-  EXPECT_NE(
-      result.output.find("<texture file>: " + (root() / "fifo.png").string() +
-                         ": cannot read model file: expected a regular "
-                         "file, got a FIFO"),
-      std::string::npos)
+  EXPECT_THAT(result.output, HasSubstr(model + ":")) << result.output;
+  EXPECT_THAT(result.output,
+              HasSubstr("<texture file>: " + (root() / "fifo.png").string() +
+                        ": cannot read model file: expected a regular "
+                        "file, got a FIFO"))
       << result.output;
   // The same model through --set plant.model_file.
   const ProcessResult set =
       RunBounded("validate " + Quoted(Scenario("")) + " --set " +
                  Quoted("plant.model_file=" + model));
   EXPECT_EQ(set.exit_code, 1) << set.output;
-  EXPECT_NE(set.output.find("got a FIFO"), std::string::npos) << set.output;
+  EXPECT_THAT(set.output, HasSubstr("got a FIFO")) << set.output;
 }
 
 // On main a 2 GB sparse texture was read whole (2.1 GB resident).
@@ -101,9 +104,9 @@ TEST_F(FileBoundsTest, AHugeSparseTextureIsRefusedBySize) {
       "validate " + Quoted(Scenario("", ModelWithTexture("huge.png"))));
   EXPECT_EQ(result.exit_code, 1) << result.output;
   EXPECT_EQ(Lines(result.output), 1) << result.output;
-  EXPECT_NE(result.output.find("model file is 2147483648 bytes, expected at "
-                               "most 134217728 (128 MiB)"),
-            std::string::npos)
+  EXPECT_THAT(result.output,
+              HasSubstr("model file is 2147483648 bytes, expected at "
+                        "most 134217728 (128 MiB)"))
       << result.output;
 }
 
@@ -123,8 +126,8 @@ TEST_F(FileBoundsTest, AReferenceCsvIsNeverQuoted) {
         Quoted(Scenario("reference: {roll: {type: csv, file: shadow}}\n")));
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_EQ(Lines(result.output), 1) << result.output;
-    EXPECT_EQ(result.output.find(kSecret), std::string::npos) << result.output;
-    EXPECT_NE(result.output.find(csv), std::string::npos) << result.output;
+    EXPECT_THAT(result.output, Not(HasSubstr(kSecret))) << result.output;
+    EXPECT_THAT(result.output, HasSubstr(csv)) << result.output;
   }
   // The real one, if this machine has it: no line of it in the message.
   if (fs::exists("/etc/passwd")) {
@@ -133,8 +136,8 @@ TEST_F(FileBoundsTest, AReferenceCsvIsNeverQuoted) {
                    Quoted(Scenario(
                        "reference: {roll: {type: csv, file: /etc/passwd}}\n")));
     EXPECT_EQ(result.exit_code, 1) << result.output;
-    EXPECT_EQ(result.output.find("root:"), std::string::npos) << result.output;
-    EXPECT_EQ(result.output.find("/bin/"), std::string::npos) << result.output;
+    EXPECT_THAT(result.output, Not(HasSubstr("root:"))) << result.output;
+    EXPECT_THAT(result.output, Not(HasSubstr("/bin/"))) << result.output;
   }
 }
 
@@ -153,23 +156,13 @@ TEST_F(FileBoundsTest, AFitTargetCsvIsNeverQuoted) {
         " --out " + Quoted((root() / "fit").string()));
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_EQ(Lines(result.output), 1) << result.output;
-    EXPECT_EQ(result.output.find(kSecret), std::string::npos) << result.output;
-    EXPECT_NE(result.output.find("fit.target.csv"), std::string::npos)
-        << result.output;
+    EXPECT_THAT(result.output, Not(HasSubstr(kSecret))) << result.output;
+    EXPECT_THAT(result.output, HasSubstr("fit.target.csv")) << result.output;
   }
 }
 
 // Nine anchors of nine aliases each, 342 bytes: 9^9 nodes once expanded.
-std::string BillionLaughs() {
-  std::string text = "a0: &a0 [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n";
-  for (int level = 1; level < 9; ++level) {
-    const std::string previous = "*a" + std::to_string(level - 1);
-    text += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
-    for (int i = 0; i < 9; ++i) text += (i ? ", " : "") + previous;
-    text += "]\n";
-  }
-  return text;
-}
+std::string BillionLaughs() { return testing::BillionLaughAnchors(); }
 
 TEST_F(FileBoundsTest, BillionLaughsIsRefusedEverywhereYamlIsRead) {
   const std::string laughs = BillionLaughs();
@@ -189,8 +182,8 @@ TEST_F(FileBoundsTest, BillionLaughsIsRefusedEverywhereYamlIsRead) {
         RunBounded(std::string(command) + " " + Quoted(scenario) + " --out " +
                    Quoted((root() / "out").string()));
     EXPECT_EQ(result.exit_code, 1) << command << ": " << result.output;
-    EXPECT_NE(result.output.find(scenario + ":7:10: YAML aliases expand"),
-              std::string::npos)
+    EXPECT_THAT(result.output,
+                HasSubstr(scenario + ":7:10: YAML aliases expand"))
         << command << ": " << result.output;
   }
   // A run directory's scenario.yaml, read by render.
@@ -200,9 +193,8 @@ TEST_F(FileBoundsTest, BillionLaughsIsRefusedEverywhereYamlIsRead) {
   const ProcessResult render = RunBounded(
       "render " + Quoted((root() / "run").string()) + " --still 0.1");
   EXPECT_EQ(render.exit_code, 1) << render.output;
-  EXPECT_NE(render.output.find((root() / "run/scenario.yaml").string() +
-                               ":7:10: YAML aliases expand"),
-            std::string::npos)
+  EXPECT_THAT(render.output, HasSubstr((root() / "run/scenario.yaml").string() +
+                                       ":7:10: YAML aliases expand"))
       << render.output;
 }
 

@@ -1,4 +1,5 @@
 // End-to-end checks of the `hbird` executable (exit codes and messages).
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -14,6 +15,9 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
@@ -67,31 +71,30 @@ TEST_F(HbirdCliTest, MisspelledCommandsAndOptionsGetTheNearestKnownOne) {
             "hbird --help)\n");
   const Result option = RunHbirdShell("run x.yaml --rendr");
   EXPECT_EQ(option.exit_code, 1);
-  EXPECT_NE(option.output.find("run: unknown option '--rendr'; did you mean "
-                               "'--render'?"),
-            std::string::npos)
+  EXPECT_THAT(option.output,
+              HasSubstr("run: unknown option '--rendr'; did you mean "
+                        "'--render'?"))
       << option.output;
   // An option of another subcommand is unknown here: sweep has --resume,
   // run does not; the nearest of run's own is offered only if close.
   const Result other = RunHbirdShell("sweep x.yaml --resme");
-  EXPECT_NE(other.output.find("did you mean '--resume'?"), std::string::npos)
+  EXPECT_THAT(other.output, HasSubstr("did you mean '--resume'?"))
       << other.output;
   // Nothing close: the known words are listed instead of a wild guess.
   const Result far = RunHbirdShell("frobnicate");
-  EXPECT_NE(far.output.find("unknown command 'frobnicate' (expected one of "),
-            std::string::npos)
+  EXPECT_THAT(far.output,
+              HasSubstr("unknown command 'frobnicate' (expected one of "))
       << far.output;
   // Values are not options: a negative number after --set is fine, and a
   // known command with a bad value keeps the parser's own message.
   const Result value = RunHbirdShell("render x --still -1 --jobs=abc");
-  EXPECT_EQ(value.output.find("unknown option"), std::string::npos)
-      << value.output;
+  EXPECT_THAT(value.output, Not(HasSubstr("unknown option"))) << value.output;
 }
 
 TEST_F(HbirdCliTest, VersionPrintsBuildVersion) {
   const Result result = RunHbirdShell("--version");
   EXPECT_EQ(result.exit_code, 0);
-  EXPECT_NE(result.output.find(kVersion), std::string::npos) << result.output;
+  EXPECT_THAT(result.output, HasSubstr(kVersion)) << result.output;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // directory, a rerun or a failed run never destroys earlier results, and
 // bad input (models, cameras, sweep files, sizes) is refused with exit 1
 // before anything is written.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <unistd.h>
@@ -17,21 +18,19 @@
 
 #include "hbird/base/directory_lock.h"
 #include "hbird/plots/png_check.h"
+#include "tests/support/file_text.h"
 #include "tests/support/hbird_process.h"
+#include "tests/support/temp_dir.h"
 
 namespace hbird {
 namespace {
 
+using ::testing::HasSubstr;
+using ::testing::Not;
+
 namespace fs = std::filesystem;
 using testing::HbirdProcess;
 using testing::RunHbirdArgs;
-
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // A YAML double-quoted scalar of any text.
 std::string YamlString(const std::string& text) {
@@ -63,7 +62,7 @@ int CountTrialFiles(const fs::path& directory) {
 }
 
 int SummaryTrials(const fs::path& directory) {
-  const std::string summary = ReadAll(directory / "summary.json");
+  const std::string summary = testing::FileText(directory / "summary.json");
   int count = 0;
   for (std::size_t at = summary.find("\"trial\":"); at != std::string::npos;
        at = summary.find("\"trial\":", at + 1)) {
@@ -75,13 +74,9 @@ int SummaryTrials(const fs::path& directory) {
 class OutputSafetyTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string pattern =
-        (fs::temp_directory_path() / "hbird_safety_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
+    root_ = temp_.path();
     canary_ = root_ / "PWNED";
   }
-  void TearDown() override { fs::remove_all(root_); }
 
   // Every shell-ish way to run `touch CANARY`, plus a gnuplot `system`
   // command after a newline, in one string.
@@ -113,6 +108,7 @@ class OutputSafetyTest : public ::testing::Test {
     }
   }
 
+  ::hbird::testing::TemporaryDirectory temp_{"hbird_safety_"};
   fs::path root_;
   fs::path canary_;
 };
@@ -136,7 +132,7 @@ TEST_F(OutputSafetyTest, HostileNamesAndPathsNeverReachGnuplotAsCode) {
     EXPECT_EQ(PngDefect((out / png).string()), "") << png;
     EXPECT_GT(fs::file_size(out / png), 5000u) << png;  // something drawn
   }
-  EXPECT_EQ(result.output.find("warning"), std::string::npos) << result.output;
+  EXPECT_THAT(result.output, Not(HasSubstr("warning"))) << result.output;
 }
 
 TEST_F(OutputSafetyTest, HostileSweepLabelsAndPathsNeverReachGnuplotAsCode) {
@@ -161,7 +157,7 @@ TEST_F(OutputSafetyTest, ABusyDirectoryIsRefusedNamingItsHolder) {
                           out.string()})
                 .exit_code,
             0);
-  const std::string summary = ReadAll(out / "summary.json");
+  const std::string summary = testing::FileText(out / "summary.json");
   const fs::path sweep = WriteScenario(
       "busy_sweep", "sweep:\n  grid:\n    perturbation.mass_scale: [1]\n",
       "sweep.yaml");
@@ -176,11 +172,11 @@ TEST_F(OutputSafetyTest, ABusyDirectoryIsRefusedNamingItsHolder) {
                                  out.string()}}) {
     const auto result = RunHbirdArgs(command);
     EXPECT_EQ(result.exit_code, 2) << command[0] << ": " << result.output;
-    EXPECT_NE(result.output.find(holder), std::string::npos) << result.output;
+    EXPECT_THAT(result.output, HasSubstr(holder)) << result.output;
     EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1)
         << result.output;
   }
-  EXPECT_EQ(ReadAll(out / "summary.json"), summary);  // untouched
+  EXPECT_EQ(testing::FileText(out / "summary.json"), summary);  // untouched
   EXPECT_EQ(CountTrialFiles(out), 2);
   EXPECT_FALSE(fs::exists(out / "cases"));
   EXPECT_FALSE(fs::exists(out / "trials_001_vs_002.mp4"));
@@ -204,8 +200,7 @@ TEST_F(OutputSafetyTest, TwoRunsIntoOneDirectoryNeverMixTheirFiles) {
   EXPECT_EQ(SummaryTrials(out), 4);
   EXPECT_EQ(CountTrialFiles(out), 4);
   for (const auto& entry : fs::directory_iterator(out)) {
-    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos)
-        << entry.path();
+    EXPECT_THAT(entry.path().string(), Not(HasSubstr(".tmp"))) << entry.path();
   }
 }
 
@@ -217,10 +212,10 @@ TEST_F(OutputSafetyTest, AFailedRunKeepsAndARerunMovesAsideEarlierResults) {
                 .exit_code,
             0);
   std::ofstream(out / "notes.txt") << "mine\n";
-  const std::string first_summary = ReadAll(out / "summary.json");
+  const std::string first_summary = testing::FileText(out / "summary.json");
 
   // A model without the expected body: bad input, found before any trial.
-  std::string model = ReadAll(ShippedModel());
+  std::string model = testing::FileText(ShippedModel());
   model.replace(model.find("<body name=\"hummingbird\""), 24,
                 "<body name=\"hummingbirb\"");
   std::ofstream(root_ / "bad.xml") << model;
@@ -228,9 +223,9 @@ TEST_F(OutputSafetyTest, AFailedRunKeepsAndARerunMovesAsideEarlierResults) {
       {"run", scenario.string(), "-q", "--out", out.string(), "--set",
        "plant.model_file=" + (root_ / "bad.xml").string()});
   EXPECT_EQ(failed.exit_code, 1) << failed.output;
-  EXPECT_NE(failed.output.find("body named 'hummingbird'"), std::string::npos)
+  EXPECT_THAT(failed.output, HasSubstr("body named 'hummingbird'"))
       << failed.output;
-  EXPECT_EQ(ReadAll(out / "summary.json"), first_summary);
+  EXPECT_EQ(testing::FileText(out / "summary.json"), first_summary);
   EXPECT_EQ(CountTrialFiles(out), 2);
 
   // A rerun with 3 trials: the 2-trial run is kept beside it.
@@ -238,7 +233,7 @@ TEST_F(OutputSafetyTest, AFailedRunKeepsAndARerunMovesAsideEarlierResults) {
                                    "--out", out.string(), "--set", "trials=3"});
   ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
   EXPECT_EQ(CountTrialFiles(out), 3);
-  EXPECT_EQ(ReadAll(out / "notes.txt"), "mine\n");  // not ours: stays
+  EXPECT_EQ(testing::FileText(out / "notes.txt"), "mine\n");  // not ours: stays
   std::vector<fs::path> kept;
   for (const auto& entry : fs::directory_iterator(root_)) {
     if (entry.path().filename().string().starts_with("results.prev-")) {
@@ -246,10 +241,9 @@ TEST_F(OutputSafetyTest, AFailedRunKeepsAndARerunMovesAsideEarlierResults) {
     }
   }
   ASSERT_EQ(kept.size(), 1u) << rerun.output;
-  EXPECT_EQ(ReadAll(kept[0] / "summary.json"), first_summary);
+  EXPECT_EQ(testing::FileText(kept[0] / "summary.json"), first_summary);
   EXPECT_EQ(CountTrialFiles(kept[0]), 2);
-  EXPECT_NE(rerun.output.find(kept[0].string()), std::string::npos)
-      << rerun.output;
+  EXPECT_THAT(rerun.output, HasSubstr(kept[0].string())) << rerun.output;
 }
 
 TEST_F(OutputSafetyTest, SweepResumeKeepsItsCasesAndARerunMovesThemAside) {
@@ -260,13 +254,13 @@ TEST_F(OutputSafetyTest, SweepResumeKeepsItsCasesAndARerunMovesThemAside) {
                           "--shard", "1/2"})
                 .exit_code,
             0);
-  const std::string case0 = ReadAll(out / "cases/case_00000.json");
+  const std::string case0 = testing::FileText(out / "cases/case_00000.json");
   const auto resumed = RunHbirdArgs(
       {"sweep", sweep.string(), "--resume", "--out", out.string()});
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
-  EXPECT_NE(resumed.output.find("1 to run, 1 already done"), std::string::npos)
+  EXPECT_THAT(resumed.output, HasSubstr("1 to run, 1 already done"))
       << resumed.output;
-  EXPECT_EQ(ReadAll(out / "cases/case_00000.json"), case0);
+  EXPECT_EQ(testing::FileText(out / "cases/case_00000.json"), case0);
   EXPECT_TRUE(fs::exists(out / "cases/case_00001.json"));
   for (const auto& entry : fs::directory_iterator(root_)) {
     EXPECT_FALSE(entry.path().filename().string().starts_with("sweep.prev-"));
@@ -278,7 +272,8 @@ TEST_F(OutputSafetyTest, SweepResumeKeepsItsCasesAndARerunMovesThemAside) {
   for (const auto& entry : fs::directory_iterator(root_)) {
     if (entry.path().filename().string().starts_with("sweep.prev-")) {
       ++kept;
-      EXPECT_EQ(ReadAll(entry.path() / "cases/case_00000.json"), case0);
+      EXPECT_EQ(testing::FileText(entry.path() / "cases/case_00000.json"),
+                case0);
     }
   }
   EXPECT_EQ(kept, 1);
@@ -294,16 +289,16 @@ TEST_F(OutputSafetyTest, RunWithoutTimeSeriesStillDrawsConvergence) {
   EXPECT_EQ(PngDefect((out / "convergence.png").string()), "");
   EXPECT_FALSE(fs::exists(out / "tracking.png"));
   EXPECT_FALSE(fs::exists(out / "input.png"));
-  EXPECT_NE(result.output.find("note: tracking.png and input.png skipped"),
-            std::string::npos)
+  EXPECT_THAT(result.output,
+              HasSubstr("note: tracking.png and input.png skipped"))
       << result.output;
-  EXPECT_EQ(result.output.find("warning"), std::string::npos) << result.output;
+  EXPECT_THAT(result.output, Not(HasSubstr("warning"))) << result.output;
 }
 
 // --- validate goes as deep as run and sweep ------------------------------
 
 TEST_F(OutputSafetyTest, ValidateAndRunRefuseABadModelWithExitOne) {
-  std::string model = ReadAll(ShippedModel());
+  std::string model = testing::FileText(ShippedModel());
   model.replace(model.find("<body name=\"hummingbird\""), 24,
                 "<body name=\"hummingbirb\"");
   std::ofstream(root_ / "bad.xml") << model;
@@ -315,8 +310,7 @@ TEST_F(OutputSafetyTest, ValidateAndRunRefuseABadModelWithExitOne) {
   const auto validate =
       RunHbirdArgs({"validate", scenario.string(), "--set", set});
   EXPECT_EQ(validate.exit_code, 1) << validate.output;
-  EXPECT_NE(validate.output.find("no body named 'hummingbird'"),
-            std::string::npos)
+  EXPECT_THAT(validate.output, HasSubstr("no body named 'hummingbird'"))
       << validate.output;
   EXPECT_FALSE(fs::exists(root_ / "x/summary.json"));
 }
@@ -326,16 +320,15 @@ TEST_F(OutputSafetyTest, ValidateChecksTheCameraAndReportsLawWarnings) {
   const auto camera = RunHbirdArgs(
       {"validate", scenario.string(), "--set", "render.camera=nosuch"});
   EXPECT_EQ(camera.exit_code, 1) << camera.output;
-  EXPECT_NE(camera.output.find("render.camera: no camera 'nosuch'"),
-            std::string::npos)
+  EXPECT_THAT(camera.output, HasSubstr("render.camera: no camera 'nosuch'"))
       << camera.output;
   const auto warned = RunHbirdArgs({"validate", scenario.string(), "--set",
                                     "law={name: gradient, settings: {beta: "
                                     "1.0e+9}}"});
   EXPECT_EQ(warned.exit_code, 0) << warned.output;
-  EXPECT_NE(warned.output.find("warning: " + scenario.string() +
-                               ": gradient: beta = 1e+09 is at or above"),
-            std::string::npos)
+  EXPECT_THAT(warned.output,
+              HasSubstr("warning: " + scenario.string() +
+                        ": gradient: beta = 1e+09 is at or above"))
       << warned.output;
 }
 
@@ -344,8 +337,7 @@ TEST_F(OutputSafetyTest, ValidateExpandsSweepsAndRunRefusesThem) {
       "typo", "sweep:\n  grid:\n    perturbation.mass_scael: [0.9, 1.1]\n");
   const auto validate = RunHbirdArgs({"validate", sweep.string()});
   EXPECT_EQ(validate.exit_code, 1) << validate.output;
-  EXPECT_NE(validate.output.find("mass_scael"), std::string::npos)
-      << validate.output;
+  EXPECT_THAT(validate.output, HasSubstr("mass_scael")) << validate.output;
   const fs::path count = WriteScenario(
       "count",
       "sweep:\n  grid:\n    perturbation.mass_scale: {logspace: [0.5, 2, "
@@ -365,11 +357,11 @@ TEST_F(OutputSafetyTest, ValidateExpandsSweepsAndRunRefusesThem) {
       "good.yaml");
   const auto ok = RunHbirdArgs({"validate", good.string()});
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
-  EXPECT_NE(ok.output.find("sweep of 2 cases"), std::string::npos) << ok.output;
+  EXPECT_THAT(ok.output, HasSubstr("sweep of 2 cases")) << ok.output;
   const auto run = RunHbirdArgs(
       {"run", good.string(), "-q", "--out", (root_ / "r").string()});
   EXPECT_EQ(run.exit_code, 1) << run.output;
-  EXPECT_NE(run.output.find("hbird sweep"), std::string::npos) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("hbird sweep")) << run.output;
   EXPECT_FALSE(fs::exists(root_ / "r"));
 }
 
@@ -390,7 +382,7 @@ TEST_F(OutputSafetyTest, SizesThatWouldOverflowOrExhaustMemoryAreRefused) {
       }
       const auto result = RunHbirdArgs(args);
       EXPECT_EQ(result.exit_code, 1) << set << ": " << result.output;
-      EXPECT_NE(result.output.find(expected), std::string::npos)
+      EXPECT_THAT(result.output, HasSubstr(expected))
           << set << ": " << result.output;
       EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1)
           << result.output;

@@ -3,6 +3,7 @@
 // and for the paper-faithful ones.
 #include "hbird/cli/paper_report.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -16,6 +17,8 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
@@ -115,8 +118,7 @@ TEST_F(PaperReportTest, CsvHoldsThePaperFaithfulAndFastSideBySide) {
       }
     }
   }
-  EXPECT_NE(markdown_->str().find("| 16 | 0.0630"), std::string::npos)
-      << markdown_->str();
+  EXPECT_THAT(markdown_->str(), HasSubstr("| 16 | 0.0630")) << markdown_->str();
 }
 
 // The targets for the paper-faithful scenarios: Table 3's pitch

@@ -1,6 +1,7 @@
 // Law plugins through the `hbird` executable: --plugin, a scenario's
 // plugins: list, provenance, and the exit code and single error line of
 // every failure, with the outputs already written kept whole.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <sys/wait.h>
@@ -16,9 +17,13 @@
 #include "hbird/base/sha256.h"
 #include "tests/support/file_text.h"
 #include "tests/support/hbird_process.h"
+#include "tests/support/temp_dir.h"
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
@@ -39,14 +44,10 @@ int ErrorLines(const std::string& text) {
 class PluginCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string pattern =
-        (fs::temp_directory_path() / "hbird_plugin_cli_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
+    root_ = temp_.path();
     fs::create_directories(root_ / "lib");
     fs::copy_file(HBIRD_TEST_LAWS_PLUGIN, root_ / "lib/laws.so");
   }
-  void TearDown() override { fs::remove_all(root_); }
 
   // A 1 s, 4-trial scenario on the shipped model using `law`.
   std::string Scenario(const std::string& name, const std::string& law,
@@ -65,6 +66,7 @@ class PluginCliTest : public ::testing::Test {
     return path;
   }
 
+  ::hbird::testing::TemporaryDirectory temp_{"hbird_plugin_cli_"};
   fs::path root_;
 };
 
@@ -72,16 +74,16 @@ TEST_F(PluginCliTest, LawsListsPluginLawsWithTheirSettings) {
   const Result result =
       RunHbirdShell("laws --plugin '" + (root_ / "lib/laws.so").string() + "'");
   EXPECT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_NE(result.output.find("test-gradient: u += beta G^T e through the "
-                               "plugin boundary's operators  [plugin " +
-                               (root_ / "lib/laws.so").string() + "]"),
-            std::string::npos)
+  EXPECT_THAT(result.output,
+              HasSubstr("test-gradient: u += beta G^T e through the "
+                        "plugin boundary's operators  [plugin " +
+                        (root_ / "lib/laws.so").string() + "]"))
       << result.output;
-  EXPECT_NE(result.output.find("    beta                 default 0.5        "
-                               "step size, (N m / rad)^2"),
-            std::string::npos)
+  EXPECT_THAT(result.output,
+              HasSubstr("    beta                 default 0.5        "
+                        "step size, (N m / rad)^2"))
       << result.output;
-  EXPECT_NE(result.output.find("norm-optimal: "), std::string::npos);
+  EXPECT_THAT(result.output, HasSubstr("norm-optimal: "));
 }
 
 // plugins: is relative to the scenario file; the run records the file's
@@ -144,9 +146,9 @@ TEST_F(PluginCliTest, ASweepRunsAPluginLawInEveryCase) {
     EXPECT_FALSE(row["predicted"].contains("final_ratio")) << row.dump();
     EXPECT_FALSE(row.contains("agree")) << row.dump();
   }
-  EXPECT_NE(result.output.find("no predicted columns for 2 case(s): law "
-                               "'test-gradient' does not declare itself"),
-            std::string::npos)
+  EXPECT_THAT(result.output,
+              HasSubstr("no predicted columns for 2 case(s): law "
+                        "'test-gradient' does not declare itself"))
       << result.output;
 }
 
@@ -166,9 +168,9 @@ TEST_F(PluginCliTest, BadPluginArgumentsExitOneWithOneLine) {
   const Result abi = RunHbirdShell(
       "laws --plugin '" + std::string(HBIRD_TEST_ABI_MISMATCH_PLUGIN) + "'");
   EXPECT_EQ(abi.exit_code, 1);
-  EXPECT_NE(abi.output.find("plugin ABI version 3, but this hbird loads "
-                            "versions 1 to 2"),
-            std::string::npos)
+  EXPECT_THAT(abi.output,
+              HasSubstr("plugin ABI version 3, but this hbird loads "
+                        "versions 1 to 2"))
       << abi.output;
 }
 
@@ -210,10 +212,10 @@ TEST_F(PluginCliTest, FailingPluginUpdateExitsTwoKeepingFinishedTrials) {
         out.string() + "'");
     EXPECT_EQ(result.exit_code, 2) << result.output;
     EXPECT_EQ(ErrorLines(result.output), 1) << result.output;
-    EXPECT_NE(result.output.find("hbird: error: plugin law 'test-faulty' (" +
-                                 (root_ / "lib/laws.so").string() +
-                                 "): update after trial 2 "),
-              std::string::npos)
+    EXPECT_THAT(result.output,
+                HasSubstr("hbird: error: plugin law 'test-faulty' (" +
+                          (root_ / "lib/laws.so").string() +
+                          "): update after trial 2 "))
         << result.output;
     const nlohmann::json summary =
         nlohmann::json::parse(FileText(out / "summary.json"));
@@ -248,14 +250,14 @@ TEST_F(PluginCliTest, LawsListsAPluginLawInTheShapeOfABuiltIn) {
   const Result result = RunHbirdShell("laws --plugin '" + plugin + "'");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const std::string built_in = LineStarting(result.output, "norm-optimal: ");
-  ASSERT_NE(built_in.find("  (also: NO-ILC)"), std::string::npos) << built_in;
+  ASSERT_THAT(built_in, HasSubstr("  (also: NO-ILC)")) << built_in;
   EXPECT_EQ(LineStarting(result.output, "test-p-type: "),
             "test-p-type: u += gain e or gain G^T e, a choice and an alias"
             "  (also: TEST-P)  [plugin " +
                 plugin + "]");
   const std::string solver = LineStarting(result.output, "    solver ");
-  ASSERT_NE(solver.find("default dense      "), std::string::npos) << solver;
-  ASSERT_NE(solver.find(" (one of dense | riccati)"), std::string::npos);
+  ASSERT_THAT(solver, HasSubstr("default dense      ")) << solver;
+  ASSERT_THAT(solver, HasSubstr(" (one of dense | riccati)"));
   EXPECT_EQ(LineStarting(result.output, "    signal "),
             "    signal               default adjoint    error: u += gain e; "
             "adjoint: u += gain G^T e (one of error | adjoint)");
@@ -285,10 +287,9 @@ TEST_F(PluginCliTest, AliasAndChoiceWordWorkInAScenario) {
   EXPECT_EQ(by_alias, by_name);
   EXPECT_NE(by_alias, adjoint);
   const std::string resolved = FileText(root_ / "alias/scenario.yaml");
-  EXPECT_NE(resolved.find("name: \"test-p-type\""), std::string::npos)
-      << resolved;
-  EXPECT_EQ(resolved.find("TEST-P"), std::string::npos) << resolved;
-  EXPECT_NE(resolved.find("signal: error"), std::string::npos) << resolved;
+  EXPECT_THAT(resolved, HasSubstr("name: \"test-p-type\"")) << resolved;
+  EXPECT_THAT(resolved, Not(HasSubstr("TEST-P"))) << resolved;
+  EXPECT_THAT(resolved, HasSubstr("signal: error")) << resolved;
   const Result again =
       RunHbirdShell("run '" + (root_ / "alias/scenario.yaml").string() +
                     "' --allow-plugins -q --no-plots --out '" +
@@ -328,8 +329,7 @@ TEST_F(PluginCliTest, WrongChoiceWordIsTheBuiltInError) {
            {"'riccati'", "'error'"}}) {
     expected = Replaced(expected, from, to);
   }
-  EXPECT_NE(built_in.output.find("expected one of dense, riccati"),
-            std::string::npos)
+  EXPECT_THAT(built_in.output, HasSubstr("expected one of dense, riccati"))
       << built_in.output;
   EXPECT_EQ(plugin.output, expected);
 }
@@ -342,16 +342,15 @@ TEST_F(PluginCliTest, ValidateNotesALawOfUndeclaredForm) {
   const Result result =
       RunHbirdShell("validate --allow-plugins '" + scenario + "'");
   EXPECT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_NE(result.output.find(
-                "  no contraction prediction: law 'test-q-filtered' does not "
+  EXPECT_THAT(
+      result.output,
+      HasSubstr("  no contraction prediction: law 'test-q-filtered' does not "
                 "declare itself a fixed linear map u_(k+1) = u_k + L e_k, so "
-                "it is not predicted as one\n"),
-            std::string::npos)
+                "it is not predicted as one\n"))
       << result.output;
-  EXPECT_EQ(result.output.find("predicted on the nominal model"),
-            std::string::npos)
+  EXPECT_THAT(result.output, Not(HasSubstr("predicted on the nominal model")))
       << result.output;
-  EXPECT_EQ(result.output.find("warning"), std::string::npos) << result.output;
+  EXPECT_THAT(result.output, Not(HasSubstr("warning"))) << result.output;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // given by --plugin. The fixture plugin's constructor appends to a marker
 // file, so each test sees whether the library was opened at all: without
 // consent the marker must not exist, with consent it must.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
@@ -18,6 +19,8 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
@@ -105,9 +108,8 @@ TEST_F(PluginConsentTest, NoEntryIsOpenedWhenALaterOneIsRefused) {
       "validate --plugin " + Arg((root() / "lib/laws.so").string()) + " " +
       Arg(scenario));
   EXPECT_EQ(result.exit_code, 1) << result.output;
-  EXPECT_NE(result.output.find("plugins[1]: " + library().string() +
-                               ": this file names a law plugin"),
-            std::string::npos)
+  EXPECT_THAT(result.output, HasSubstr("plugins[1]: " + library().string() +
+                                       ": this file names a law plugin"))
       << result.output;
   EXPECT_FALSE(Opened());
 }
@@ -138,10 +140,9 @@ TEST_F(PluginConsentTest, SetPluginsNeedsConsentToo) {
   const ProcessResult refused =
       RunHbirdShell("validate " + Arg(scenario) + " --set " + Arg(assignment));
   EXPECT_EQ(refused.exit_code, 1) << refused.output;
-  EXPECT_NE(refused.output.find("--set " + assignment), std::string::npos)
+  EXPECT_THAT(refused.output, HasSubstr("--set " + assignment))
       << refused.output;
-  EXPECT_NE(refused.output.find("not opened without your consent"),
-            std::string::npos)
+  EXPECT_THAT(refused.output, HasSubstr("not opened without your consent"))
       << refused.output;
   EXPECT_FALSE(Opened());
   const ProcessResult allowed =
@@ -163,8 +164,7 @@ TEST_F(PluginConsentTest, ASweepGridOverPluginsIsRefusedWithoutConsent) {
   const ProcessResult refused =
       RunHbirdShell("sweep " + Arg(scenario) + " -q --out " + Arg(out));
   EXPECT_NE(refused.exit_code, 0) << refused.output;
-  EXPECT_NE(refused.output.find("not opened without your consent"),
-            std::string::npos)
+  EXPECT_THAT(refused.output, HasSubstr("not opened without your consent"))
       << refused.output;
   EXPECT_FALSE(Opened());
   const ProcessResult allowed =
@@ -193,12 +193,10 @@ TEST_F(PluginConsentTest, RenderOfARunDirectoryNeedsConsent) {
   const ProcessResult refused = RunHbirdShell(
       "render " + Arg(run.string()) + " --still 0.5 --out " + Arg(still));
   EXPECT_EQ(refused.exit_code, 1) << refused.output;
-  EXPECT_NE(refused.output.find((run / "scenario.yaml").string()),
-            std::string::npos)
+  EXPECT_THAT(refused.output, HasSubstr((run / "scenario.yaml").string()))
       << refused.output;
-  EXPECT_NE(refused.output.find(library().string() +
-                                ": this file names a law plugin"),
-            std::string::npos)
+  EXPECT_THAT(refused.output,
+              HasSubstr(library().string() + ": this file names a law plugin"))
       << refused.output;
   EXPECT_FALSE(Opened());
   EXPECT_FALSE(fs::exists(still));

@@ -4,6 +4,7 @@
 #include "hbird/cli/render_command.h"
 
 #include <fmt/format.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
@@ -24,6 +25,8 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
@@ -81,8 +84,8 @@ TEST_F(RenderCommandTest, TrialCsvReadsBackAsWritten) {
 TEST_F(RenderCommandTest, DefaultIsFirstAndLastTrialSideBySide) {
   ASSERT_EQ(Render({}), kExitOk) << err_.str();
   EXPECT_TRUE(fs::is_regular_file(run_ + "/trials_001_vs_003.mp4"));
-  EXPECT_NE(out_.str().find("trials_001_vs_003.mp4 (15 frames, 96x64, 30 fps"),
-            std::string::npos)
+  EXPECT_THAT(out_.str(),
+              HasSubstr("trials_001_vs_003.mp4 (15 frames, 96x64, 30 fps"))
       << out_.str();
   EXPECT_EQ(err_.str(), "");
 }
@@ -120,13 +123,13 @@ TEST_F(RenderCommandTest, BadOptionsAreOneLineAndExitCodeOne) {
   err_.str("");
   options.trials = "1,2,3";
   EXPECT_EQ(Render(options), kExitBadInput);
-  EXPECT_NE(err_.str().find("layout side-by-side shows 2 trials, got 3"),
-            std::string::npos);
+  EXPECT_THAT(err_.str(),
+              HasSubstr("layout side-by-side shows 2 trials, got 3"));
   err_.str("");
   options = {};
   options.run_directory = (root_ / "nowhere").string();
   EXPECT_EQ(RenderCommand(options, out_, err_), kExitBadInput);
-  EXPECT_NE(err_.str().find("not a directory"), std::string::npos);
+  EXPECT_THAT(err_.str(), HasSubstr("not a directory"));
   const std::string message = err_.str();
   EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1);
 }
@@ -145,7 +148,7 @@ TEST_F(RenderCommandTest, BadTrialFilesModelsAndCamerasAreRefusedAsBadInput) {
     err_.str("");
     EXPECT_EQ(Render(options), kExitBadInput) << expected;
     const std::string message = err_.str();
-    EXPECT_NE(message.find(expected), std::string::npos) << message;
+    EXPECT_THAT(message, HasSubstr(expected)) << message;
     EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
     EXPECT_FALSE(fs::exists(run_ + "/trials_001_vs_003.mp4"));
   };
@@ -187,8 +190,7 @@ TEST_F(RenderCommandTest, StillOutsideTheTrialIsOneLineAndExitCodeOne) {
     EXPECT_EQ(Render(options), kExitBadInput) << time_s;
     const std::string message = err_.str();
     EXPECT_EQ(message.rfind("hbird: error: --still ", 0), 0u) << message;
-    EXPECT_NE(message.find("outside trial 1, which spans [0, 0.5] s"),
-              std::string::npos)
+    EXPECT_THAT(message, HasSubstr("outside trial 1, which spans [0, 0.5] s"))
         << message;
     EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1);
     EXPECT_FALSE(fs::exists(options.output_file));
@@ -298,7 +300,7 @@ TEST(RenderSettingsTest, DefaultsAndRoundTrip) {
       "single}\n");
   EXPECT_EQ(custom.render.trials, (std::vector<int>{2, 5, kLastTrial}));
   const std::string text = EmitResolved(custom);
-  EXPECT_NE(text.find("  trials: [2, 5, last]\n"), std::string::npos);
+  EXPECT_THAT(text, HasSubstr("  trials: [2, 5, last]\n"));
   const Scenario again =
       ParseScenario(text, "/tmp/r.yaml", testing::BuiltinLaws());
   EXPECT_EQ(EmitResolved(again), text);

@@ -2,6 +2,7 @@
 // terminal: run the executable once on a pseudo-terminal and once on a pipe,
 // as a log would capture it.
 #include <fmt/format.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <pty.h>
 #include <stdlib.h>
@@ -22,6 +23,9 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
@@ -124,26 +128,25 @@ TEST_F(RenderProgressTest, ProgressBarOnATerminal) {
   const Captured result = RunHbird({"render", run_}, /*terminal=*/true);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   // Side by side, 0.2 s at 30 fps: one video of 6 frames.
-  EXPECT_NE(result.output.find("6/6 frames"), std::string::npos)
-      << result.output;
-  EXPECT_NE(result.output.find("ETA"), std::string::npos) << result.output;
-  EXPECT_NE(result.output.find("video: "), std::string::npos);
+  EXPECT_THAT(result.output, HasSubstr("6/6 frames")) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("ETA")) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("video: "));
 }
 
 TEST_F(RenderProgressTest, NoProgressTextInAPipe) {
   const Captured result = RunHbird({"render", run_}, /*terminal=*/false);
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_NE(result.output.find("video: "), std::string::npos) << result.output;
-  EXPECT_EQ(result.output.find("frames  "), std::string::npos) << result.output;
-  EXPECT_EQ(result.output.find("ETA"), std::string::npos) << result.output;
-  EXPECT_EQ(result.output.find('\r'), std::string::npos) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("video: ")) << result.output;
+  EXPECT_THAT(result.output, Not(HasSubstr("frames  "))) << result.output;
+  EXPECT_THAT(result.output, Not(HasSubstr("ETA"))) << result.output;
+  EXPECT_THAT(result.output, Not(HasSubstr("\r"))) << result.output;
 }
 
 TEST_F(RenderProgressTest, QuietSilencesTheTerminalBar) {
   const Captured result =
       RunHbird({"render", run_, "--quiet"}, /*terminal=*/true);
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_EQ(result.output.find("ETA"), std::string::npos) << result.output;
+  EXPECT_THAT(result.output, Not(HasSubstr("ETA"))) << result.output;
 }
 
 }  // namespace

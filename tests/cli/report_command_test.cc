@@ -2,6 +2,7 @@
 // table a scenario name selects.
 #include "hbird/cli/report_command.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <unistd.h>
@@ -13,21 +14,19 @@
 
 #include "hbird/base/exit_code.h"
 #include "hbird/cli/paper_report.h"
+#include "tests/support/temp_dir.h"
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
 class ReportCommandTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string pattern =
-        (fs::temp_directory_path() / "hbird_report_cmd_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(root_); }
+  void SetUp() override { root_ = temp_.path(); }
+  ::hbird::testing::TemporaryDirectory temp_{"hbird_report_cmd_"};
   fs::path root_;
   std::ostringstream out_, err_;
 };
@@ -46,7 +45,7 @@ TEST_F(ReportCommandTest, DirectoryWithoutRunFilesIsExitOneAndWritesNothing) {
   std::ofstream(root_ / "plain/notes.txt") << "mine\n";
   EXPECT_EQ(ReportCommand({(root_ / "plain").string(), true, {}}, out_, err_),
             kExitBadInput);
-  EXPECT_NE(err_.str().find("not a run or sweep directory"), std::string::npos);
+  EXPECT_THAT(err_.str(), HasSubstr("not a run or sweep directory"));
   const std::string message = err_.str();
   EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1);
   EXPECT_FALSE(fs::exists(root_ / "plain/report.html"));

@@ -5,6 +5,7 @@
 // hbird's names; a write that fails exits non-zero and leaves no older file
 // that could be taken for the new one; a trial MuJoCo warned about is
 // divergence.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <unistd.h>
@@ -19,20 +20,18 @@
 
 #include "hbird/base/directory_lock.h"
 #include "hbird/output/previous_results.h"
+#include "tests/support/file_text.h"
 #include "tests/support/hbird_process.h"
+#include "tests/support/temp_dir.h"
 
 namespace hbird {
 namespace {
 
+using ::testing::HasSubstr;
+using ::testing::Not;
+
 namespace fs = std::filesystem;
 using testing::RunHbirdArgs;
-
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::size_t Lines(const std::string& text) {
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
@@ -41,10 +40,7 @@ std::size_t Lines(const std::string& text) {
 class ResultsOneRunTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string pattern =
-        (fs::temp_directory_path() / "hbird_one_run_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
+    root_ = temp_.path();
     out_ = root_ / "run";
     scenario_ = root_ / "s.yaml";
     std::ofstream(scenario_)
@@ -54,7 +50,6 @@ class ResultsOneRunTest : public ::testing::Test {
     victim_ = root_ / "victim";
     std::ofstream(victim_) << "precious\n";
   }
-  void TearDown() override { fs::remove_all(root_); }
 
   std::vector<fs::path> PrevDirectories() const {
     std::vector<fs::path> found;
@@ -73,6 +68,7 @@ class ResultsOneRunTest : public ::testing::Test {
     return args;
   }
 
+  ::hbird::testing::TemporaryDirectory temp_{"hbird_one_run_"};
   fs::path root_, out_, scenario_, victim_;
 };
 
@@ -105,7 +101,7 @@ TEST_F(ResultsOneRunTest, ARerunMovesAsideEverythingTheEarlierRunWrote) {
   std::ofstream(out_ / ".hbird-work-Ab12Cd" / "video.mp4") << "half";
   std::ofstream(out_ / "notes.txt") << "mine\n";
   std::ofstream(out_ / "my_report.html") << "mine\n";
-  const std::string first_report = ReadAll(out_ / "report.html");
+  const std::string first_report = testing::FileText(out_ / "report.html");
 
   // Without plots, without --mat: nothing of the first run may stay.
   result = RunHbirdArgs(Run({"--no-plots", "--set", "trials=1"}));
@@ -116,7 +112,7 @@ TEST_F(ResultsOneRunTest, ARerunMovesAsideEverythingTheEarlierRunWrote) {
     if (name == kLockFileName) continue;
     EXPECT_TRUE(fs::exists(kept[0] / name)) << name << " not kept";
   }
-  EXPECT_EQ(ReadAll(kept[0] / "report.html"), first_report);
+  EXPECT_EQ(testing::FileText(kept[0] / "report.html"), first_report);
   EXPECT_TRUE(fs::exists(kept[0] / "report.html.tmp.99999.0123456789abcdef"));
   EXPECT_TRUE(fs::exists(kept[0] / ".hbird-work-Ab12Cd" / "video.mp4"));
   for (const char* name :
@@ -127,30 +123,30 @@ TEST_F(ResultsOneRunTest, ARerunMovesAsideEverythingTheEarlierRunWrote) {
   }
   // The rerun's own report describes one trial.
   ASSERT_TRUE(fs::exists(out_ / "report.html"));
-  EXPECT_NE(ReadAll(out_ / "report.html"), first_report);
+  EXPECT_NE(testing::FileText(out_ / "report.html"), first_report);
   // The user's files stay, and are not copied aside.
-  EXPECT_EQ(ReadAll(out_ / "notes.txt"), "mine\n");
-  EXPECT_EQ(ReadAll(out_ / "my_report.html"), "mine\n");
+  EXPECT_EQ(testing::FileText(out_ / "notes.txt"), "mine\n");
+  EXPECT_EQ(testing::FileText(out_ / "my_report.html"), "mine\n");
   EXPECT_FALSE(fs::exists(kept[0] / "notes.txt"));
 }
 
 TEST_F(ResultsOneRunTest, ReportAndMatTakeTheDirectoryLock) {
   ASSERT_EQ(RunHbirdArgs(Run({"--no-plots"})).exit_code, 0);
   ASSERT_FALSE(fs::exists(out_ / "run.mat"));
-  const std::string report = ReadAll(out_ / "report.html");
+  const std::string report = testing::FileText(out_ / "report.html");
   // This test process holds the directory, as a running hbird would.
   const DirectoryLock held(out_.string());
   const std::string holder = "in use by pid " + std::to_string(getpid());
   const auto result = RunHbirdArgs({"report", out_.string(), "--mat"});
   EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_NE(result.output.find(holder), std::string::npos) << result.output;
+  EXPECT_THAT(result.output, HasSubstr(holder)) << result.output;
   EXPECT_EQ(Lines(result.output), 1u) << result.output;
   EXPECT_FALSE(fs::exists(out_ / "run.mat"));
-  EXPECT_EQ(ReadAll(out_ / "report.html"), report);
+  EXPECT_EQ(testing::FileText(out_ / "report.html"), report);
   for (const auto& entry : fs::directory_iterator(out_)) {
     const std::string name = entry.path().filename().string();
-    EXPECT_EQ(name.find(".hbird-work-"), std::string::npos) << name;
-    EXPECT_EQ(name.find(".partial"), std::string::npos) << name;
+    EXPECT_THAT(name, Not(HasSubstr(".hbird-work-"))) << name;
+    EXPECT_THAT(name, Not(HasSubstr(".partial"))) << name;
   }
 }
 
@@ -166,11 +162,10 @@ TEST_F(ResultsOneRunTest, NothingIsWrittenThroughALinkPlantedInARunDirectory) {
     const std::size_t error = result.output.find("hbird: error: ");
     ASSERT_NE(error, std::string::npos) << result.output;
     EXPECT_EQ(Lines(result.output.substr(error)), 1u) << result.output;
-    EXPECT_NE(result.output.find("'" + (out_ / name).string() +
-                                 "': it is a symbolic link"),
-              std::string::npos)
+    EXPECT_THAT(result.output, HasSubstr("'" + (out_ / name).string() +
+                                         "': it is a symbolic link"))
         << result.output;
-    EXPECT_EQ(ReadAll(victim_), "precious\n");
+    EXPECT_EQ(testing::FileText(victim_), "precious\n");
     EXPECT_TRUE(fs::is_symlink(fs::symlink_status(out_ / name)));
     fs::remove(out_ / name);
   }
@@ -180,10 +175,9 @@ TEST_F(ResultsOneRunTest, NothingIsWrittenThroughALinkPlantedInARunDirectory) {
   fs::create_hard_link(victim_, out_ / kLockFileName);
   const auto result = RunHbirdArgs(Run({"--no-plots"}));
   EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_NE(result.output.find("not a plain file of its own"),
-            std::string::npos)
+  EXPECT_THAT(result.output, HasSubstr("not a plain file of its own"))
       << result.output;
-  EXPECT_EQ(ReadAll(victim_), "precious\n");
+  EXPECT_EQ(testing::FileText(victim_), "precious\n");
 }
 
 // `hbird ARGUMENTS` whose writes fail with EFBIG past `kib` KiB per file
@@ -220,14 +214,12 @@ TEST_F(ResultsOneRunTest, AFailedWriteExitsNonZeroAndLeavesNoOlderFile) {
       kLimitKib, "run '" + scenario_.string() + "' -q --no-plots --set " +
                      "output.time_series=false --out '" + out_.string() + "'");
   EXPECT_EQ(rerun.exit_code, 2) << rerun.output;
-  EXPECT_NE(rerun.output.find("report.html"), std::string::npos)
-      << rerun.output;
-  EXPECT_NE(rerun.output.find("File too large"), std::string::npos)
-      << rerun.output;
+  EXPECT_THAT(rerun.output, HasSubstr("report.html")) << rerun.output;
+  EXPECT_THAT(rerun.output, HasSubstr("File too large")) << rerun.output;
   // The new run's results are there and whole; no report, .mat or trial
   // file of the earlier run beside them (they are in the .prev directory).
-  const std::string summary = ReadAll(out_ / "summary.json");
-  EXPECT_NE(summary.find("\"finished\": true"), std::string::npos) << summary;
+  const std::string summary = testing::FileText(out_ / "summary.json");
+  EXPECT_THAT(summary, HasSubstr("\"finished\": true")) << summary;
   EXPECT_LT(summary.size(), kLimitKib * 1024u);
   EXPECT_FALSE(fs::exists(out_ / "trial_001.csv"));
   EXPECT_FALSE(fs::exists(out_ / "report.html"));
@@ -236,22 +228,21 @@ TEST_F(ResultsOneRunTest, AFailedWriteExitsNonZeroAndLeavesNoOlderFile) {
   EXPECT_TRUE(fs::exists(PrevDirectories()[0] / "report.html"));
   for (const auto& entry : fs::directory_iterator(out_)) {
     const std::string name = entry.path().filename().string();
-    EXPECT_EQ(name.find(".tmp"), std::string::npos) << name;
-    EXPECT_EQ(name.find(".hbird-"), std::string::npos) << name;
+    EXPECT_THAT(name, Not(HasSubstr(".tmp"))) << name;
+    EXPECT_THAT(name, Not(HasSubstr(".hbird-"))) << name;
   }
 
   // `hbird report` on a directory whose report is older: the failed
   // rewrite keeps it as report.html.stale, never as report.html.
   ASSERT_EQ(RunHbirdArgs({"report", out_.string()}).exit_code, 0);
-  const std::string older = ReadAll(out_ / "report.html");
+  const std::string older = testing::FileText(out_ / "report.html");
   const testing::ProcessResult failed =
       RunWithFileSizeLimit(1, "report '" + out_.string() + "'");
   EXPECT_EQ(failed.exit_code, 2) << failed.output;
   EXPECT_EQ(Lines(failed.output), 1u) << failed.output;
-  EXPECT_NE(failed.output.find("report.html.stale"), std::string::npos)
-      << failed.output;
+  EXPECT_THAT(failed.output, HasSubstr("report.html.stale")) << failed.output;
   EXPECT_FALSE(fs::exists(out_ / "report.html"));
-  EXPECT_EQ(ReadAll(out_ / "report.html.stale"), older);
+  EXPECT_EQ(testing::FileText(out_ / "report.html.stale"), older);
 }
 
 TEST_F(ResultsOneRunTest, ATrialMujocoWarnedAboutIsDivergence) {
@@ -262,7 +253,7 @@ TEST_F(ResultsOneRunTest, ATrialMujocoWarnedAboutIsDivergence) {
                    "/models/hummingbird_stand.xml");
   std::string model((std::istreambuf_iterator<char>(in)), {});
   const std::string joint = "type=\"ball\" damping=\"0\"";
-  ASSERT_NE(model.find(joint), std::string::npos);
+  ASSERT_THAT(model, HasSubstr(joint));
   model.replace(model.find(joint), joint.size(),
                 "type=\"ball\" stiffness=\"1e18\" damping=\"0\"");
   std::ofstream(root_ / "stiff.xml") << model;
@@ -273,12 +264,12 @@ TEST_F(ResultsOneRunTest, ATrialMujocoWarnedAboutIsDivergence) {
            // The law's model from the paper's equations, not the spring.
            "controller_model.source=analytic"}));
   EXPECT_EQ(result.exit_code, 3) << result.output;  // kExitDiverged
-  EXPECT_NE(result.output.find("MuJoCo warned mjWARN_"), std::string::npos)
+  EXPECT_THAT(result.output, HasSubstr("MuJoCo warned mjWARN_"))
       << result.output;
-  const std::string summary = ReadAll(out_ / "summary.json");
-  EXPECT_NE(summary.find("\"diverged\": true"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("\"mujoco_warning\""), std::string::npos) << summary;
-  EXPECT_NE(summary.find("\"name\": \"mjWARN_"), std::string::npos) << summary;
+  const std::string summary = testing::FileText(out_ / "summary.json");
+  EXPECT_THAT(summary, HasSubstr("\"diverged\": true")) << summary;
+  EXPECT_THAT(summary, HasSubstr("\"mujoco_warning\"")) << summary;
+  EXPECT_THAT(summary, HasSubstr("\"name\": \"mjWARN_")) << summary;
 }
 
 TEST_F(ResultsOneRunTest, AHugeInitialRateIsRefusedWhenRead) {
@@ -287,9 +278,9 @@ TEST_F(ResultsOneRunTest, AHugeInitialRateIsRefusedWhenRead) {
   const auto result = RunHbirdArgs(
       Run({"--no-plots", "--set", "stand.initial_rate_std_radps=1e300"}));
   EXPECT_EQ(result.exit_code, 1) << result.output;
-  EXPECT_NE(result.output.find("stand.initial_rate_std_radps=1e300: expected "
-                               "a number in [0, 100] rad/s"),
-            std::string::npos)
+  EXPECT_THAT(result.output,
+              HasSubstr("stand.initial_rate_std_radps=1e300: expected "
+                        "a number in [0, 100] rad/s"))
       << result.output;
   EXPECT_FALSE(fs::exists(out_ / "summary.json"));
 }

@@ -5,6 +5,7 @@
 #include "hbird/cli/rig_commands.h"
 
 #include <fmt/format.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -28,6 +29,10 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::AnyOf;
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
@@ -114,9 +119,9 @@ TEST_F(RigCommandsTest, ReplayComparesAMeasuredTrialAndPlotsIt) {
   out_.str("");
   ASSERT_EQ(ReplayCommand(options, testing::BuiltinLaws(), out_, err_), kExitOk)
       << err_.str();
-  EXPECT_NE(out_.str().find("measured - simulated: 2-norm roll 0.000000e+00 "
-                            "pitch 0.000000e+00 yaw 0.000000e+00 rad"),
-            std::string::npos)
+  EXPECT_THAT(out_.str(),
+              HasSubstr("measured - simulated: 2-norm roll 0.000000e+00 "
+                        "pitch 0.000000e+00 yaw 0.000000e+00 rad"))
       << out_.str();
   const std::string plot = Path("sim_1_compare.png");
   EXPECT_EQ(PngDefect(plot), "") << plot;
@@ -124,8 +129,7 @@ TEST_F(RigCommandsTest, ReplayComparesAMeasuredTrialAndPlotsIt) {
   fs::remove(Path("sim_1.csv"));
   EXPECT_EQ(ReplayCommand(options, testing::BuiltinLaws(), out_, err_),
             kExitBadInput);
-  EXPECT_NE(err_.str().find("sim_1_compare.png: the file exists"),
-            std::string::npos)
+  EXPECT_THAT(err_.str(), HasSubstr("sim_1_compare.png: the file exists"))
       << err_.str();
   EXPECT_FALSE(fs::exists(Path("sim_1.csv")));
 }
@@ -135,11 +139,9 @@ TEST_F(RigCommandsTest, RefusesToOverwriteAndToLearnFromAnotherTrial) {
   const std::string first_input = testing::FileText(Path("input_1.csv"));
   // Starting again over the same state, or writing over an input: refused.
   EXPECT_EQ(Learn("", Path("input_1b.csv")), kExitBadInput);
-  EXPECT_NE(err_.str().find("a campaign has started already"),
-            std::string::npos);
+  EXPECT_THAT(err_.str(), HasSubstr("a campaign has started already"));
   EXPECT_EQ(Learn("", Path("input_1.csv")), kExitBadInput);
-  EXPECT_NE(err_.str().find("a campaign has started already"),
-            std::string::npos);
+  EXPECT_THAT(err_.str(), HasSubstr("a campaign has started already"));
   EXPECT_EQ(testing::FileText(Path("input_1.csv")), first_input);
 
   // Trial 1 flown, learnt; then the same log again is the wrong trial (its
@@ -148,16 +150,15 @@ TEST_F(RigCommandsTest, RefusesToOverwriteAndToLearnFromAnotherTrial) {
   ASSERT_EQ(Learn(Path("log_1.csv"), Path("input_2.csv")), kExitOk);
   const std::string state_text = testing::FileText(Path("state.json"));
   EXPECT_EQ(Learn(Path("log_1.csv"), Path("input_3.csv")), kExitBadInput);
-  EXPECT_NE(err_.str().find("already learnt from as trial 1 (the same "
-                            "bytes); give the log of trial 2"),
-            std::string::npos)
+  EXPECT_THAT(err_.str(), HasSubstr("already learnt from as trial 1 (the same "
+                                    "bytes); give the log of trial 2"))
       << err_.str();
   // A copy of it with one more comment line: caught by its torque.
   std::ofstream(Path("log_1b.csv")) << "# copied\n"
                                     << testing::FileText(Path("log_1.csv"));
   EXPECT_EQ(Learn(Path("log_1b.csv"), Path("input_3.csv")), kExitBadInput);
-  EXPECT_NE(err_.str().find("differs from the input hbird gave for trial 2"),
-            std::string::npos)
+  EXPECT_THAT(err_.str(),
+              HasSubstr("differs from the input hbird gave for trial 2"))
       << err_.str();
   EXPECT_FALSE(fs::exists(Path("input_3.csv")));
   EXPECT_EQ(testing::FileText(Path("state.json")), state_text);  // untouched
@@ -165,9 +166,8 @@ TEST_F(RigCommandsTest, RefusesToOverwriteAndToLearnFromAnotherTrial) {
   // Learning trial 2 into an existing file of other contents: refused.
   ASSERT_EQ(Replay(Path("input_2.csv"), Path("log_2.csv")), kExitOk);
   EXPECT_EQ(Learn(Path("log_2.csv"), Path("input_1.csv")), kExitBadInput);
-  EXPECT_NE(
-      err_.str().find("--out " + Path("input_1.csv") + ": the file exists"),
-      std::string::npos)
+  EXPECT_THAT(err_.str(),
+              HasSubstr("--out " + Path("input_1.csv") + ": the file exists"))
       << err_.str();
   EXPECT_EQ(testing::FileText(Path("input_1.csv")), first_input);
   EXPECT_EQ(testing::FileText(Path("state.json")), state_text);
@@ -182,7 +182,7 @@ TEST_F(RigCommandsTest, TruncatedLogIsOneLineAndChangesNothing) {
   std::ofstream(Path("cut.csv")) << text;
   const std::string state_text = testing::FileText(Path("state.json"));
   EXPECT_EQ(Learn(Path("cut.csv"), Path("input_2.csv")), kExitBadInput);
-  EXPECT_NE(err_.str().find("expected at least 201 rows"), std::string::npos)
+  EXPECT_THAT(err_.str(), HasSubstr("expected at least 201 rows"))
       << err_.str();
   const std::string message = err_.str();
   EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
@@ -202,8 +202,8 @@ TEST_F(RigCommandsTest, LogCutInsideItsLastCellChangesNothing) {
   std::ofstream(Path("cut.csv")) << text;
   const std::string state_text = testing::FileText(Path("state.json"));
   EXPECT_EQ(Learn(Path("cut.csv"), Path("input_3.csv")), kExitBadInput);
-  EXPECT_NE(err_.str().find(Path("cut.csv") + ":"), std::string::npos);
-  EXPECT_NE(err_.str().find("the last line has no newline"), std::string::npos)
+  EXPECT_THAT(err_.str(), HasSubstr(Path("cut.csv") + ":"));
+  EXPECT_THAT(err_.str(), HasSubstr("the last line has no newline"))
       << err_.str();
   const std::string message = err_.str();
   EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
@@ -221,9 +221,9 @@ TEST_F(RigCommandsTest, ASecondLearnOnAHeldStateIsRefusedNamingTheHolder) {
     const StateLock holder(Path("state.json"));
     EXPECT_EQ(Learn(Path("log_1.csv"), Path("input_2.csv")),
               kExitRuntimeFailure);
-    EXPECT_NE(err_.str().find(fmt::format("--state {}: in use by pid {} (",
-                                          Path("state.json"), ::getpid())),
-              std::string::npos)
+    EXPECT_THAT(err_.str(),
+                HasSubstr(fmt::format("--state {}: in use by pid {} (",
+                                      Path("state.json"), ::getpid())))
         << err_.str();
     EXPECT_FALSE(fs::exists(Path("input_2.csv")));
     EXPECT_EQ(testing::FileText(Path("state.json")), state_text);
@@ -251,10 +251,8 @@ TEST_F(RigCommandsTest, TwoConcurrentLearnsLeaveOneConsistentPair) {
   const testing::ProcessResult& loser = ra.exit_code == 0 ? rb : ra;
   // Refused either while the winner held the state, or after it, because
   // the log has then been learnt.
-  EXPECT_TRUE(loser.output.find(": in use by ") != std::string::npos ||
-              loser.output.find("already learnt from as trial 1") !=
-                  std::string::npos)
-      << loser.output;
+  EXPECT_THAT(loser.output, AnyOf(HasSubstr(": in use by "),
+                                  HasSubstr("already learnt from as trial 1")));
   const std::string written =
       Path(ra.exit_code == 0 ? "input_2a.csv" : "input_2b.csv");
   EXPECT_FALSE(
@@ -279,7 +277,7 @@ TEST_F(RigCommandsTest, AnInterruptedPairIsCompletedByTheSameCommand) {
   std::ofstream(Path("state.json"), std::ios::trunc) << old_state;  // "died"
   EXPECT_EQ(Learn(Path("log_1.csv"), Path("input_2.csv")), kExitOk)
       << err_.str();
-  EXPECT_NE(err_.str().find("already holds this input"), std::string::npos);
+  EXPECT_THAT(err_.str(), HasSubstr("already holds this input"));
   EXPECT_EQ(testing::FileText(Path("state.json")), new_state);
   EXPECT_EQ(testing::FileText(Path("input_2.csv")), input);
   // The first call too (no state yet, its zero input written).
@@ -300,7 +298,7 @@ TEST_F(RigCommandsTest, AStateThatIsNotThisCampaignsIsRefusedWithTheKey) {
     WriteLearningState(Path("state.json"), state);
     const std::string text = testing::FileText(Path("state.json"));
     EXPECT_EQ(Learn(Path("log_2.csv"), Path("input_3.csv")), kExitBadInput);
-    EXPECT_NE(err_.str().find(expected), std::string::npos) << err_.str();
+    EXPECT_THAT(err_.str(), HasSubstr(expected)) << err_.str();
     const std::string message = err_.str();
     EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
     EXPECT_FALSE(fs::exists(Path("input_3.csv")));
@@ -344,11 +342,11 @@ TEST_F(RigCommandsTest, AStateThatIsNotThisCampaignsIsRefusedWithTheKey) {
   text.replace(text.find("\"input_nm\": [") + 13, 0, "1e999,");
   std::ofstream(Path("state.json"), std::ios::trunc) << text;
   EXPECT_EQ(Learn(Path("log_2.csv"), Path("input_3.csv")), kExitBadInput);
-  EXPECT_NE(err_.str().find(Path("state.json") +
-                            ": a number is out of the range of a double"),
-            std::string::npos)
+  EXPECT_THAT(err_.str(),
+              HasSubstr(Path("state.json") +
+                        ": a number is out of the range of a double"))
       << err_.str();
-  EXPECT_EQ(err_.str().find("json.exception"), std::string::npos);
+  EXPECT_THAT(err_.str(), Not(HasSubstr("json.exception")));
 }
 
 TEST_F(RigCommandsTest, EventsAreRefusedByLearnAndReplay) {
@@ -356,9 +354,9 @@ TEST_F(RigCommandsTest, EventsAreRefusedByLearnAndReplay) {
       << "events:\n  - {name: gust, from_trial: 2, set: "
          "{perturbation.mass_scale: 1.1}}\n";
   EXPECT_EQ(Learn("", Path("input_1.csv")), kExitBadInput);
-  EXPECT_NE(err_.str().find(scenario_ +
-                            ": events: hbird learn does not follow events"),
-            std::string::npos)
+  EXPECT_THAT(
+      err_.str(),
+      HasSubstr(scenario_ + ": events: hbird learn does not follow events"))
       << err_.str();
   EXPECT_FALSE(fs::exists(Path("state.json")));
   EXPECT_FALSE(fs::exists(Path("input_1.csv")));
@@ -374,8 +372,8 @@ TEST_F(RigCommandsTest, InputFromLogLearnsFromTheAppliedTorque) {
       << err_.str();
   // A campaign fixed to one source cannot switch.
   EXPECT_EQ(Learn(Path("log_1.csv"), Path("input_2x.csv")), kExitBadInput);
-  EXPECT_NE(err_.str().find("input_from: log there, --input-from commanded"),
-            std::string::npos)
+  EXPECT_THAT(err_.str(),
+              HasSubstr("input_from: log there, --input-from commanded"))
       << err_.str();
 
   const Scenario scenario = LoadScenarioFile(scenario_, testing::BuiltinLaws());
@@ -392,9 +390,9 @@ TEST_F(RigCommandsTest, InputFromLogLearnsFromTheAppliedTorque) {
   // Commanded learning refuses such a log; learning from the log notes it.
   ASSERT_EQ(Learn(Path("log_2.csv"), Path("input_3.csv"), "log"), kExitOk)
       << err_.str();
-  EXPECT_NE(err_.str().find("the applied torque differs from the input given "
-                            "for trial 2 by up to"),
-            std::string::npos)
+  EXPECT_THAT(err_.str(),
+              HasSubstr("the applied torque differs from the input given "
+                        "for trial 2 by up to"))
       << err_.str();
 
   // Independently: the law (memoryless here: fixed Q) updated from the

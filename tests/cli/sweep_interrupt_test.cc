@@ -3,6 +3,7 @@
 // that command then runs only the rest. Its stderr goes to a file, as a
 // log would capture it: no progress bar is drawn there.
 #include <fmt/format.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -18,6 +19,9 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
@@ -65,32 +69,31 @@ TEST_F(SweepInterruptTest, SigintStopsBetweenCasesAndTheResumeLineFinishes) {
   const int finished = CaseFiles(out / "cases");
   if (finished == kCases) GTEST_SKIP() << "the sweep finished before SIGINT";
   EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_NE(result.output.find("hbird: SIGINT: no new case starts"),
-            std::string::npos)
+  EXPECT_THAT(result.output, HasSubstr("hbird: SIGINT: no new case starts"))
       << result.output;
   std::vector<std::string> resume = {HBIRD_TEST_BINARY};
   resume.insert(resume.end(), arguments.begin(), arguments.end());
   resume.push_back("--resume");
-  EXPECT_NE(result.output.find(fmt::format(
-                "hbird: error: sweep interrupted by SIGINT after {} of {} "
-                "case(s) to run; resume with: {}\n",
-                finished, kCases, ShellCommand(resume))),
-            std::string::npos)
+  EXPECT_THAT(result.output,
+              HasSubstr(fmt::format(
+                  "hbird: error: sweep interrupted by SIGINT after {} of {} "
+                  "case(s) to run; resume with: {}\n",
+                  finished, kCases, ShellCommand(resume))))
       << result.output;
   // The table of the finished cases is written.
   EXPECT_TRUE(fs::exists(out / "sweep.csv"));
   // A log gets plain progress lines, never a bar or a carriage return.
-  EXPECT_NE(result.output.find(" cases ("), std::string::npos) << result.output;
-  EXPECT_EQ(result.output.find('\r'), std::string::npos);
-  EXPECT_EQ(result.output.find("[#"), std::string::npos) << result.output;
+  EXPECT_THAT(result.output, HasSubstr(" cases (")) << result.output;
+  EXPECT_THAT(result.output, Not(HasSubstr("\r")));
+  EXPECT_THAT(result.output, Not(HasSubstr("[#"))) << result.output;
 
   // The printed command (without the program) resumes: only the rest run.
   const testing::ProcessResult resumed = testing::RunHbirdArgs(
       std::vector<std::string>(resume.begin() + 1, resume.end()));
   EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
-  EXPECT_NE(resumed.output.find(fmt::format("{} to run, {} already done",
-                                            kCases - finished, finished)),
-            std::string::npos)
+  EXPECT_THAT(resumed.output,
+              HasSubstr(fmt::format("{} to run, {} already done",
+                                    kCases - finished, finished)))
       << resumed.output;
   EXPECT_EQ(CaseFiles(out / "cases"), kCases);
 }

@@ -2,6 +2,7 @@
 // simulated by hbird itself, so the true values are known), says "not
 // identifiable" for a parameter that has no effect, and refuses bad fit
 // files with one line naming the key.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,6 +23,9 @@
 namespace hbird {
 namespace {
 
+using ::testing::HasSubstr;
+using ::testing::Not;
+
 namespace fs = std::filesystem;
 
 constexpr double kTrueR = 0.5;       // 1 / (N m)^2
@@ -30,18 +34,9 @@ constexpr double kTrueGrowth = 1.6;  // Q_{k+1} / Q_k
 // 6 trials of 2 s at 20 ms (N = 100 per channel), PD loop, NO-ILC with a
 // growing weight: each campaign takes a few tens of milliseconds.
 std::string BaseScenario() {
-  std::ostringstream text;
-  text << "name: tiny_fit\ntrials: 6\nplant: {model_file: "
-       << testing::ShippedModelPath() << "}\n"
-       << R"(timing: {sample_period_s: 0.02, trial_length_s: 2.0}
-reference:
-  roll: {type: sine, amplitude_rad: 0.05, start_s: 0.2, period_s: 1.6}
-  pitch: {type: sine, amplitude_rad: 0.05, start_s: 0.2, period_s: 1.6}
-feedback: {enabled: true, kp_nm_per_rad: [0.2, 0.2, 0.2], kd_nms_per_rad: [0.065, 0.065, 0.085]}
-controller_model: {source: analytic}
-law: {name: norm-optimal, settings: {q: 1.0, r: 1.0, solver: 1, q_growth: 1.0}}
-)";
-  return text.str();
+  return testing::TinyCampaignYaml("tiny_fit", 6) +
+         "law: {name: norm-optimal, settings: {q: 1.0, r: 1.0, solver: 1, "
+         "q_growth: 1.0}}\n";
 }
 
 class FitTest : public ::testing::Test {
@@ -98,8 +93,8 @@ TEST_F(FitTest, RecoversKnownParametersAndFlagsOneWithoutEffect) {
   EXPECT_LE(result.evaluations, 80);
   EXPECT_LT(result.best.objective, 1e-4);
   const std::string summary = FitSummaryText(spec, result);
-  EXPECT_NE(summary.find("aerodynamics.drag_area_m2"), std::string::npos);
-  EXPECT_NE(summary.find("not identifiable"), std::string::npos);
+  EXPECT_THAT(summary, HasSubstr("aerodynamics.drag_area_m2"));
+  EXPECT_THAT(summary, HasSubstr("not identifiable"));
 
   // The fitted scenario runs again and gives the fitted curve.
   WriteFitResults(spec, result, (dir_ / "out").string());
@@ -169,8 +164,8 @@ TEST_F(FitTest, BadFitInputGetsOneLineNamingTheKey) {
       ADD_FAILURE() << "accepted:\n" << section;
     } catch (const ScenarioError& error) {
       const std::string message = error.what();
-      EXPECT_NE(message.find(expected), std::string::npos) << message;
-      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+      EXPECT_THAT(message, HasSubstr(expected)) << message;
+      EXPECT_THAT(message, Not(HasSubstr("\n"))) << message;
       EXPECT_EQ(message.rfind(file, 0), 0u) << message;  // names the file
     }
   }

@@ -2,6 +2,7 @@
 // the paper's analytic attitude model built from them.
 #include "hbird/ilc/linear_model.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -12,6 +13,8 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
 
 constexpr double kInertiaKgm2 = 10.7e-3;
 constexpr double kSamplePeriodS = 0.01;
@@ -127,8 +130,7 @@ TEST(LinearModelTest, CheckDimensionsNamesTheMismatch) {
     CheckDimensions(model);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("2x1"), std::string::npos)
-        << error.what();
+    EXPECT_THAT(std::string(error.what()), HasSubstr("2x1")) << error.what();
   }
   model.b = Eigen::MatrixXd::Zero(3, 1);
   EXPECT_NO_THROW(CheckDimensions(model));

@@ -1,6 +1,7 @@
 // Settings validation: the one-line messages a scenario author sees.
 #include "hbird/laws/law_config.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,8 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
 
 const std::vector<SettingSpec>& Specs() {
   static const std::vector<SettingSpec> specs = {
@@ -39,10 +42,10 @@ TEST(LawConfigTest, UnknownKeyGetsTheNearestValidKey) {
             }),
             "law.settings.bta: unknown setting (did you mean 'beta'?); valid: "
             "beta, zeta, kp, offset, derived");
-  EXPECT_NE(ErrorOf([] {
-              LawConfig(Specs(), {{"zeat", {1}}}, 3);
-            }).find("(did you mean 'zeta'?)"),
-            std::string::npos);
+  EXPECT_THAT(ErrorOf([] {
+                LawConfig(Specs(), {{"zeat", {1}}}, 3);
+              }),
+              HasSubstr("(did you mean 'zeta'?)"));
 }
 
 TEST(LawConfigTest, PrefixIsUsedInMessages) {

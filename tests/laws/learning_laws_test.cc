@@ -1,5 +1,6 @@
 // Every law on a linear plant that is its own model (y = G u): the
 // convergence properties the paper proves must show up trial by trial.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,6 +19,8 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
 
 constexpr double kSamplePeriodS = 0.01;
 
@@ -97,10 +100,8 @@ TEST_F(LawsOnStandTest, GradientAboveBoundDivergesAndWarns) {
   std::ostringstream beta_text, bound_text;
   beta_text << beta;
   bound_text << bound;
-  EXPECT_NE(warnings[0].find(beta_text.str()), std::string::npos)
-      << warnings[0];
-  EXPECT_NE(warnings[0].find(bound_text.str()), std::string::npos)
-      << warnings[0];
+  EXPECT_THAT(warnings[0], HasSubstr(beta_text.str())) << warnings[0];
+  EXPECT_THAT(warnings[0], HasSubstr(bound_text.str())) << warnings[0];
   const std::vector<double> norms =
       ErrorNorms(law.get(), plant_, reference_, 200);
   EXPECT_GT(norms.back(), 10 * norms.front());
@@ -400,8 +401,7 @@ TEST(NormOptimalVaryingWeightTest, RejectsAFractionalTrialCount) {
     MakeLaw("norm-optimal", {{"q_growth_trials", {2.5}}}, 3);
     FAIL() << "accepted 2.5 trials";
   } catch (const ConfigError& error) {
-    EXPECT_NE(std::string(error.what()).find("q_growth_trials"),
-              std::string::npos);
+    EXPECT_THAT(std::string(error.what()), HasSubstr("q_growth_trials"));
   }
 }
 
@@ -513,7 +513,7 @@ TEST(PTypeLawTest, WarnsWhenTheShiftIsMissing) {
   auto law = MakeLaw("p-type", {{"kp", {20}}}, 1);
   const std::vector<std::string> warnings = law->Reset(unshifted);
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("spectral radius"), std::string::npos);
+  EXPECT_THAT(warnings[0], HasSubstr("spectral radius"));
   const std::vector<double> norms =
       ErrorNorms(law.get(), unshifted, SineReference(20, 1), 50);
   EXPECT_GT(norms.back(), norms.front());

@@ -2,6 +2,7 @@
 // what the same mathematics gives built in), and every way a plugin can be
 // broken, each a ConfigError or PluginError of one line.
 #include <dlfcn.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
@@ -20,9 +21,13 @@
 #include "hbird/laws/plugin_law.h"
 #include "hbird/laws/plugin_loader.h"
 #include "hbird/laws/predicted_convergence.h"
+#include "tests/support/temp_dir.h"
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
@@ -66,13 +71,7 @@ const int* QFilteredUpdates() {
 
 class PluginTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string pattern =
-        (fs::temp_directory_path() / "hbird_plugin_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(root_); }
+  void SetUp() override { root_ = temp_.path(); }
 
   // The first update of `name` from u = 0 on `model`.
   static Eigen::VectorXd FirstStep(
@@ -84,6 +83,7 @@ class PluginTest : public ::testing::Test {
     return law->Update(Eigen::VectorXd::Zero(model.input_size()), error);
   }
 
+  ::hbird::testing::TemporaryDirectory temp_{"hbird_plugin_"};
   fs::path root_;
   LawRegistry registry_ = LawRegistry::Builtin();
 };
@@ -199,7 +199,7 @@ TEST_F(PluginTest, MissingFileAndNonLibraryAreOneLineConfigErrors) {
   const std::string error = LoadError(text, registry_);
   EXPECT_EQ(error.rfind(text + ": not a loadable shared library (", 0), 0u)
       << error;
-  EXPECT_EQ(error.find('\n'), std::string::npos);
+  EXPECT_THAT(error, Not(HasSubstr("\n")));
   EXPECT_EQ(LoadError(root_.string(), registry_),
             root_.string() + ": a plugin must be a file");
 }

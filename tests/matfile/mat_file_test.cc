@@ -15,6 +15,7 @@
 #include "hbird/matfile/sweep_mat.h"
 #include "hbird/output/run_directory.h"
 #include "tests/support/run_process.h"
+#include "tests/support/temp_dir.h"
 
 namespace hbird {
 namespace {
@@ -57,13 +58,7 @@ void ExpectSameNumber(double mat, const Json& json, const std::string& what) {
 
 class MatFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string pattern =
-        (fs::temp_directory_path() / "hbird_mat_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(root_); }
+  void SetUp() override { root_ = temp_.path(); }
 
   std::unique_ptr<matvar_t, VarFreer> ReadVariable(const fs::path& file,
                                                    const char* name) {
@@ -75,6 +70,7 @@ class MatFileTest : public ::testing::Test {
     return std::unique_ptr<matvar_t, VarFreer>(Mat_VarRead(mat.get(), name));
   }
 
+  ::hbird::testing::TemporaryDirectory temp_{"hbird_mat_"};
   fs::path root_;
 };
 

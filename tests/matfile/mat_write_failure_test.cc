@@ -14,6 +14,7 @@
 
 #include "hbird/base/atomic_file.h"
 #include "hbird/matfile/mat_variable.h"
+#include "tests/support/temp_dir.h"
 
 namespace hbird {
 namespace {
@@ -21,9 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(MatWriteFailureTest, AWriteThatFailsIsAnErrorAndLeavesNothing) {
-  std::string pattern =
-      (fs::temp_directory_path() / "hbird_mat_fail_XXXXXX").string();
-  ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+  const ::hbird::testing::TemporaryDirectory temp("hbird_mat_fail_");
+  const std::string pattern = temp.path().string();
   const fs::path root = pattern;
   const std::string path = (root / "run.mat").string();
   // 200,000 pseudo-random doubles: about 1.6 MB, far from compressible to
@@ -62,7 +62,6 @@ TEST(MatWriteFailureTest, AWriteThatFailsIsAnErrorAndLeavesNothing) {
   for (const auto& entry : fs::directory_iterator(root)) {
     ADD_FAILURE() << "left behind: " << entry.path();
   }
-  fs::remove_all(root);
 }
 
 }  // namespace

@@ -10,6 +10,8 @@
 #include <regex>
 #include <string>
 
+#include "tests/support/temp_dir.h"
+
 namespace hbird {
 namespace {
 
@@ -65,9 +67,8 @@ TEST(PreviousResultsTest, SweepNamesCoverReportAndMat) {
 }
 
 TEST(PreviousResultsTest, MovesOnlyMatchingEntriesAndNothingIsLost) {
-  std::string pattern =
-      (fs::temp_directory_path() / "hbird_prev_XXXXXX").string();
-  ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+  const ::hbird::testing::TemporaryDirectory temp("hbird_prev_");
+  const std::string pattern = temp.path().string();
   const fs::path root = pattern;
   const fs::path run = root / "run";
   fs::create_directories(run / ".hbird-work-abcdef");
@@ -88,7 +89,6 @@ TEST(PreviousResultsTest, MovesOnlyMatchingEntriesAndNothingIsLost) {
   EXPECT_TRUE(fs::exists(run / "notes.txt"));
   EXPECT_TRUE(fs::exists(run / ".hbird.lock"));
   EXPECT_FALSE(fs::exists(kept / "notes.txt"));
-  fs::remove_all(root);
 }
 
 }  // namespace

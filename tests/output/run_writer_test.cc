@@ -1,5 +1,6 @@
 #include "hbird/output/run_writer.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -20,6 +21,9 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
@@ -151,8 +155,8 @@ TEST_F(RunWriterTest, SummaryHasTheDocumentedShapeAndTypes) {
   EXPECT_EQ(summary["trials"][0]["input_2norm"].get<double>(), 0.1 + 0.2);
   // NaN gain is null (JSON has no NaN).
   EXPECT_TRUE(summary["trials"][1]["law_gain"].is_null());
-  EXPECT_EQ(testing::FileText(root_ / "run/summary.json").find("elapsed"),
-            std::string::npos);
+  EXPECT_THAT(testing::FileText(root_ / "run/summary.json"),
+              Not(HasSubstr("elapsed")));
 }
 
 TEST_F(RunWriterTest, EventsAreRecordedPerTrialInTheCsvAndTheSummary) {
@@ -223,7 +227,7 @@ TEST_F(RunWriterTest, SameDataGivesByteIdenticalFilesExceptTiming) {
 TEST_F(RunWriterTest, LeavesNoTemporaryFiles) {
   WriteRun(root_ / "run", 3, true);
   for (const auto& entry : fs::directory_iterator(root_ / "run")) {
-    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos)
+    EXPECT_THAT(entry.path().filename().string(), Not(HasSubstr(".tmp")))
         << entry.path();
   }
 }
@@ -303,8 +307,8 @@ TEST_F(RunWriterTest, TrialsCsvLeavesValuesWithoutMeaningEmpty) {
             "0.30000000000000004,1,0,0.5");
   // Trial 2 diverged (no norms) and is the last (no gain): empty, not nan.
   EXPECT_EQ(second, "2,,,,0.02,0.6666666666666666,0,0.30000000000000004,2,1,");
-  EXPECT_EQ(testing::FileText(root_ / "run/trials.csv").find("nan"),
-            std::string::npos);
+  EXPECT_THAT(testing::FileText(root_ / "run/trials.csv"),
+              Not(HasSubstr("nan")));
 }
 
 TEST_F(RunWriterTest, TrialCsvReadsBackAsTheRecordWritten) {
@@ -384,8 +388,8 @@ TEST_F(RunWriterTest, UnwritableDirectoryIsOneLineNamingThePath) {
     FAIL() << "expected OutputError";
   } catch (const OutputError& error) {
     const std::string message = error.what();
-    EXPECT_NE(message.find(directory), std::string::npos) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos);
+    EXPECT_THAT(message, HasSubstr(directory)) << message;
+    EXPECT_THAT(message, Not(HasSubstr("\n")));
   }
 }
 

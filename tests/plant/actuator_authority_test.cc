@@ -1,6 +1,7 @@
 // The actuator about hover: the default collective holds the vehicle's
 // weight, and the torque authority the mixer gives about it matches the
 // hand calculation from l, b, d and Omega_max.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,9 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 using testing::kArm;
 using testing::kGravity;
@@ -80,10 +84,10 @@ TEST(ActuatorAuthorityTest, PaperLiteralOmegaMaxCannotHoverAndSaysSo) {
     FAIL() << "expected a ModelError";
   } catch (const ModelError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("1.368 N"), std::string::npos) << what;
-    EXPECT_NE(what.find("plant.omega_max_rad_s"), std::string::npos) << what;
-    EXPECT_NE(what.find("at least 396"), std::string::npos) << what;
-    EXPECT_EQ(what.find('\n'), std::string::npos);
+    EXPECT_THAT(what, HasSubstr("1.368 N")) << what;
+    EXPECT_THAT(what, HasSubstr("plant.omega_max_rad_s")) << what;
+    EXPECT_THAT(what, HasSubstr("at least 396")) << what;
+    EXPECT_THAT(what, Not(HasSubstr("\n")));
   }
 }
 

@@ -7,6 +7,7 @@
 #include "hbird/plant/mjcf_loader.h"
 
 #include <fcntl.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -23,6 +24,9 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
@@ -167,9 +171,8 @@ TEST_F(MjcfLoaderTest, ASymlinkToAFifoIsRefusedToo) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   fs::create_symlink(fifo, root() / "textures/link.tex");
   const std::string message = ErrorOf(Model("link.tex"), fifo);
-  EXPECT_NE(message.find("link.tex: cannot read model file: expected a "
-                         "regular file, got a FIFO"),
-            std::string::npos)
+  EXPECT_THAT(message, HasSubstr("link.tex: cannot read model file: expected a "
+                                 "regular file, got a FIFO"))
       << message;
 }
 
@@ -208,15 +211,14 @@ TEST_F(MjcfLoaderTest, IncludesOfDevicesDirectoriesAndNonXmlAreRefused) {
   const std::string secret = ErrorOf(with_include("secrets"));
   EXPECT_EQ(secret, r + "/secrets:1: cannot read the MJCF: expected XML tags "
                         "only, got text outside a tag");
-  EXPECT_EQ(secret.find("SECRET"), std::string::npos);
+  EXPECT_THAT(secret, Not(HasSubstr("SECRET")));
 }
 
 TEST_F(MjcfLoaderTest, AnIncludeCycleIsRefused) {
   std::ofstream(root() / "a.xml") << "<mujoco><include file='b.xml'/></mujoco>";
   std::ofstream(root() / "b.xml") << "<mujoco><include file='a.xml'/></mujoco>";
   const std::string message = ErrorOf((root() / "a.xml").string());
-  EXPECT_NE(message.find("a.xml is included twice"), std::string::npos)
-      << message;
+  EXPECT_THAT(message, HasSubstr("a.xml is included twice")) << message;
 }
 
 // MuJoCo's VFS knows files by name alone: two of one name would be
@@ -228,12 +230,12 @@ TEST_F(MjcfLoaderTest, AmbiguousOrUnknownFileReferencesAreRefused) {
   const std::string twice = ErrorOf(Model("plate.tex",
                                           "    <texture name='p2' type='2d' "
                                           "file='../other/plate.tex'/>\n"));
-  EXPECT_NE(twice.find("have the same file name"), std::string::npos) << twice;
+  EXPECT_THAT(twice, HasSubstr("have the same file name")) << twice;
   const std::string unknown = ErrorOf(
       Model("plate.tex", "    <numeric name='n' data='1' file='x'/>\n"));
-  EXPECT_NE(unknown.find("<numeric file>: hbird reads the files of include, "
-                         "mesh, skin, hfield and texture only"),
-            std::string::npos)
+  EXPECT_THAT(unknown,
+              HasSubstr("<numeric file>: hbird reads the files of include, "
+                        "mesh, skin, hfield and texture only"))
       << unknown;
 }
 

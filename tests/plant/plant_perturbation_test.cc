@@ -1,5 +1,6 @@
 // The true plant of a mismatch study is its own edited copy of the nominal
 // mjModel; the nominal model (and so the controller's model) never changes.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "hbird/plant/plant.h"
@@ -8,6 +9,8 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
 
 TEST(PlantPerturbation, EditsItsOwnCopyAndLeavesTheNominalModelAlone) {
   const Plant nominal = Plant::Load(testing::IdealPlantSettings());
@@ -76,8 +79,8 @@ TEST(PlantPerturbation, ScenarioSectionParsesValidatesAndRoundTrips) {
                   {"perturbation.inertia_scale=[1, 0, 1]"});
     FAIL() << "a zero inertia scale must be rejected";
   } catch (const ScenarioError& error) {
-    EXPECT_NE(std::string(error.what()).find("perturbation.inertia_scale[1]"),
-              std::string::npos)
+    EXPECT_THAT(std::string(error.what()),
+                HasSubstr("perturbation.inertia_scale[1]"))
         << error.what();
   }
   EXPECT_THROW(ParseScenario(text, "/tmp/p.yaml", testing::BuiltinLaws(),

@@ -2,6 +2,7 @@
 // acceleration, the mixer's signs (eq. 53) and the gyroscopic coupling.
 #include "hbird/plant/plant.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +14,9 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 using testing::kArm;
 using testing::kIxx;
@@ -203,9 +207,9 @@ TEST(PlantTest, MissingModelFileIsAOneLineError) {
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("/nonexistent/stand.xml"), std::string::npos);
-    EXPECT_NE(what.find("plant.model_file"), std::string::npos);
-    EXPECT_EQ(what.find('\n'), std::string::npos);
+    EXPECT_THAT(what, HasSubstr("/nonexistent/stand.xml"));
+    EXPECT_THAT(what, HasSubstr("plant.model_file"));
+    EXPECT_THAT(what, Not(HasSubstr("\n")));
   }
 }
 
@@ -253,7 +257,7 @@ TEST(TrialRunnerTest, DivergingTrialIsFlaggedNotCrashed) {
   const TrialRecord record =
       runner.Run(1, torque, Eigen::MatrixXd::Zero(rows, 3));
   EXPECT_TRUE(record.diverged);
-  EXPECT_NE(record.divergence_reason.find("tilt"), std::string::npos);
+  EXPECT_THAT(record.divergence_reason, HasSubstr("tilt"));
 }
 
 }  // namespace

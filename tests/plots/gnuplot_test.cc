@@ -2,6 +2,7 @@
 // that keeps cut-off pictures out of place.
 #include "hbird/plots/gnuplot.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
@@ -10,28 +11,19 @@
 #include <sstream>
 
 #include "hbird/plots/png_check.h"
+#include "tests/support/file_text.h"
+#include "tests/support/temp_dir.h"
 
 namespace hbird {
 namespace {
 
-namespace fs = std::filesystem;
+using ::testing::HasSubstr;
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+namespace fs = std::filesystem;
 
 class GnuplotTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string pattern =
-        (fs::temp_directory_path() / "hbird_gnuplot_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(root_); }
+  void SetUp() override { root_ = temp_.path(); }
 
   // A small complete PNG drawn by gnuplot, with `title` as its title.
   std::string Draw(const std::string& title, const fs::path& destination) {
@@ -46,6 +38,7 @@ class GnuplotTest : public ::testing::Test {
     return workspace.path();
   }
 
+  ::hbird::testing::TemporaryDirectory temp_{"hbird_gnuplot_"};
   fs::path root_;
 };
 
@@ -82,15 +75,14 @@ TEST_F(GnuplotTest, AScriptErrorIsAPlotErrorWithGnuplotsLine) {
     workspace.RunGnuplot("p.gp");
     FAIL() << "expected PlotError";
   } catch (const PlotError& error) {
-    EXPECT_NE(std::string(error.what()).find("nosuchfunction"),
-              std::string::npos)
+    EXPECT_THAT(std::string(error.what()), HasSubstr("nosuchfunction"))
         << error.what();
   }
 }
 
 TEST_F(GnuplotTest, ATruncatedPictureIsNeverPutInPlace) {
   Draw("complete", root_ / "good.png");
-  const std::string png = ReadAll(root_ / "good.png");
+  const std::string png = testing::FileText(root_ / "good.png");
   ASSERT_GT(png.size(), 100u);
   // Cut at every kind of place: inside the signature, inside a chunk,
   // just before IEND, and trailing bytes after it.
@@ -117,7 +109,7 @@ TEST_F(GnuplotTest, ATruncatedPictureIsNeverPutInPlace) {
         workspace.InstallPng("p.png", (root_ / "dest.png").string());
       },
       PlotError);
-  EXPECT_EQ(ReadAll(root_ / "dest.png"), png);
+  EXPECT_EQ(testing::FileText(root_ / "dest.png"), png);
 
   // And one cut off after gnuplot wrote it.
   const PlotWorkspace second(root_.string());
@@ -125,7 +117,7 @@ TEST_F(GnuplotTest, ATruncatedPictureIsNeverPutInPlace) {
       << png.substr(0, iend);
   EXPECT_THROW(second.InstallPng("cut.png", (root_ / "dest.png").string()),
                PlotError);
-  EXPECT_EQ(ReadAll(root_ / "dest.png"), png);
+  EXPECT_EQ(testing::FileText(root_ / "dest.png"), png);
 }
 
 }  // namespace

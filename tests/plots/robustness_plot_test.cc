@@ -4,6 +4,7 @@
 #include "hbird/plots/robustness_plot.h"
 
 #include <fmt/format.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
@@ -11,9 +12,13 @@
 
 #include "hbird/plots/png_check.h"
 #include "tests/support/contains_text.h"
+#include "tests/support/temp_dir.h"
 
 namespace hbird {
 namespace {
+
+using ::testing::AnyOf;
+using ::testing::HasSubstr;
 
 using testing::ContainsText;
 
@@ -44,17 +49,15 @@ TEST(RobustnessPlotTest, GridCurvePlotsPredictedBesideMeasuredWithItsTicks) {
   const RobustnessScript plot = RobustnessPlotScript(table);
   ASSERT_EQ(plot.problem, "");
   // Rows: x, measured, log10 measured, converged, predicted.
-  EXPECT_TRUE(ContainsText(plot.data, "0.25 0.01 -2 1 0.02\n"));
-  EXPECT_TRUE(ContainsText(plot.data, "4 5 0.69897000433601886 0 7\n") ||
-              ContainsText(plot.data, "4 5 0.6989700043360189 0 7\n"))
-      << plot.data;
-  EXPECT_TRUE(ContainsText(plot.script, "using 1:2 with linespoints"));
-  EXPECT_TRUE(ContainsText(plot.script, "using 1:5 with linespoints"));
-  EXPECT_TRUE(ContainsText(plot.script, "title 'predicted'"));
+  EXPECT_THAT(plot.data, HasSubstr("0.25 0.01 -2 1 0.02\n"));
+  EXPECT_THAT(plot.data, AnyOf(HasSubstr("4 5 0.69897000433601886 0 7\n"),
+                               HasSubstr("4 5 0.6989700043360189 0 7\n")));
+  EXPECT_THAT(plot.script, HasSubstr("using 1:2 with linespoints"));
+  EXPECT_THAT(plot.script, HasSubstr("using 1:5 with linespoints"));
+  EXPECT_THAT(plot.script, HasSubstr("title 'predicted'"));
   // 0.25 to 4 spans more than a decade: log x, ticks at the grid's values.
-  EXPECT_TRUE(ContainsText(plot.script, "set logscale x\n"));
-  EXPECT_TRUE(
-      ContainsText(plot.script, "set xtics ('0.25' 0.25, '1' 1, '4' 4)"));
+  EXPECT_THAT(plot.script, HasSubstr("set logscale x\n"));
+  EXPECT_THAT(plot.script, HasSubstr("set xtics ('0.25' 0.25, '1' 1, '4' 4)"));
 }
 
 TEST(RobustnessPlotTest, MonteCarloHasOnePanelPerSweptSetting) {
@@ -68,18 +71,18 @@ TEST(RobustnessPlotTest, MonteCarloHasOnePanelPerSweptSetting) {
   }
   const RobustnessScript plot = RobustnessPlotScript(table);
   ASSERT_EQ(plot.problem, "");
-  EXPECT_TRUE(ContainsText(plot.script, "set multiplot layout 1,3"));
+  EXPECT_THAT(plot.script, HasSubstr("set multiplot layout 1,3"));
   for (const char* key : {"'a'", "'b'", "'c'"}) {
-    EXPECT_TRUE(ContainsText(plot.script, std::string("set xlabel ") + key))
+    EXPECT_THAT(plot.script, HasSubstr(std::string("set xlabel ") + key))
         << key;
   }
   // Each panel plots its own column against the measured and predicted
   // ratios (columns 4 and 7 with three coordinates).
   for (int column = 1; column <= 3; ++column) {
-    EXPECT_TRUE(ContainsText(plot.script,
-                             fmt::format("using {}:4 with points", column)));
-    EXPECT_TRUE(ContainsText(plot.script,
-                             fmt::format("using {}:7 with points", column)));
+    EXPECT_THAT(plot.script,
+                HasSubstr(fmt::format("using {}:4 with points", column)));
+    EXPECT_THAT(plot.script,
+                HasSubstr(fmt::format("using {}:7 with points", column)));
   }
 }
 
@@ -93,14 +96,13 @@ TEST(RobustnessPlotTest, ACaseWithoutPredictionIsNotDrawnAsOne) {
   missing["predicted"] = {{"error", "no first trial"}};
   table["cases"].push_back(missing);
   const RobustnessScript plot = RobustnessPlotScript(table);
-  EXPECT_TRUE(ContainsText(plot.data, "2 0.5 -0.3010299956639812 1 NaN\n"))
+  EXPECT_THAT(plot.data, HasSubstr("2 0.5 -0.3010299956639812 1 NaN\n"))
       << plot.data;
 }
 
 TEST(RobustnessPlotTest, GnuplotDrawsIt) {
-  std::string pattern =
-      (fs::temp_directory_path() / "hbird_robustness_XXXXXX").string();
-  ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+  const ::hbird::testing::TemporaryDirectory temp("hbird_robustness_");
+  const std::string pattern = temp.path().string();
   Json table = {
       {"name", "a long sweep name that used to be clipped at the top"},
       {"mode", "monte_carlo"},
@@ -117,7 +119,6 @@ TEST(RobustnessPlotTest, GnuplotDrawsIt) {
   if (warning && ContainsText(*warning, "skipped")) GTEST_SKIP() << *warning;
   EXPECT_FALSE(warning.has_value()) << *warning;
   EXPECT_EQ(PngDefect(png.string()), "");
-  fs::remove_all(pattern);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // declares its table, a diverged trial marked, coinciding channels each
 // visible; and the script gnuplot actually accepts.
 #include <fmt/format.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
@@ -11,12 +12,13 @@
 
 #include "hbird/plots/plots.h"
 #include "hbird/plots/png_check.h"
-#include "tests/support/contains_text.h"
+#include "tests/support/temp_dir.h"
 
 namespace hbird {
 namespace {
 
-using testing::ContainsText;
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
@@ -39,27 +41,26 @@ RunDirectory ThreeTrials(const std::string& name, const std::string& law,
 
 TEST(RunPlotsTest, PaperMarkersFollowTheDeclaredTableNotTheName) {
   // Named like a paper scenario, but declaring no table: no markers.
-  EXPECT_FALSE(ContainsText(
+  EXPECT_THAT(
       RunPlotScript(ThreeTrials("paper_gilc", "gradient-optimal", 0), false),
-      "paper,"));
+      Not(HasSubstr("paper,")));
   // Any name, declaring Table 3 with the G-ILC law: Table 3's G-ILC values
   // (1.92, 1.38, 0.532, 0.309 at trials 1, 3, 6, 16 for pitch).
   const std::string script =
       RunPlotScript(ThreeTrials("my_study", "gradient-optimal", 3), false);
-  EXPECT_TRUE(
-      ContainsText(script, "paper, G-ILC (without disturbance): pitch"));
-  EXPECT_TRUE(ContainsText(script, "paper, G-ILC (without disturbance): roll"));
+  EXPECT_THAT(script, HasSubstr("paper, G-ILC (without disturbance): pitch"));
+  EXPECT_THAT(script, HasSubstr("paper, G-ILC (without disturbance): roll"));
   // The paper's headings say theta/phi for pitch/roll: one name per curve.
-  EXPECT_FALSE(ContainsText(script, "theta"));
-  EXPECT_FALSE(ContainsText(script, "phi"));
-  EXPECT_TRUE(ContainsText(script, "16 0.309\n"));
-  EXPECT_TRUE(ContainsText(script, "6 0.532\n"));
+  EXPECT_THAT(script, Not(HasSubstr("theta")));
+  EXPECT_THAT(script, Not(HasSubstr("phi")));
+  EXPECT_THAT(script, HasSubstr("16 0.309\n"));
+  EXPECT_THAT(script, HasSubstr("6 0.532\n"));
   // Table 4 for NO-ILC: its yaw column (e_psi) ends at 0.446 at trial 10.
-  EXPECT_TRUE(ContainsText(
-      RunPlotScript(ThreeTrials("x", "norm-optimal", 4), false), "10 0.446\n"));
+  EXPECT_THAT(RunPlotScript(ThreeTrials("x", "norm-optimal", 4), false),
+              HasSubstr("10 0.446\n"));
   // A law the paper does not report: no markers.
-  EXPECT_FALSE(ContainsText(RunPlotScript(ThreeTrials("x", "p-type", 3), false),
-                            "paper,"));
+  EXPECT_THAT(RunPlotScript(ThreeTrials("x", "p-type", 3), false),
+              Not(HasSubstr("paper,")));
 }
 
 TEST(RunPlotsTest, ADivergedTrialIsMarked) {
@@ -67,10 +68,10 @@ TEST(RunPlotsTest, ADivergedTrialIsMarked) {
   run.trials[2].diverged = true;
   run.trials[2].error_2norm = {std::nan(""), std::nan(""), std::nan("")};
   const std::string script = RunPlotScript(run, false);
-  EXPECT_TRUE(ContainsText(script, "set arrow from 3, graph 0 to 3, graph 1"));
-  EXPECT_TRUE(ContainsText(script, "title 'trial 3 diverged'"));
-  EXPECT_FALSE(ContainsText(RunPlotScript(ThreeTrials("x", "p-type", 0), false),
-                            "diverged"));
+  EXPECT_THAT(script, HasSubstr("set arrow from 3, graph 0 to 3, graph 1"));
+  EXPECT_THAT(script, HasSubstr("title 'trial 3 diverged'"));
+  EXPECT_THAT(RunPlotScript(ThreeTrials("x", "p-type", 0), false),
+              Not(HasSubstr("diverged")));
 }
 
 TEST(RunPlotsTest, CoincidingChannelsDifferInPointDashAndSize) {
@@ -90,10 +91,10 @@ TEST(RunPlotsTest, CoincidingChannelsDifferInPointDashAndSize) {
       RunPlotScript(ThreeTrials("x", "gradient-optimal", 3), false);
   // roll and pitch (yaw is all zero: not on a log axis) with their styles.
   for (std::size_t c = 0; c < 2; ++c) {
-    EXPECT_TRUE(ContainsText(
-        script, fmt::format("dt {} pt {} ps {}", kChannelStyles[c].dash_type,
-                            kChannelStyles[c].point_type,
-                            kChannelStyles[c].point_size)))
+    EXPECT_THAT(script, HasSubstr(fmt::format("dt {} pt {} ps {}",
+                                              kChannelStyles[c].dash_type,
+                                              kChannelStyles[c].point_type,
+                                              kChannelStyles[c].point_size)))
         << c;
   }
 }
@@ -116,26 +117,25 @@ TEST(RunPlotsTest, PointsAtRoundOffAreLeftOutWithANote) {
   run.trials[2].error_2norm[2] = 2e-3;
   const std::string script = RunPlotScript(run, false);
   // No data point at round-off: the log axis keeps the real decades.
-  EXPECT_FALSE(ContainsText(script, "e-15"));
-  EXPECT_TRUE(ContainsText(script, "2 0.003\n3 0.002\n"));
+  EXPECT_THAT(script, Not(HasSubstr("e-15")));
+  EXPECT_THAT(script, HasSubstr("2 0.003\n3 0.002\n"));
   for (const char* file : {"convergence.png", "convergence_relative.png"}) {
     const std::string figure = FigureCommands(script, file);
     ASSERT_FALSE(figure.empty()) << file;
-    EXPECT_TRUE(ContainsText(
-        figure,
-        "yaw not drawn at trial 1: error 2-norm below 1e-09 rad, round-off"))
+    EXPECT_THAT(figure, HasSubstr("yaw not drawn at trial 1: error 2-norm "
+                                  "below 1e-09 rad, round-off"))
         << file;
   }
   // No e_k / e_1 over a round-off first trial: yaw has no relative curve.
-  EXPECT_TRUE(
-      ContainsText(FigureCommands(script, "convergence.png"), "title 'yaw'"));
-  EXPECT_FALSE(ContainsText(FigureCommands(script, "convergence_relative.png"),
-                            "title 'yaw'"));
+  EXPECT_THAT(FigureCommands(script, "convergence.png"),
+              HasSubstr("title 'yaw'"));
+  EXPECT_THAT(FigureCommands(script, "convergence_relative.png"),
+              Not(HasSubstr("title 'yaw'")));
 
   // Every trial at round-off: the note says so.
   for (TrialMetrics& m : run.trials) m.error_2norm[2] = 1e-16;
-  EXPECT_TRUE(
-      ContainsText(RunPlotScript(run, false), "yaw not drawn in every trial"));
+  EXPECT_THAT(RunPlotScript(run, false),
+              HasSubstr("yaw not drawn in every trial"));
 
   // A tiny error on a channel whose recorded reference is not zero is
   // tracking, not round-off.
@@ -154,9 +154,9 @@ TEST(RunPlotsTest, TheLegendIsOutsideTheAxes) {
   for (const char* file :
        {"convergence.png", "convergence.svg", "convergence_relative.png"}) {
     const std::string figure = FigureCommands(script, file);
-    EXPECT_TRUE(ContainsText(figure, "set key outside below")) << file;
-    EXPECT_FALSE(ContainsText(figure, "set key top right")) << file;
-    EXPECT_FALSE(ContainsText(figure, "set key inside")) << file;
+    EXPECT_THAT(figure, HasSubstr("set key outside below")) << file;
+    EXPECT_THAT(figure, Not(HasSubstr("set key top right"))) << file;
+    EXPECT_THAT(figure, Not(HasSubstr("set key inside"))) << file;
   }
 }
 
@@ -180,12 +180,12 @@ TEST(RunPlotsTest, RelativeConvergenceDividesByTrialOne) {
       FigureCommands(RunPlotScript(ThreeTrials("x", "p-type", 0), false),
                      "convergence_relative.png");
   ASSERT_FALSE(figure.empty());
-  EXPECT_TRUE(ContainsText(figure, "e\\_k / e\\_1"));
+  EXPECT_THAT(figure, HasSubstr("e\\_k / e\\_1"));
   // Norms 1.92 / k: the ratios are 1, 1/2, 1/3 (data blocks precede the
   // figures, so look for them in the whole script).
   const std::string script =
       RunPlotScript(ThreeTrials("x", "p-type", 0), false);
-  EXPECT_TRUE(ContainsText(script, "1 1\n2 0.5\n3 0.333"));
+  EXPECT_THAT(script, HasSubstr("1 1\n2 0.5\n3 0.333"));
 }
 
 TEST(RunPlotsTest, TrackingTrialsFollowTheKeyAndEvents) {
@@ -207,9 +207,8 @@ TEST(RunPlotsTest, TrackingTrialsFollowTheKeyAndEvents) {
 }
 
 TEST(RunPlotsTest, GnuplotDrawsTheScriptWithMarkersAndDivergence) {
-  std::string pattern =
-      (fs::temp_directory_path() / "hbird_run_plots_XXXXXX").string();
-  ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+  const ::hbird::testing::TemporaryDirectory temp("hbird_run_plots_");
+  const std::string pattern = temp.path().string();
   RunDirectory run = ThreeTrials("x", "gradient-optimal", 3);
   run.trials[2].diverged = true;
   run.trials[2].error_2norm = {std::nan(""), std::nan(""), std::nan("")};
@@ -219,7 +218,6 @@ TEST(RunPlotsTest, GnuplotDrawsTheScriptWithMarkersAndDivergence) {
     try {
       workspace.RunGnuplot("plots.gp");
     } catch (const PlotToolMissing&) {
-      fs::remove_all(pattern);
       GTEST_SKIP() << "no gnuplot";
     }
     for (const std::string& file : RunPlotFiles(false)) {
@@ -233,7 +231,6 @@ TEST(RunPlotsTest, GnuplotDrawsTheScriptWithMarkersAndDivergence) {
   }
   EXPECT_TRUE(fs::file_size(fs::path(pattern) / "convergence.png") > 1000);
   EXPECT_TRUE(fs::file_size(fs::path(pattern) / "convergence.svg") > 1000);
-  fs::remove_all(pattern);
 }
 
 }  // namespace

@@ -1,11 +1,15 @@
 #include "hbird/reference/reference_csv.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <numbers>
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 TEST(ReferenceCsvTest, ReadsColumnsWithUnitsAndConvertsDegrees) {
   const ReferenceCsv csv = ParseReferenceCsv(
@@ -82,10 +86,10 @@ TEST(ReferenceCsvTest, MessagesNeverQuoteTheFile) {
       FAIL() << "accepted: " << text;
     } catch (const CsvError& error) {
       const std::string message = error.what();
-      EXPECT_EQ(message.find("SECRET"), std::string::npos) << message;
-      EXPECT_EQ(message.find("root"), std::string::npos) << message;
+      EXPECT_THAT(message, Not(HasSubstr("SECRET"))) << message;
+      EXPECT_THAT(message, Not(HasSubstr("root"))) << message;
       EXPECT_EQ(message.rfind("ref.csv:", 0), 0u) << message;
-      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+      EXPECT_THAT(message, Not(HasSubstr("\n"))) << message;
     }
   }
 }

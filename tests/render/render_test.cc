@@ -1,6 +1,7 @@
 // Off-screen rendering and video encoding, with DISPLAY unset: videos decode
 // back to what was asked for, the ghost sits on the body exactly when
 // tracking is perfect, and failures leave no file behind.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <sys/stat.h>
@@ -25,6 +26,8 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
@@ -358,8 +361,8 @@ TEST_F(RenderTest, UnwritablePathIsAClearErrorAndLeavesNoFile) {
     RenderVideo(model_.get(), settings_, labels_, {{&record}, path, 1.0});
     FAIL() << "expected an error";
   } catch (const std::exception& error) {
-    EXPECT_NE(std::string(error.what()).find("cannot write '" + path + "'"),
-              std::string::npos)
+    EXPECT_THAT(std::string(error.what()),
+                HasSubstr("cannot write '" + path + "'"))
         << error.what();
   }
   EXPECT_FALSE(fs::exists(path));
@@ -374,10 +377,9 @@ TEST_F(RenderTest, ResolutionBeyondTheGlContextIsAClearErrorAndLeavesNoFile) {
     RenderVideo(model_.get(), settings_, labels_, {{&record}, path, 1.0});
     FAIL() << "expected an error";
   } catch (const RenderError& error) {
-    EXPECT_NE(
-        std::string(error.what())
-            .find("resolution 40000x120 exceeds what the GL context allows"),
-        std::string::npos)
+    EXPECT_THAT(
+        std::string(error.what()),
+        HasSubstr("resolution 40000x120 exceeds what the GL context allows"))
         << error.what();
   }
   EXPECT_TRUE(fs::is_empty(directory_));

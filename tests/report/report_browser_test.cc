@@ -7,6 +7,7 @@
 // --dump-dom reads it back. The same launch takes a screenshot, in which the
 // first plot's rectangle must hold about the ink of its PNG file. ctest
 // label: browser.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <png.h>
 #include <stdlib.h>
@@ -21,10 +22,15 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/file_text.h"
 #include "tests/support/run_process.h"
+#include "tests/support/temp_dir.h"
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
@@ -102,11 +108,6 @@ window.addEventListener('load', function () {
 });
 </script>)";
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 // Chromium from Debian (scripts/setup.sh installs it).
 std::string Chromium() {
   for (const char* candidate :
@@ -118,13 +119,7 @@ std::string Chromium() {
 
 class ReportBrowserTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string pattern =
-        (fs::temp_directory_path() / "hbird_browser_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(root_); }
+  void SetUp() override { root_ = temp_.path(); }
 
   static std::string Scenario(const std::string& file) {
     return std::string(HBIRD_SOURCE_DIR) + "/scenarios/" + file;
@@ -180,7 +175,7 @@ class ReportBrowserTest : public ::testing::Test {
   // and appends Chromium's log to `log`.
   Json Probe(const fs::path& directory, int sort_column, std::string* log,
              const char* tail = kProbeTail) const {
-    std::string html = ReadFile(directory / "report.html");
+    std::string html = testing::FileText(directory / "report.html");
     EXPECT_FALSE(html.empty()) << directory;
     const std::size_t head = html.find("<head>");
     const std::size_t body = html.find("<body>");
@@ -348,6 +343,7 @@ class ReportBrowserTest : public ::testing::Test {
     EXPECT_TRUE(ConsoleLines(log).empty()) << log;
   }
 
+  ::hbird::testing::TemporaryDirectory temp_{"hbird_browser_"};
   fs::path root_;
 };
 
@@ -478,10 +474,10 @@ TEST_F(ReportBrowserTest, ReplayDrawsScrubsAndShowsTheRecordedPose) {
        "timing.trial_length_s=2", "--set",
        std::string("name=") + Json(kHostileName).dump()});
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  const std::string html = ReadFile(dir / "report.html");
+  const std::string html = testing::FileText(dir / "report.html");
   // Nothing to fetch: no URL in any src or href.
-  EXPECT_EQ(html.find("src=\"http"), std::string::npos);
-  EXPECT_EQ(html.find("href=\"http"), std::string::npos);
+  EXPECT_THAT(html, Not(HasSubstr("src=\"http")));
+  EXPECT_THAT(html, Not(HasSubstr("href=\"http")));
   std::string log;
   const Json probe = Probe(dir, 1, &log, kReplayProbeTail);
   ASSERT_TRUE(probe.is_object()) << log;

@@ -2,6 +2,7 @@
 // escaped, the tables carry summary.json's / sweep.json's numbers exactly,
 // the worst sweep cases come first, and bad directories are one-line
 // errors.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
@@ -20,9 +21,13 @@
 #include "hbird/report/report_directory.h"
 #include "hbird/report/run_report.h"
 #include "hbird/report/sweep_report.h"
+#include "tests/support/temp_dir.h"
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
@@ -33,13 +38,7 @@ constexpr const char* kHostileDescription =
 
 class ReportTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string pattern =
-        (fs::temp_directory_path() / "hbird_report_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(root_); }
+  void SetUp() override { root_ = temp_.path(); }
 
   // A run directory as RunWriter lays it out, with two trials.
   fs::path WriteRun(const std::string& name, const std::string& description) {
@@ -95,6 +94,7 @@ class ReportTest : public ::testing::Test {
                         << "\ntrials: 2\n";
   }
 
+  ::hbird::testing::TemporaryDirectory temp_{"hbird_report_"};
   fs::path root_;
 };
 
@@ -119,14 +119,14 @@ TEST(HtmlTextTest, Base64MatchesRfc4648Vectors) {
 TEST_F(ReportTest, UserTextIsEscapedAndInjectsNoElement) {
   const fs::path dir = WriteRun(kHostileName, kHostileDescription);
   const std::string html = RunReportHtml(dir.string());
-  EXPECT_NE(html.find(HtmlEscape(kHostileName)), std::string::npos);
-  EXPECT_NE(html.find(HtmlEscape(kHostileDescription)), std::string::npos);
-  EXPECT_NE(html.find("&lt;script&gt;alert(&quot;name&quot;)&lt;/script&gt; "
-                      "&amp; &#39;co&#39;"),
-            std::string::npos);
-  EXPECT_EQ(html.find("<img src=x"), std::string::npos);
-  EXPECT_EQ(html.find("<b>bold"), std::string::npos);
-  EXPECT_EQ(html.find("<unsafe>"), std::string::npos);
+  EXPECT_THAT(html, HasSubstr(HtmlEscape(kHostileName)));
+  EXPECT_THAT(html, HasSubstr(HtmlEscape(kHostileDescription)));
+  EXPECT_THAT(html,
+              HasSubstr("&lt;script&gt;alert(&quot;name&quot;)&lt;/script&gt; "
+                        "&amp; &#39;co&#39;"));
+  EXPECT_THAT(html, Not(HasSubstr("<img src=x")));
+  EXPECT_THAT(html, Not(HasSubstr("<b>bold")));
+  EXPECT_THAT(html, Not(HasSubstr("<unsafe>")));
   // The page's own script is the only one.
   const std::regex script_tag("<script", std::regex::icase);
   EXPECT_EQ(
@@ -164,9 +164,9 @@ TEST_F(ReportTest, TrialTableCarriesSummaryNumbersExactly) {
     EXPECT_EQ(values[8], trial["saturated_samples"].get<double>());
   }
   EXPECT_EQ(k, 2);
-  EXPECT_NE(html.find("rotor commands clipped in 4 sample(s) over 1 trial(s)"),
-            std::string::npos);
-  EXPECT_NE(html.find("No videos rendered"), std::string::npos);
+  EXPECT_THAT(
+      html, HasSubstr("rotor commands clipped in 4 sample(s) over 1 trial(s)"));
+  EXPECT_THAT(html, HasSubstr("No videos rendered"));
 }
 
 TEST_F(ReportTest, PaperValuesStandBesideTheirTrialsWhereTheScenarioSaysSo) {
@@ -180,34 +180,30 @@ TEST_F(ReportTest, PaperValuesStandBesideTheirTrialsWhereTheScenarioSaysSo) {
                                                    : std::nullopt;
   };
   // No paper_table: the lookup is not asked, whatever the name says.
-  EXPECT_EQ(RunReportHtml(dir.string(), lookup).find("paper:"),
-            std::string::npos);
+  EXPECT_THAT(RunReportHtml(dir.string(), lookup), Not(HasSubstr("paper:")));
   EXPECT_EQ(asked_table, -1);
 
   std::ofstream(dir / "scenario.yaml", std::ios::app) << "paper_table: 4\n";
   const std::string html = RunReportHtml(dir.string(), lookup);
   EXPECT_EQ(asked_table, 4);
-  EXPECT_NE(html.find("paper: theta error (pitch, rad)"), std::string::npos);
-  EXPECT_NE(html.find("<td class=\"paper\" data-v=\"1.5\">1.5</td>"),
-            std::string::npos);
-  EXPECT_NE(html.find("<td class=\"paper\" data-v=\"0.25\">0.25</td>"),
-            std::string::npos);
-  EXPECT_NE(html.find("<code>paper_table: 4</code>"), std::string::npos);
-  EXPECT_EQ(RunReportHtml(dir.string(), {}).find("paper:"), std::string::npos);
+  EXPECT_THAT(html, HasSubstr("paper: theta error (pitch, rad)"));
+  EXPECT_THAT(html, HasSubstr("<td class=\"paper\" data-v=\"1.5\">1.5</td>"));
+  EXPECT_THAT(html, HasSubstr("<td class=\"paper\" data-v=\"0.25\">0.25</td>"));
+  EXPECT_THAT(html, HasSubstr("<code>paper_table: 4</code>"));
+  EXPECT_THAT(RunReportHtml(dir.string(), {}), Not(HasSubstr("paper:")));
 
   // A table without a row for the run's law: a note, no columns.
   const std::string other = RunReportHtml(
       dir.string(), [](int, const std::string&) { return std::nullopt; });
-  EXPECT_EQ(other.find("paper:"), std::string::npos);
-  EXPECT_NE(other.find("has no row for the law"), std::string::npos);
+  EXPECT_THAT(other, Not(HasSubstr("paper:")));
+  EXPECT_THAT(other, HasSubstr("has no row for the law"));
 }
 
 TEST_F(ReportTest, VideosAreReferencedRelativelyAndEscaped) {
   const fs::path dir = WriteRun("plain", "d");
   std::ofstream(dir / "a \"b\" <c>.mp4") << "not a real video";
   const std::string html = RunReportHtml(dir.string());
-  EXPECT_NE(html.find("src=\"./a%20%22b%22%20%3Cc%3E.mp4\""), std::string::npos)
-      << html;
+  EXPECT_THAT(html, HasSubstr("src=\"./a%20%22b%22%20%3Cc%3E.mp4\"")) << html;
 }
 
 Json SweepCase(int index, double scale, double ratio, bool diverged) {
@@ -254,14 +250,13 @@ TEST_F(ReportTest, SweepPageNamesWorstCasesFirstWithRerunCommands) {
   ASSERT_NE(c0, std::string::npos);
   EXPECT_LT(c1, c2);  // diverged before ratio 1.3
   EXPECT_LT(c2, c0);  // ratio 1.3 before 0.4
-  EXPECT_NE(html.find("hbird run &#39;scenarios/my sweep.yaml&#39; --set "
+  EXPECT_THAT(
+      html, HasSubstr("hbird run &#39;scenarios/my sweep.yaml&#39; --set "
                       "trials=3 --set &#39;perturbation.inertia_scale=[2.000000"
-                      ", 1, 1]&#39; --out "),
-            std::string::npos);
-  EXPECT_NE(html.find("inertia &lt;sweep&gt;"), std::string::npos);
-  EXPECT_EQ(html.find("<sweep>"), std::string::npos);
-  EXPECT_NE(html.find("<table class=\"sortable\" id=\"cases-table\">"),
-            std::string::npos);
+                      ", 1, 1]&#39; --out "));
+  EXPECT_THAT(html, HasSubstr("inertia &lt;sweep&gt;"));
+  EXPECT_THAT(html, Not(HasSubstr("<sweep>")));
+  EXPECT_THAT(html, HasSubstr("<table class=\"sortable\" id=\"cases-table\">"));
 }
 
 // The cells of the table with `id`, row by row (the heading row first, its
@@ -292,10 +287,10 @@ std::vector<std::vector<std::string>> TableCells(const std::string& html,
 // over it, a dash saying why; a real first error keeps its ratio.
 TEST_F(ReportTest, NoRatioOverRoundOff) {
   const std::string html = RunReportHtml(WriteRun("plain", "d").string());
-  EXPECT_NE(html.find("roll 0.5, pitch 0.5, yaw <abbr class=\"no-ratio\" "
-                      "title=\"trial 1's error (0 rad) is below 1e-09 rad, "
-                      "round-off: no meaningful ratio\">&ndash;</abbr>"),
-            std::string::npos)
+  EXPECT_THAT(html,
+              HasSubstr("roll 0.5, pitch 0.5, yaw <abbr class=\"no-ratio\" "
+                        "title=\"trial 1's error (0 rad) is below 1e-09 rad, "
+                        "round-off: no meaningful ratio\">&ndash;</abbr>"))
       << html;
   Json trials = Json::array();
   trials.push_back(
@@ -304,11 +299,11 @@ TEST_F(ReportTest, NoRatioOverRoundOff) {
       {{"error_2norm", {{"roll", 1e-3}, {"pitch", 1e-4}, {"yaw", nullptr}}}});
   const std::string ratios = ChannelRatiosHtml(trials);
   // 1e-3 / 2e-15 would read 5e+11: a dash.
-  EXPECT_EQ(ratios.find("5e+11"), std::string::npos);
-  EXPECT_NE(ratios.find("roll <abbr"), std::string::npos);
-  EXPECT_NE(ratios.find("pitch 0.1,"), std::string::npos);
-  EXPECT_NE(ratios.find("yaw <abbr class=\"no-ratio\" title=\"no error norm"),
-            std::string::npos);
+  EXPECT_THAT(ratios, Not(HasSubstr("5e+11")));
+  EXPECT_THAT(ratios, HasSubstr("roll <abbr"));
+  EXPECT_THAT(ratios, HasSubstr("pitch 0.1,"));
+  EXPECT_THAT(ratios,
+              HasSubstr("yaw <abbr class=\"no-ratio\" title=\"no error norm"));
 }
 
 // Every column of the run's table names its unit; a missing value is an
@@ -328,7 +323,7 @@ TEST_F(ReportTest, TrialTableHasUnitsEmptyCellsAndEvents) {
   ASSERT_EQ(rows.size(), 3u);
   const std::vector<std::string>& headings = rows[0];
   for (const std::string& heading : headings) {
-    EXPECT_NE(heading.find(" ("), std::string::npos) << "no unit: " << heading;
+    EXPECT_THAT(heading, HasSubstr(" (")) << "no unit: " << heading;
   }
   EXPECT_EQ(headings[7], "input 2-norm (N m)");
   ASSERT_EQ(headings.back(), "events (covering the trial)");
@@ -340,7 +335,7 @@ TEST_F(ReportTest, TrialTableHasUnitsEmptyCellsAndEvents) {
   const std::regex nan(">\\s*nan\\s*<", std::regex::icase);
   EXPECT_FALSE(std::regex_search(html, nan));
   // Every heading says what it holds on hover.
-  EXPECT_EQ(html.find("<th title=\"click to sort\">"), std::string::npos);
+  EXPECT_THAT(html, Not(HasSubstr("<th title=\"click to sort\">")));
 }
 
 TEST_F(ReportTest, SweepTableIsReadableAndShortensNumbers) {
@@ -360,7 +355,7 @@ TEST_F(ReportTest, SweepTableIsReadableAndShortensNumbers) {
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[1][1], "[2, 1, 1]");  // "[2.000000, 1, 1]" in sweep.json
   EXPECT_EQ(rows[2][1], "0.3");
-  EXPECT_EQ(html.find("0.300000000000004<"), std::string::npos);
+  EXPECT_THAT(html, Not(HasSubstr("0.300000000000004<")));
   EXPECT_EQ(rows[2][6], "");  // rate null: empty, not nan
   const std::regex nan(">\\s*nan\\s*<", std::regex::icase);
   EXPECT_FALSE(std::regex_search(html, nan));
@@ -371,12 +366,10 @@ TEST_F(ReportTest, SweepTableIsReadableAndShortensNumbers) {
       std::distance(std::sregex_iterator(html.begin(), html.end(), tooltip),
                     std::sregex_iterator()),
       static_cast<long>(rows[0].size()));
-  EXPECT_NE(html.find("<td class=\"text cmd\"><code>hbird run"),
-            std::string::npos);
-  EXPECT_NE(html.find("td.cmd{min-width:26em"), std::string::npos);
-  EXPECT_NE(html.find("<div class=\"wide\">\n<table class=\"sortable\" "
-                      "id=\"cases-table\">"),
-            std::string::npos);
+  EXPECT_THAT(html, HasSubstr("<td class=\"text cmd\"><code>hbird run"));
+  EXPECT_THAT(html, HasSubstr("td.cmd{min-width:26em"));
+  EXPECT_THAT(html, HasSubstr("<div class=\"wide\">\n<table class=\"sortable\" "
+                              "id=\"cases-table\">"));
 }
 
 // Base64 back to bytes (RFC 4648, padded), independent of the encoder.
@@ -426,9 +419,9 @@ TEST(ReplayDataTest, QuantisedColumnsDecodeToTheValuesWithinHalfAStep) {
 TEST(ReplayDataTest, UserTextCannotCloseTheDataScript) {
   const std::string text =
       ScriptSafeJson(Json{{"label", "</script><script>alert(1)</script>&"}});
-  EXPECT_EQ(text.find('<'), std::string::npos);
-  EXPECT_EQ(text.find('>'), std::string::npos);
-  EXPECT_EQ(text.find('&'), std::string::npos);
+  EXPECT_THAT(text, Not(HasSubstr("<")));
+  EXPECT_THAT(text, Not(HasSubstr(">")));
+  EXPECT_THAT(text, Not(HasSubstr("&")));
   // Still the same JSON.
   EXPECT_EQ(Json::parse(text)["label"], "</script><script>alert(1)</script>&");
 }
@@ -439,9 +432,8 @@ TEST_F(ReportTest, ReplayReadsGeometryAndTrialsAndSaysWhatItLeavesOut) {
   Json summary = Json::parse(in);
   summary["events"] = {{{"name", "gust"}, {"from_trial", 2}}};
   // Without model_geometry.json: no replay, and the page says why.
-  EXPECT_NE(ReadReplayData(dir.string(), summary)
-                .problem.find("no model_geometry.json"),
-            std::string::npos);
+  EXPECT_THAT(ReadReplayData(dir.string(), summary).problem,
+              HasSubstr("no model_geometry.json"));
   std::ofstream(dir / "model_geometry.json")
       << R"({"format":"hbird-model-geometry-1","nq":4,"bodies":[],"geoms":[],"cameras":[]})";
   const std::string header =
@@ -465,17 +457,17 @@ TEST_F(ReportTest, ReplayReadsGeometryAndTrialsAndSaysWhatItLeavesOut) {
   EXPECT_EQ(trial["qpos"]["count"], 4);
   EXPECT_DOUBLE_EQ(trial["force"]["scale"][0].get<double>(), 2.0 / 32767);
   ASSERT_EQ(data.notes.size(), 1u);
-  EXPECT_NE(data.notes[0].find("trial 2 not replayed"), std::string::npos);
+  EXPECT_THAT(data.notes[0], HasSubstr("trial 2 not replayed"));
   EXPECT_EQ(data.json["event_trials"], Json({2}));
 }
 
 TEST_F(ReportTest, ThreeJsBecomesOneConstantWithItsExports) {
   if (!ReplayAvailable()) GTEST_SKIP() << "built without three.js";
   const std::string code = ThreeJsAsConstant();
-  EXPECT_EQ(code.find("export{"), std::string::npos);
-  EXPECT_NE(code.find("const THREE={"), std::string::npos);
-  EXPECT_NE(code.find("WebGLRenderer:"), std::string::npos);
-  EXPECT_NE(code.find("Quaternion:"), std::string::npos);
+  EXPECT_THAT(code, Not(HasSubstr("export{")));
+  EXPECT_THAT(code, HasSubstr("const THREE={"));
+  EXPECT_THAT(code, HasSubstr("WebGLRenderer:"));
+  EXPECT_THAT(code, HasSubstr("Quaternion:"));
 }
 
 TEST_F(ReportTest, NotARunOrSweepDirectoryIsOneLineInputError) {
@@ -493,8 +485,8 @@ TEST_F(ReportTest, NotARunOrSweepDirectoryIsOneLineInputError) {
                 "': expected a run or sweep directory, no such "
                 "directory");
   fs::create_directories(root_ / "empty");
-  EXPECT_NE(message((root_ / "empty").string()).find("not a run or sweep"),
-            std::string::npos);
+  EXPECT_THAT(message((root_ / "empty").string()),
+              HasSubstr("not a run or sweep"));
 
   fs::create_directories(root_ / "broken");
   std::ofstream(root_ / "broken/summary.json") << "{\"scenario\": ";
@@ -504,9 +496,8 @@ TEST_F(ReportTest, NotARunOrSweepDirectoryIsOneLineInputError) {
     RunReportHtml((root_ / "broken").string());
     FAIL();
   } catch (const ReportInputError& error) {
-    EXPECT_NE(
-        std::string(error.what()).find("key 'scenario': expected a string"),
-        std::string::npos);
+    EXPECT_THAT(std::string(error.what()),
+                HasSubstr("key 'scenario': expected a string"));
   }
 }
 
@@ -545,9 +536,9 @@ TEST(RatioChartTest, AgreeingPointsLieOnTheDiagonalAndSeriesAreEscaped) {
   EXPECT_LT(off_line(centres[0]), 0.2);
   EXPECT_GT(off_line(centres[1]), 50.0);  // measured 50x the prediction
   EXPECT_LT(centres[1].second, centres[0].second);  // higher ratio, higher up
-  EXPECT_NE(svg.find("&lt;law&gt;"), std::string::npos);
-  EXPECT_NE(svg.find("b&amp;c"), std::string::npos);
-  EXPECT_EQ(svg.find("<law>"), std::string::npos);
+  EXPECT_THAT(svg, HasSubstr("&lt;law&gt;"));
+  EXPECT_THAT(svg, HasSubstr("b&amp;c"));
+  EXPECT_THAT(svg, Not(HasSubstr("<law>")));
   int left_out = 0;
   PredictedVsMeasuredSvg(
       {{"<law>", 0.1, 0.1}, {"b&c", 0.01, 0.5}, {"<law>", NAN, 0.2}},
@@ -575,8 +566,8 @@ TEST(RatioChartTest, SeriesColoursFollowRobustnessPlotOrder) {
   // A long series name is cut in the legend and whole in its tooltip.
   const std::string long_name(40, 'x');
   const std::string chart = PredictedVsMeasuredSvg({{long_name, 0.1, 0.1}});
-  EXPECT_NE(chart.find("<title>" + long_name + "</title>"), std::string::npos);
-  EXPECT_EQ(chart.find(">" + long_name + "</text>"), std::string::npos);
+  EXPECT_THAT(chart, HasSubstr("<title>" + long_name + "</title>"));
+  EXPECT_THAT(chart, Not(HasSubstr(">" + long_name + "</text>")));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "hbird/rig/learning_state.h"
 
 #include <fmt/format.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +15,9 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 Eigen::VectorXd Random(int size, unsigned seed) {
   std::mt19937 generator(seed);
@@ -164,7 +168,7 @@ TEST(LearningStateTest, NumbersAndTextThatAreNotAStateAreOneLine) {
                            whole.size() / 2, whole.size() - 3}) {
     const std::string message = ErrorOf(whole.substr(0, size));
     EXPECT_EQ(message.rfind("S.json: byte ", 0), 0u) << size << ": " << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos);
+    EXPECT_THAT(message, Not(HasSubstr("\n")));
   }
   EXPECT_EQ(ErrorOf(Edited("\"version\": 2", "\"version\": 1")),
             "S.json: version: expected 2, got 1 (written by an hbird that did "

@@ -3,6 +3,7 @@
 // for every shipped scenario under edge values of many keys, and for the
 // case that broke it: a file under the read limit whose resolved form (every
 // default listed) is over it.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,6 +16,8 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
 
 using testing::BuiltinLaws;
 using testing::ShippedModelPath;
@@ -112,7 +115,7 @@ TEST(ResolvedRoundTripTest, AFileWhoseResolvedFormIsOverTheReadLimitIsRefused) {
                                  "/scenarios/big.yaml: "
                                  "expected a scenario whose resolved form"))
         << what;
-    EXPECT_NE(what.find("at most 16777216 bytes"), std::string::npos) << what;
+    EXPECT_THAT(what, HasSubstr("at most 16777216 bytes")) << what;
   }
 }
 

@@ -1,5 +1,6 @@
 #include "hbird/scenario/scenario_file.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
@@ -10,10 +11,15 @@
 
 #include "hbird/laws/law_registry.h"
 #include "hbird/scenario/scenario_emitter.h"
+#include "tests/support/scenario_error_of.h"
+#include "tests/support/temp_dir.h"
 #include "tests/support/test_support.h"
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
@@ -22,15 +28,11 @@ namespace fs = std::filesystem;
 class ScenarioFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string pattern =
-        (fs::temp_directory_path() / "hbird_scenario_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
+    root_ = temp_.path();
     fs::create_directories(root_ / "scenarios");
     fs::create_directories(root_ / "models");
     Write("models/hummingbird_stand.xml", "<mujoco/>\n");
   }
-  void TearDown() override { fs::remove_all(root_); }
 
   std::string Write(const std::string& relative, const std::string& text) {
     const fs::path path = root_ / relative;
@@ -42,14 +44,10 @@ class ScenarioFileTest : public ::testing::Test {
   // The one-line message LoadScenarioFile throws (empty if none).
   std::string ErrorOf(const std::string& path,
                       const std::vector<std::string>& overrides = {}) {
-    try {
-      LoadScenarioFile(path, testing::BuiltinLaws(), overrides);
-    } catch (const ScenarioError& error) {
-      return error.what();
-    }
-    return "";
+    return testing::ScenarioErrorOf(path, overrides);
   }
 
+  ::hbird::testing::TemporaryDirectory temp_{"hbird_scenario_"};
   fs::path root_;
 };
 
@@ -92,19 +90,17 @@ TEST_F(ScenarioFileTest, NanAndInfinityAreRejectedEverywhere) {
   const std::string amplitude =
       Write("scenarios/amp.yaml",
             "reference:\n  yaw: {type: sine, amplitude_rad: .inf}\n");
-  EXPECT_NE(ErrorOf(amplitude).find("reference.yaw.amplitude_rad: expected a "
-                                    "finite number, got .inf"),
-            std::string::npos);
+  EXPECT_THAT(ErrorOf(amplitude),
+              HasSubstr("reference.yaw.amplitude_rad: expected a "
+                        "finite number, got .inf"));
 }
 
 TEST_F(ScenarioFileTest, QuotedNumbersAndYamlBooleanWordsAreNotAccepted) {
-  EXPECT_NE(ErrorOf(Write("scenarios/a.yaml", "trials: \"16\"\n"))
-                .find("trials: expected an integer in [1, 10000], got string "
-                      "\"16\""),
-            std::string::npos);
-  EXPECT_NE(ErrorOf(Write("scenarios/b.yaml", "plant: {gyroscopic: yes}\n"))
-                .find("plant.gyroscopic: expected true or false, got yes"),
-            std::string::npos);
+  EXPECT_THAT(ErrorOf(Write("scenarios/a.yaml", "trials: \"16\"\n")),
+              HasSubstr("trials: expected an integer in [1, 10000], got string "
+                        "\"16\""));
+  EXPECT_THAT(ErrorOf(Write("scenarios/b.yaml", "plant: {gyroscopic: yes}\n")),
+              HasSubstr("plant.gyroscopic: expected true or false, got yes"));
 }
 
 TEST_F(ScenarioFileTest, TrialCountMustBeWithinRange) {
@@ -120,19 +116,19 @@ TEST_F(ScenarioFileTest, TrialCountMustBeWithinRange) {
 TEST_F(ScenarioFileTest, EnumsMustMatchExactly) {
   const std::string path =
       Write("scenarios/s.yaml", "plant:\n  integrator: RK4\n");
-  EXPECT_NE(ErrorOf(path).find(path + ":2:15: plant.integrator: expected one "
-                                      "of euler, rk4, got RK4"),
-            std::string::npos);
+  EXPECT_THAT(ErrorOf(path),
+              HasSubstr(path + ":2:15: plant.integrator: expected one "
+                               "of euler, rk4, got RK4"));
 }
 
 TEST_F(ScenarioFileTest, SamplePeriodMustBeWholePhysicsSteps) {
   const std::string bad =
       Write("scenarios/bad.yaml",
             "plant: {timestep_s: 0.001}\ntiming: {sample_period_s: 0.0125}\n");
-  EXPECT_NE(ErrorOf(bad).find(bad + ":2:27: timing.sample_period_s: expected "
-                                    "an integer multiple of plant.timestep_s "
-                                    "= 0.001, got 0.0125"),
-            std::string::npos);
+  EXPECT_THAT(ErrorOf(bad),
+              HasSubstr(bad + ":2:27: timing.sample_period_s: expected "
+                              "an integer multiple of plant.timestep_s "
+                              "= 0.001, got 0.0125"));
   // 0.003 / 0.001 is 2.9999999999999996 in binary: still three steps.
   const std::string good =
       Write("scenarios/good.yaml",
@@ -146,9 +142,9 @@ TEST_F(ScenarioFileTest, TrialMustBeAtLeastOneSample) {
   const std::string path =
       Write("scenarios/s.yaml",
             "timing: {sample_period_s: 0.02, trial_length_s: 0.01}\n");
-  EXPECT_NE(ErrorOf(path).find("timing.trial_length_s: expected a number >= "
-                               "timing.sample_period_s = 0.02, got 0.01"),
-            std::string::npos);
+  EXPECT_THAT(ErrorOf(path),
+              HasSubstr("timing.trial_length_s: expected a number >= "
+                        "timing.sample_period_s = 0.02, got 0.01"));
 }
 
 TEST_F(ScenarioFileTest, MissingFileNamesFileAndReason) {
@@ -163,8 +159,8 @@ TEST_F(ScenarioFileTest, SyntaxErrorGivesLineOfTheProblem) {
             "name: s\nplant:\n  timestep_s: 0.001\n integrator: rk4\n");
   const std::string error = ErrorOf(path);
   EXPECT_EQ(error.rfind(path + ":4:", 0), 0u) << error;
-  EXPECT_NE(error.find("YAML syntax error"), std::string::npos);
-  EXPECT_EQ(error.find('\n'), std::string::npos);
+  EXPECT_THAT(error, HasSubstr("YAML syntax error"));
+  EXPECT_THAT(error, Not(HasSubstr("\n")));
 }
 
 TEST_F(ScenarioFileTest, DuplicateKeyIsRejected) {
@@ -201,10 +197,8 @@ TEST_F(ScenarioFileTest, OverrideErrorsNameTheOverride) {
   EXPECT_EQ(ErrorOf(path, {"trials.count=2"}),
             "--set trials.count=2: trials: expected a map to set 'count' in, "
             "got 3");
-  EXPECT_NE(ErrorOf(path, {"trials"})
-                .find("--set trials: expected "
-                      "key.path=value"),
-            std::string::npos);
+  EXPECT_THAT(ErrorOf(path, {"trials"}), HasSubstr("--set trials: expected "
+                                                   "key.path=value"));
 }
 
 TEST_F(ScenarioFileTest, OverrideOfUnknownLawSettingNamesTheOverride) {
@@ -360,7 +354,7 @@ TEST_F(ScenarioFileTest, EmitWithoutOutputDirectoryDependsOnlyOnTheExperiment) {
   b.output.directory = "/elsewhere";
   EXPECT_NE(EmitResolved(a), EmitResolved(b));
   EXPECT_EQ(EmitResolved(a, false), EmitResolved(b, false));
-  EXPECT_EQ(EmitResolved(a, false).find("directory"), std::string::npos);
+  EXPECT_THAT(EmitResolved(a, false), Not(HasSubstr("directory")));
 }
 
 }  // namespace
@@ -462,8 +456,7 @@ TEST_F(ScenarioFileTest, OneNumberSetsEveryThreeVectorKeyAlike) {
             "--set perturbation.inertia_scale=-1: expected a scale factor in "
             "[0.001, 1000], got -1");
   // The resolved scenario writes the three.
-  EXPECT_NE(EmitResolved(s, false).find("inertia_scale: [2, 2, 2]"),
-            std::string::npos);
+  EXPECT_THAT(EmitResolved(s, false), HasSubstr("inertia_scale: [2, 2, 2]"));
 }
 
 TEST_F(ScenarioFileTest, ANewLawOnTheCommandLineDropsTheOldLawsSettings) {
@@ -488,8 +481,7 @@ TEST_F(ScenarioFileTest, ANewLawOnTheCommandLineDropsTheOldLawsSettings) {
   EXPECT_EQ(same.law.name, "norm-optimal");
   EXPECT_EQ(same.law.settings.at("r"), std::vector<double>{0.01});
   EXPECT_TRUE(same.notes.lines.empty());
-  EXPECT_NE(EmitResolved(same, false).find("name: \"norm-optimal\""),
-            std::string::npos)
+  EXPECT_THAT(EmitResolved(same, false), HasSubstr("name: \"norm-optimal\""))
       << EmitResolved(same, false);
 }
 
@@ -503,7 +495,7 @@ TEST_F(ScenarioFileTest, ChoiceSettingsAreWordsAndOldNumbersReadWithANote) {
   EXPECT_EQ(s.law.settings.at("solver"), std::vector<double>{1});
   EXPECT_TRUE(s.notes.lines.empty());
   const std::string yaml = EmitResolved(s, false);
-  EXPECT_NE(yaml.find("solver: riccati"), std::string::npos) << yaml;
+  EXPECT_THAT(yaml, HasSubstr("solver: riccati")) << yaml;
   // The resolved YAML reads back to the same scenario.
   EXPECT_EQ(ParseScenario(yaml, words, testing::BuiltinLaws()), s);
 
@@ -544,10 +536,8 @@ TEST_F(ScenarioFileTest, AGustOnTheOpenStandGetsANoteNamingTheStabiliser) {
       LoadScenarioFile(Write("scenarios/open.yaml", "name: open\n" + gust),
                        testing::BuiltinLaws());
   ASSERT_EQ(open.notes.lines.size(), 1u);
-  EXPECT_NE(open.notes.lines[0].find("feedback.enabled is false"),
-            std::string::npos);
-  EXPECT_NE(open.notes.lines[0].find("feedback: {enabled: true"),
-            std::string::npos);
+  EXPECT_THAT(open.notes.lines[0], HasSubstr("feedback.enabled is false"));
+  EXPECT_THAT(open.notes.lines[0], HasSubstr("feedback: {enabled: true"));
   const Scenario closed = LoadScenarioFile(
       Write("scenarios/closed.yaml",
             "name: closed\nfeedback: {enabled: true, kp_nm_per_rad: 0.2, "
@@ -576,7 +566,7 @@ TEST_F(ScenarioFileTest, StandParametersPastAnyStandAreRefusedByKey) {
     EXPECT_EQ(
         message.rfind("--set " + key + "=1e300: expected a number in ", 0), 0u)
         << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_THAT(message, Not(HasSubstr("\n"))) << message;
   }
   EXPECT_EQ(ErrorOf(path, {"plant.omega_max_rad_s=10000",
                            "plant.joint_frictionloss_nm=100",

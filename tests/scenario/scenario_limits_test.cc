@@ -2,6 +2,7 @@
 // read as a bounded regular file.
 #include "hbird/scenario/scenario_limits.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <sys/stat.h>
@@ -13,35 +14,31 @@
 
 #include "hbird/base/text_file.h"
 #include "hbird/scenario/scenario_file.h"
+#include "tests/support/scenario_error_of.h"
+#include "tests/support/temp_dir.h"
 #include "tests/support/test_support.h"
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
 class ScenarioLimitsTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string pattern =
-        (fs::temp_directory_path() / "hbird_limits_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
+    root_ = temp_.path();
     std::ofstream(root_ / "model.xml") << "<mujoco/>\n";
     path_ = (root_ / "s.yaml").string();
     std::ofstream(path_) << "plant: {model_file: model.xml}\n";
   }
-  void TearDown() override { fs::remove_all(root_); }
 
   std::string ErrorOf(const std::string& path,
                       const std::vector<std::string>& overrides = {}) {
-    try {
-      LoadScenarioFile(path, testing::BuiltinLaws(), overrides);
-    } catch (const ScenarioError& error) {
-      return error.what();
-    }
-    return "";
+    return testing::ScenarioErrorOf(path, overrides);
   }
+  ::hbird::testing::TemporaryDirectory temp_{"hbird_limits_"};
   fs::path root_;
   std::string path_;
 };
@@ -54,16 +51,15 @@ TEST_F(ScenarioLimitsTest, SampleAndStepCountsThatWouldOverflowAreRefused) {
                         0),
             0u)
       << wraps;
-  EXPECT_NE(wraps.find("got 3e+09"), std::string::npos) << wraps;
+  EXPECT_THAT(wraps, HasSubstr("got 3e+09")) << wraps;
   // 2e9 samples: would allocate tens of GB.
-  EXPECT_NE(ErrorOf(path_, {"timing.trial_length_s=2e7"})
-                .find("timing.trial_length_s"),
-            std::string::npos);
+  EXPECT_THAT(ErrorOf(path_, {"timing.trial_length_s=2e7"}),
+              HasSubstr("timing.trial_length_s"));
   // 1e298 physics steps per sample.
   const std::string steps = ErrorOf(path_, {"plant.timestep_s=1e-300"});
-  EXPECT_NE(steps.find("plant.timestep_s: expected at most 1000000 physics "
-                       "steps per ILC sample"),
-            std::string::npos)
+  EXPECT_THAT(steps,
+              HasSubstr("plant.timestep_s: expected at most 1000000 physics "
+                        "steps per ILC sample"))
       << steps;
   // Inside every bound: accepted as before.
   EXPECT_EQ(
@@ -74,11 +70,11 @@ TEST_F(ScenarioLimitsTest, SampleAndStepCountsThatWouldOverflowAreRefused) {
 TEST_F(ScenarioLimitsTest, TheDenseSolverIsRefusedWithItsEstimateAndAWayOut) {
   // N = 10,000 samples x 3: four 30000 x 30000 matrices, 28.8 GB.
   const std::string dense = ErrorOf(path_, {"timing.trial_length_s=100"});
-  EXPECT_NE(dense.find("law.settings.solver: the dense norm-optimal solver"),
-            std::string::npos)
+  EXPECT_THAT(dense,
+              HasSubstr("law.settings.solver: the dense norm-optimal solver"))
       << dense;
-  EXPECT_NE(dense.find("28.8 GB"), std::string::npos) << dense;
-  EXPECT_NE(dense.find("Riccati"), std::string::npos) << dense;
+  EXPECT_THAT(dense, HasSubstr("28.8 GB")) << dense;
+  EXPECT_THAT(dense, HasSubstr("Riccati")) << dense;
   EXPECT_DOUBLE_EQ(DenseSolverBytes(10000), 4 * 30000.0 * 30000.0 * 8);
   EXPECT_EQ(
       ErrorOf(path_, {"timing.trial_length_s=100", "law.settings.solver=1"}),
@@ -88,34 +84,31 @@ TEST_F(ScenarioLimitsTest, TheDenseSolverIsRefusedWithItsEstimateAndAWayOut) {
 }
 
 TEST_F(ScenarioLimitsTest, ScenarioFilesAreBoundedRegularFiles) {
-  EXPECT_NE(ErrorOf("/dev/zero").find("expected a regular file"),
-            std::string::npos);
+  EXPECT_THAT(ErrorOf("/dev/zero"), HasSubstr("expected a regular file"));
   const fs::path fifo = root_ / "fifo.yaml";
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
-  EXPECT_NE(ErrorOf(fifo.string()).find("got a FIFO"), std::string::npos);
+  EXPECT_THAT(ErrorOf(fifo.string()), HasSubstr("got a FIFO"));
   const fs::path big = root_ / "big.yaml";
   std::ofstream(big).close();
   fs::resize_file(big, kMaxScenarioFileBytes + 1);
-  EXPECT_NE(ErrorOf(big.string()).find("expected at most 16777216"),
-            std::string::npos);
+  EXPECT_THAT(ErrorOf(big.string()), HasSubstr("expected at most 16777216"));
 }
 
 TEST_F(ScenarioLimitsTest, AModelPathThatIsNoRegularFileSaysWhatItIs) {
   fs::create_directory(root_ / "models.d");
   const std::string directory =
       ErrorOf(path_, {"plant.model_file=" + (root_ / "models.d").string()});
-  EXPECT_NE(directory.find("expected a regular file (an MJCF model), got a "
-                           "directory"),
-            std::string::npos)
+  EXPECT_THAT(directory,
+              HasSubstr("expected a regular file (an MJCF model), got a "
+                        "directory"))
       << directory;
   const fs::path fifo = root_ / "model.fifo";
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
-  EXPECT_NE(ErrorOf(path_, {"plant.model_file=" + fifo.string()})
-                .find("got a special file"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf(path_, {"plant.model_file=" + (root_ / "no.xml").string()})
-                .find("model file not found"),
-            std::string::npos);
+  EXPECT_THAT(ErrorOf(path_, {"plant.model_file=" + fifo.string()}),
+              HasSubstr("got a special file"));
+  EXPECT_THAT(
+      ErrorOf(path_, {"plant.model_file=" + (root_ / "no.xml").string()}),
+      HasSubstr("model file not found"));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // YAML is a fixed point.
 #include "hbird/scenario/scenario_schema.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <yaml-cpp/yaml.h>
@@ -19,26 +20,25 @@
 #include "hbird/scenario/scenario_file.h"
 #include "hbird/scenario/scenario_keys.h"
 #include "hbird/scenario/yaml_scalars.h"
+#include "tests/support/temp_dir.h"
 #include "tests/support/test_support.h"
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
 class ScenarioSchemaTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string pattern =
-        (fs::temp_directory_path() / "hbird_schema_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
+    root_ = temp_.path();
     fs::create_directories(root_ / "models");
     std::ofstream(root_ / "models/hummingbird_stand.xml") << "<mujoco/>\n";
     path_ = (root_ / "scenarios/s.yaml").string();
     fs::create_directories(root_ / "scenarios");
   }
-  void TearDown() override { fs::remove_all(root_); }
 
   Scenario Parse(const std::string& text,
                  const std::vector<std::string>& overrides = {}) {
@@ -62,6 +62,7 @@ events:
 )";
   }
 
+  ::hbird::testing::TemporaryDirectory temp_{"hbird_schema_"};
   fs::path root_;
   std::string path_;
 };
@@ -166,9 +167,8 @@ TEST_F(ScenarioSchemaTest, DisturbanceRejectsAnotherTypesKey) {
     Parse("disturbances:\n  - {type: paper_gust, wind_mps: [1, 0, 0]}\n");
     FAIL() << "accepted";
   } catch (const ScenarioError& error) {
-    EXPECT_NE(std::string(error.what())
-                  .find("disturbances[0].wind_mps: unknown key 'wind_mps'"),
-              std::string::npos)
+    EXPECT_THAT(std::string(error.what()),
+                HasSubstr("disturbances[0].wind_mps: unknown key 'wind_mps'"))
         << error.what();
   }
 }

@@ -2,6 +2,7 @@
 // wins, and the resolved YAML names the preset and holds every value.
 #include "hbird/scenario/stand_preset.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <string>
@@ -11,6 +12,9 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 Scenario Parse(const std::string& text) {
   return ParseScenario(text, testing::ShippedModelPath() + ".yaml",
@@ -47,8 +51,8 @@ TEST(StandPresetTest, RealisticSetsEveryImperfectionAndFileKeysWin) {
   // The resolved YAML names the preset, holds every value and reads back
   // to the same scenario (and the same text).
   const std::string text = EmitResolved(s);
-  EXPECT_NE(text.find("preset: realistic"), std::string::npos) << text;
-  EXPECT_NE(text.find("bias_rad:"), std::string::npos) << text;
+  EXPECT_THAT(text, HasSubstr("preset: realistic")) << text;
+  EXPECT_THAT(text, HasSubstr("bias_rad:")) << text;
   const Scenario again = Parse(text);
   EXPECT_EQ(again, s);
   EXPECT_EQ(EmitResolved(again), text);
@@ -68,9 +72,9 @@ TEST(StandPresetTest, AnUnknownPresetIsOneLineNamingTheKey) {
     FAIL() << "expected an error";
   } catch (const std::exception& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("stand.preset"), std::string::npos) << what;
-    EXPECT_NE(what.find("realistic"), std::string::npos) << what;
-    EXPECT_EQ(what.find('\n'), std::string::npos);
+    EXPECT_THAT(what, HasSubstr("stand.preset")) << what;
+    EXPECT_THAT(what, HasSubstr("realistic")) << what;
+    EXPECT_THAT(what, Not(HasSubstr("\n")));
   }
 }
 

@@ -12,20 +12,16 @@
 #include "hbird/laws/law_registry.h"
 #include "hbird/scenario/scenario_error.h"
 #include "hbird/scenario/scenario_file.h"
+#include "tests/support/billion_laughs.h"
 
 namespace hbird {
 namespace {
 
+using ::testing::HasSubstr;
+
 // Nine levels of nine aliases each: 9^9 = 387,420,489 scalars expanded.
 std::string BillionLaughs(const std::string& key = "description") {
-  std::string text = "a0: &a0 [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n";
-  for (int level = 1; level < 9; ++level) {
-    const std::string previous = "*a" + std::to_string(level - 1);
-    text += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
-    for (int i = 0; i < 9; ++i) text += (i ? ", " : "") + previous;
-    text += "]\n";
-  }
-  return text + key + ": *a8\n";
+  return testing::BillionLaughAnchors() + key + ": *a8\n";
 }
 
 TEST(YamlDocumentTest, BillionLaughsIsRefusedNamingTheFile) {
@@ -62,8 +58,7 @@ TEST(YamlDocumentTest, EveryScenarioEntryPointIsBounded) {
   } catch (const ScenarioError& error) {
     EXPECT_EQ(std::string(error.what()).rfind("--set description=", 0), 0u)
         << error.what();
-    EXPECT_NE(std::string(error.what()).find("YAML aliases expand"),
-              std::string::npos)
+    EXPECT_THAT(std::string(error.what()), HasSubstr("YAML aliases expand"))
         << error.what();
   }
 }

@@ -1,5 +1,6 @@
 // Sweeps: enumeration, worker-count independence, shards merged (also via
 // GNU parallel and the hbird binary) equal to the single run, and --resume.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -18,6 +19,8 @@
 namespace hbird {
 namespace {
 
+using ::testing::HasSubstr;
+
 namespace fs = std::filesystem;
 
 class SweepTest : public ::testing::Test {
@@ -25,16 +28,7 @@ class SweepTest : public ::testing::Test {
   void SetUp() override {
     // Tiny: 6 cases of 4 trials of 2 s at 20 ms (N = 100 per channel).
     file_ = (dir_ / "tiny.yaml").string();
-    std::ofstream(file_)
-        << "name: tiny\ntrials: 4\nplant: {model_file: "
-        << testing::ShippedModelPath() << "}\n"
-        << R"(timing: {sample_period_s: 0.02, trial_length_s: 2.0}
-reference:
-  roll: {type: sine, amplitude_rad: 0.05, start_s: 0.2, period_s: 1.6}
-  pitch: {type: sine, amplitude_rad: 0.05, start_s: 0.2, period_s: 1.6}
-feedback: {enabled: true, kp_nm_per_rad: [0.2, 0.2, 0.2], kd_nms_per_rad: [0.065, 0.065, 0.085]}
-controller_model: {source: analytic}
-sweep:
+    std::ofstream(file_) << testing::TinyCampaignYaml("tiny", 4) << R"(sweep:
   grid:
     perturbation.inertia_scale: {logspace: [0.5, 2, 3], format: "[{}, {}, 1]"}
     law: [{name: gradient-optimal}, {name: norm-optimal, settings: {r: 1.0e-4}}]
@@ -136,20 +130,18 @@ TEST_F(SweepTest, SweepNumbersFollowTheScenarioGrammar) {
   const std::string draw =
       "parameters: {perturbation.mass_scale: {uniform: [0.5, 1.5]}}";
   EXPECT_EQ(error_of("{cases: 3, " + draw + "}"), "");
-  EXPECT_NE(error_of("{cases: \"3\", " + draw + "}")
-                .find("sweep.monte_carlo.cases: expected an integer in [1, "),
-            std::string::npos);
-  EXPECT_NE(error_of("{cases: 2.0, " + draw + "}")
-                .find("sweep.monte_carlo.cases: expected an integer in [1, "),
-            std::string::npos);
-  EXPECT_NE(error_of("{cases: 3, seed: \"7\", " + draw + "}")
-                .find("sweep.monte_carlo.seed: expected an integer >= 0"),
-            std::string::npos);
-  EXPECT_NE(error_of("{cases: 3, parameters: {perturbation.mass_scale: "
-                     "{uniform: [\"0.5\", 1.5]}}}")
-                .find("perturbation.mass_scale.uniform[0]: expected a finite "
-                      "number"),
-            std::string::npos);
+  EXPECT_THAT(
+      error_of("{cases: \"3\", " + draw + "}"),
+      HasSubstr("sweep.monte_carlo.cases: expected an integer in [1, "));
+  EXPECT_THAT(
+      error_of("{cases: 2.0, " + draw + "}"),
+      HasSubstr("sweep.monte_carlo.cases: expected an integer in [1, "));
+  EXPECT_THAT(error_of("{cases: 3, seed: \"7\", " + draw + "}"),
+              HasSubstr("sweep.monte_carlo.seed: expected an integer >= 0"));
+  EXPECT_THAT(error_of("{cases: 3, parameters: {perturbation.mass_scale: "
+                       "{uniform: [\"0.5\", 1.5]}}}"),
+              HasSubstr("perturbation.mass_scale.uniform[0]: expected a finite "
+                        "number"));
 }
 
 TEST_F(SweepTest, OneAndTwoWorkersAndMergedShardsGiveIdenticalTables) {
@@ -235,10 +227,9 @@ TEST_F(SweepTest, MergeRefusesWronglyTypedOrOutOfRangeCasesBeforeWriting) {
       MergeSweepDirectories({(dir_ / name).string()}, out.string());
       ADD_FAILURE() << name << ": expected ScenarioError";
     } catch (const ScenarioError& error) {
-      EXPECT_NE(std::string(error.what()).find(expected), std::string::npos)
+      EXPECT_THAT(std::string(error.what()), HasSubstr(expected))
           << error.what();
-      EXPECT_NE(std::string(error.what()).find("case_00001.json"),
-                std::string::npos)
+      EXPECT_THAT(std::string(error.what()), HasSubstr("case_00001.json"))
           << error.what();
     }
     EXPECT_FALSE(fs::exists(out / "sweep.json")) << name;

@@ -1,6 +1,7 @@
 // Events across trials (scenario_events.h): each changes exactly the trials
 // it names, a run with events equals the same experiment assembled by hand,
 // and learning after a change reaches the changed plant's own level.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,6 +19,8 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
 
 // A short PD-stabilised campaign: 2 s trials, roll and pitch sines.
 std::string Base(const std::string& law, int trials,
@@ -267,28 +270,23 @@ TEST(CampaignEventsTest, BadEventsAreOneLineErrorsNamingTheEvent) {
       Failure(base +
               "events:\n  - {name: typo, from_trial: 2, set: "
               "{perturbation.mass_scal: 2}}\n");
-  EXPECT_NE(unknown.find("events[0] 'typo'"), std::string::npos) << unknown;
-  EXPECT_NE(unknown.find("did you mean 'mass_scale'"), std::string::npos)
-      << unknown;
-  EXPECT_NE(Failure(base + "events:\n  - {from_trial: 2, set: {trials: 9}}\n")
-                .find("events[0].set.trials: an event cannot set 'trials'"),
-            std::string::npos);
-  EXPECT_NE(Failure(base + "events:\n  - {from_trial: 7, set: "
-                           "{perturbation.mass_scale: 2}}\n")
-                .find("events[0].from_trial: expected a trial in [1, trials "
-                      "= 6], got 7"),
-            std::string::npos);
-  EXPECT_NE(Failure(base + "events:\n  - {from_trial: 4, to_trial: 2, set: "
-                           "{perturbation.mass_scale: 2}}\n")
-                .find("events[0].to_trial"),
-            std::string::npos);
-  EXPECT_NE(Failure(base + "events:\n  - {from_trial: 2}\n")
-                .find("an event must set a key or reset the law"),
-            std::string::npos);
-  EXPECT_NE(Failure(base + "events:\n  - {from_trial: 2, model: sometimes, "
-                           "reset_law: true}\n")
-                .find("events[0].model"),
-            std::string::npos);
+  EXPECT_THAT(unknown, HasSubstr("events[0] 'typo'")) << unknown;
+  EXPECT_THAT(unknown, HasSubstr("did you mean 'mass_scale'")) << unknown;
+  EXPECT_THAT(
+      Failure(base + "events:\n  - {from_trial: 2, set: {trials: 9}}\n"),
+      HasSubstr("events[0].set.trials: an event cannot set 'trials'"));
+  EXPECT_THAT(Failure(base + "events:\n  - {from_trial: 7, set: "
+                             "{perturbation.mass_scale: 2}}\n"),
+              HasSubstr("events[0].from_trial: expected a trial in [1, trials "
+                        "= 6], got 7"));
+  EXPECT_THAT(Failure(base + "events:\n  - {from_trial: 4, to_trial: 2, set: "
+                             "{perturbation.mass_scale: 2}}\n"),
+              HasSubstr("events[0].to_trial"));
+  EXPECT_THAT(Failure(base + "events:\n  - {from_trial: 2}\n"),
+              HasSubstr("an event must set a key or reset the law"));
+  EXPECT_THAT(Failure(base + "events:\n  - {from_trial: 2, model: sometimes, "
+                             "reset_law: true}\n"),
+              HasSubstr("events[0].model"));
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 // A law update that overflows is divergence, reported where it happens.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,8 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
 
 TEST(CampaignSafetyTest, AnInputWhoseNormOverflowsIsDivergence) {
   // kp = 1e307 on errors of ~0.05 rad: every input sample is finite
@@ -25,8 +28,7 @@ TEST(CampaignSafetyTest, AnInputWhoseNormOverflowsIsDivergence) {
   const CampaignResult result = RunCampaign(scenario, testing::BuiltinLaws());
   EXPECT_TRUE(result.diverged);
   ASSERT_EQ(result.trials.size(), 1u);  // stopped before flying it
-  EXPECT_NE(result.divergence_message.find("non-finite input"),
-            std::string::npos)
+  EXPECT_THAT(result.divergence_message, HasSubstr("non-finite input"))
       << result.divergence_message;
 }
 

@@ -1,6 +1,7 @@
 // MuJoCo warns and resets the state instead of stopping on a bad number:
 // a trial in which it warned is diverged, with the warning's name and time,
 // never scored as a flight.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +15,9 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 constexpr int kSamples = 50;
 
@@ -37,10 +41,10 @@ TEST(MujocoWarningTest, AHugeInitialRateIsDivergenceWithMujocosWarning) {
   EXPECT_TRUE(record.diverged);
   EXPECT_EQ(record.mujoco_warning, "mjWARN_BADQVEL");
   EXPECT_EQ(record.mujoco_warning_time_s, 0.0);  // the first step
-  EXPECT_NE(record.divergence_reason.find("MuJoCo warned mjWARN_BADQVEL"),
-            std::string::npos)
+  EXPECT_THAT(record.divergence_reason,
+              HasSubstr("MuJoCo warned mjWARN_BADQVEL"))
       << record.divergence_reason;
-  EXPECT_EQ(record.divergence_reason.find('\n'), std::string::npos);
+  EXPECT_THAT(record.divergence_reason, Not(HasSubstr("\n")));
   // Nothing after the warning is taken for a flight.
   EXPECT_TRUE(std::isnan(record.output_rad(1, 0)));
   EXPECT_TRUE(std::isnan(record.output_rad(kSamples - 1, 2)));

@@ -1,5 +1,6 @@
 // End to end: the shipped paper scenarios learn as the issue demands (and
 // better than the paper's Table 3 ratios), reproducibly.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -15,6 +16,8 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
 
 // Roll and pitch error decrease every trial and end below `max_ratio` of
 // trial 1. Once a trial is below `floor_ratio` of trial 1 (the floor the
@@ -91,8 +94,8 @@ TEST(PaperScenariosTest, GradientStepAboveTheBoundDivergesWithExitCode3) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 3);
   const std::string messages = testing::FileText(out.string() + ".err");
-  EXPECT_NE(messages.find("warning"), std::string::npos) << messages;
-  EXPECT_NE(messages.find("diverged"), std::string::npos) << messages;
+  EXPECT_THAT(messages, HasSubstr("warning")) << messages;
+  EXPECT_THAT(messages, HasSubstr("diverged")) << messages;
   std::ifstream in(out / "summary.json");
   const nlohmann::json summary = nlohmann::json::parse(in);
   EXPECT_TRUE(summary["trials"].back()["diverged"].get<bool>());
