@@ -19,29 +19,12 @@ std::string_view ReferenceTypeName(ReferenceType type) {
 }
 
 std::vector<std::string_view> ReferenceTermKeys(ReferenceType type) {
-  switch (type) {
-    case ReferenceType::kZero:
-      return {};
-    case ReferenceType::kStep:
-      return {"amplitude_rad"};
-    case ReferenceType::kSmoothStep:
-      return {"amplitude_rad", "rise_time_s"};
-    case ReferenceType::kRamp:
-      return {"rate_radps"};
-    case ReferenceType::kSine:
-      return {"amplitude_rad", "period_s", "periods"};
-    case ReferenceType::kMultiSine:
-      return {"amplitudes_rad", "frequencies_hz", "phases_rad"};
-    case ReferenceType::kChirp:
-      return {"amplitude_rad", "f0_hz", "f1_hz", "sweep", "duration_s"};
-    case ReferenceType::kMinimumJerk:
-      return {"from_rad", "to_rad", "duration_s"};
-    case ReferenceType::kWaypoints:
-      return {"times_s", "values_rad"};
-    case ReferenceType::kCsv:
-      return {"file", "column", "file_sha256"};
+  std::vector<std::string_view> keys;
+  for (std::string_view key :
+       kReferenceTypes[static_cast<std::size_t>(type)].keys) {
+    if (!key.empty()) keys.push_back(key);
   }
-  return {};
+  return keys;
 }
 
 namespace {

@@ -31,10 +31,55 @@ enum class ReferenceType {
   kCsv,          // a trajectory from a CSV file, interpolated linearly
 };
 
+// The one table of reference types, in ReferenceType order: the name
+// scenario files use and the keys of the type's own (besides type and the
+// window start_s, end_s, taper_s; unused entries empty). The reader, the
+// emitter, the schema's choices and the key list all follow it.
+struct ReferenceTypeInfo {
+  ReferenceType type;
+  std::string_view name;
+  std::array<std::string_view, 5> keys;
+};
+
+inline constexpr std::array<ReferenceTypeInfo, 10> kReferenceTypes = {{
+    {ReferenceType::kZero, "zero", {}},
+    {ReferenceType::kStep, "step", {"amplitude_rad"}},
+    {ReferenceType::kSmoothStep,
+     "smooth_step",
+     {"amplitude_rad", "rise_time_s"}},
+    {ReferenceType::kRamp, "ramp", {"rate_radps"}},
+    {ReferenceType::kSine, "sine", {"amplitude_rad", "period_s", "periods"}},
+    {ReferenceType::kMultiSine,
+     "multi_sine",
+     {"amplitudes_rad", "frequencies_hz", "phases_rad"}},
+    {ReferenceType::kChirp,
+     "chirp",
+     {"amplitude_rad", "f0_hz", "f1_hz", "sweep", "duration_s"}},
+    {ReferenceType::kMinimumJerk,
+     "minimum_jerk",
+     {"from_rad", "to_rad", "duration_s"}},
+    {ReferenceType::kWaypoints, "waypoints", {"times_s", "values_rad"}},
+    {ReferenceType::kCsv, "csv", {"file", "column", "file_sha256"}},
+}};
+
+constexpr bool ReferenceTypesInEnumOrder() {
+  for (std::size_t i = 0; i < kReferenceTypes.size(); ++i) {
+    if (static_cast<std::size_t>(kReferenceTypes[i].type) != i) return false;
+  }
+  return true;
+}
+static_assert(ReferenceTypesInEnumOrder(),
+              "kReferenceTypes must list every ReferenceType in enum order");
+
 // The names scenario files use, in ReferenceType order.
-inline constexpr std::array<std::string_view, 10> kReferenceTypeNames = {
-    "zero",       "step",  "smooth_step",  "ramp",      "sine",
-    "multi_sine", "chirp", "minimum_jerk", "waypoints", "csv"};
+inline constexpr std::array<std::string_view, kReferenceTypes.size()>
+    kReferenceTypeNames = [] {
+      std::array<std::string_view, kReferenceTypes.size()> names{};
+      for (std::size_t i = 0; i < names.size(); ++i) {
+        names[i] = kReferenceTypes[i].name;
+      }
+      return names;
+    }();
 
 std::optional<ReferenceType> ReferenceTypeFromName(std::string_view name);
 std::string_view ReferenceTypeName(ReferenceType type);

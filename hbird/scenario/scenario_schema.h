@@ -52,17 +52,15 @@ inline constexpr std::array<Choice<int>, 3> kPaperTableChoices = {
 inline constexpr std::array<Choice<TorqueFrame>, 2> kTorqueFrameChoices = {
     {{"body", TorqueFrame::kBody}, {"world", TorqueFrame::kWorld}}};
 
-inline constexpr std::array<Choice<ReferenceType>, 10> kReferenceTypeChoices = {
-    {{kReferenceTypeNames[0], ReferenceType::kZero},
-     {kReferenceTypeNames[1], ReferenceType::kStep},
-     {kReferenceTypeNames[2], ReferenceType::kSmoothStep},
-     {kReferenceTypeNames[3], ReferenceType::kRamp},
-     {kReferenceTypeNames[4], ReferenceType::kSine},
-     {kReferenceTypeNames[5], ReferenceType::kMultiSine},
-     {kReferenceTypeNames[6], ReferenceType::kChirp},
-     {kReferenceTypeNames[7], ReferenceType::kMinimumJerk},
-     {kReferenceTypeNames[8], ReferenceType::kWaypoints},
-     {kReferenceTypeNames[9], ReferenceType::kCsv}}};
+// From the one table of reference types (reference_settings.h).
+inline constexpr std::array<Choice<ReferenceType>, kReferenceTypes.size()>
+    kReferenceTypeChoices = [] {
+      std::array<Choice<ReferenceType>, kReferenceTypes.size()> choices{};
+      for (std::size_t i = 0; i < choices.size(); ++i) {
+        choices[i] = {kReferenceTypes[i].name, kReferenceTypes[i].type};
+      }
+      return choices;
+    }();
 inline constexpr std::array<Choice<ChirpSweep>, 2> kChirpSweepChoices = {
     {{"linear", ChirpSweep::kLinear}, {"log", ChirpSweep::kLogarithmic}}};
 inline constexpr std::array<Choice<EventModel>, 2> kEventModelChoices = {
