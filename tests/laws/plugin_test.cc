@@ -21,6 +21,7 @@
 #include "hbird/laws/plugin_law.h"
 #include "hbird/laws/plugin_loader.h"
 #include "hbird/laws/predicted_convergence.h"
+#include "tests/support/random_normal.h"
 #include "tests/support/temp_dir.h"
 
 namespace hbird {
@@ -40,14 +41,6 @@ StateSpaceLiftedModel SmallStandModel() {
       AnalyticAttitudeModel(AnalyticStandParameters{}, gains, 0.001, 0.01,
                             AnalyticDiscretisation::kZeroOrderHold);
   return StateSpaceLiftedModel(model, 40, RelativeDegrees(model));
-}
-
-Eigen::VectorXd RandomVector(int size, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> normal(0.0, 0.1);
-  Eigen::VectorXd v(size);
-  for (int i = 0; i < size; ++i) v[i] = normal(rng);
-  return v;
 }
 
 // The ConfigError message of loading `path` (empty if it loads).
@@ -120,7 +113,7 @@ TEST_F(PluginTest, LoadsLawsWithSettingsAndRecordsTheFileHash) {
 TEST_F(PluginTest, PluginGradientStepEqualsTheBuiltInOne) {
   LoadLawPlugin(HBIRD_TEST_LAWS_PLUGIN, registry_);
   const StateSpaceLiftedModel g = SmallStandModel();
-  const Eigen::VectorXd e = RandomVector(g.output_size(), 7);
+  const Eigen::VectorXd e = testing::RandomNormalVector(g.output_size(), 7);
   const std::map<std::string, std::vector<double>> beta = {{"beta", {300.0}}};
   const Eigen::VectorXd built_in = FirstStep(registry_, "gradient", beta, g, e);
   ASSERT_GT(built_in.norm(), 0.0);
@@ -164,7 +157,7 @@ TEST_F(PluginTest, RejectedSettingIsAConfigErrorNamingTheKey) {
 TEST_F(PluginTest, FaultyUpdatesAreOneLineErrors) {
   LoadLawPlugin(HBIRD_TEST_LAWS_PLUGIN, registry_);
   const StateSpaceLiftedModel g = SmallStandModel();
-  const Eigen::VectorXd e = RandomVector(g.output_size(), 3);
+  const Eigen::VectorXd e = testing::RandomNormalVector(g.output_size(), 3);
   const std::string prefix = "plugin law 'test-faulty' (" +
                              std::string(HBIRD_TEST_LAWS_PLUGIN) + "): ";
   const std::vector<std::pair<double, std::string>> cases = {
@@ -253,7 +246,7 @@ TEST_F(PluginTest, ChoicesAndAliasesCrossTheBoundary) {
   // The word's index reaches the law: error (0) steps by gain e, adjoint
   // (1) by gain G^T e.
   const StateSpaceLiftedModel g = SmallStandModel();
-  const Eigen::VectorXd e = RandomVector(g.output_size(), 11);
+  const Eigen::VectorXd e = testing::RandomNormalVector(g.output_size(), 11);
   const Eigen::VectorXd by_error =
       FirstStep(registry_, "TEST-P", {{"signal", {0.0}}}, g, e);
   const Eigen::VectorXd by_adjoint =
@@ -276,7 +269,7 @@ TEST_F(PluginTest, ChoicesAndAliasesCrossTheBoundary) {
 TEST_F(PluginTest, DeclaredFormDecidesThePrediction) {
   LoadLawPlugin(HBIRD_TEST_LAWS_PLUGIN, registry_);
   const StateSpaceLiftedModel g = SmallStandModel();
-  const Eigen::VectorXd e = RandomVector(g.output_size(), 5);
+  const Eigen::VectorXd e = testing::RandomNormalVector(g.output_size(), 5);
 
   auto linear = registry_.Create("test-p-type", {}, 3);
   EXPECT_EQ(linear->form(), LawForm::kFixedLinear);
@@ -308,7 +301,7 @@ TEST_F(PluginTest, DeclaredFormDecidesThePrediction) {
 TEST_F(PluginTest, AQFilteredLawIsNotUPlusLe) {
   LoadLawPlugin(HBIRD_TEST_LAWS_PLUGIN, registry_);
   const StateSpaceLiftedModel g = SmallStandModel();
-  const Eigen::VectorXd r = RandomVector(g.output_size(), 9);
+  const Eigen::VectorXd r = testing::RandomNormalVector(g.output_size(), 9);
   auto law = registry_.Create("test-q-filtered", {}, 3);
   law->Reset(g);
   Eigen::VectorXd u = Eigen::VectorXd::Zero(g.input_size());
@@ -337,11 +330,11 @@ TEST_F(PluginTest, VersionOnePluginStillLoads) {
   EXPECT_EQ(info->settings[0].min_exclusive, 0.0);
   EXPECT_TRUE(info->settings[0].choices.empty());
   const StateSpaceLiftedModel g = SmallStandModel();
-  const Eigen::VectorXd e = RandomVector(g.output_size(), 13);
+  const Eigen::VectorXd e = testing::RandomNormalVector(g.output_size(), 13);
   auto law = registry_.Create("v1-scale", {{"k", {0.25}}}, 3);
   EXPECT_EQ(law->form(), LawForm::kOther);
   law->Reset(g);
-  const Eigen::VectorXd u = RandomVector(g.input_size(), 17);
+  const Eigen::VectorXd u = testing::RandomNormalVector(g.input_size(), 17);
   EXPECT_LT((law->Update(u, e) - (u + 0.25 * e)).norm(), 1e-15 * u.norm());
   EXPECT_EQ(law->last_gain(), 0.25);
 }
@@ -358,7 +351,7 @@ TEST_F(PluginTest, CPluginFromTheDefaults) {
             (std::vector<std::string>{"plain", "doubled"}));
   EXPECT_EQ(info->settings[1].min_exclusive, -1e300);  // the default
   const StateSpaceLiftedModel g = SmallStandModel();
-  const Eigen::VectorXd e = RandomVector(g.output_size(), 19);
+  const Eigen::VectorXd e = testing::RandomNormalVector(g.output_size(), 19);
   auto doubled = registry_.Create("c-scale", {{"mode", {1.0}}}, 3);
   EXPECT_EQ(doubled->form(), LawForm::kFixedLinear);
   doubled->Reset(g);

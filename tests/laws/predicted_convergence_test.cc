@@ -12,6 +12,7 @@
 #include "hbird/ilc/lifted_model.h"
 #include "hbird/laws/gradient_law.h"
 #include "hbird/laws/law_registry.h"
+#include "tests/support/random_normal.h"
 
 namespace hbird {
 namespace {
@@ -30,14 +31,6 @@ DiscreteLinearModel Stand(double inertia_scale) {
 
 DenseLiftedModel Lifted(const DiscreteLinearModel& model) {
   return DenseLiftedModel(model, kSamples, RelativeDegrees(model));
-}
-
-Eigen::VectorXd RandomReference(int size) {
-  std::mt19937 rng(7);
-  std::normal_distribution<double> normal(0.0, 0.1);
-  Eigen::VectorXd r(size);
-  for (int i = 0; i < size; ++i) r[i] = normal(rng);
-  return r;
 }
 
 // ||e_1||..||e_K|| of `law` (Reset on its nominal model) flown on `plant`.
@@ -66,7 +59,8 @@ TEST(PredictedConvergence, GradientGainMismatchBoundHoldsOnBothSides) {
   // gamma < 2 / (beta ||G||^2) = 4 converges, above it diverges.
   const double bound = 2.0 / (beta * sigma * sigma);
   ASSERT_NEAR(bound, 4.0, 1e-9);
-  const Eigen::VectorXd r = RandomReference(nominal.output_size());
+  const Eigen::VectorXd r =
+      testing::RandomNormalVector(nominal.output_size(), 7);
   for (const double gamma : {0.5, 0.95 * bound, 1.05 * bound, 1.5 * bound}) {
     SCOPED_TRACE(gamma);
     const DenseLiftedModel plant(gamma * nominal.matrix(), 3, 3,
@@ -95,7 +89,8 @@ TEST(PredictedConvergence, GradientGainMismatchBoundHoldsOnBothSides) {
 
 TEST(PredictedConvergence, NormOptimalConvergesForEveryGainUpToTwo) {
   const DenseLiftedModel nominal = Lifted(Stand(1.0));
-  const Eigen::VectorXd r = RandomReference(nominal.output_size());
+  const Eigen::VectorXd r =
+      testing::RandomNormalVector(nominal.output_size(), 7);
   for (const double gamma : {0.05, 0.5, 1.0, 1.5, 2.0}) {
     SCOPED_TRACE(gamma);
     const DenseLiftedModel plant(gamma * nominal.matrix(), 3, 3,
@@ -124,7 +119,8 @@ TEST(PredictedConvergence, PredictionEqualsMeasurementOnLinearPlants) {
   // A structured mismatch: 1.6x inertia, and a one-sample input delay.
   const DenseLiftedModel heavier = Lifted(Stand(1.6));
   const DelayedLiftedModel plant(heavier, 1);
-  const Eigen::VectorXd r = RandomReference(nominal.output_size());
+  const Eigen::VectorXd r =
+      testing::RandomNormalVector(nominal.output_size(), 7);
   const std::vector<
       std::pair<std::string, std::map<std::string, std::vector<double>>>>
       laws = {{"gradient", {}},
@@ -162,8 +158,10 @@ TEST(PredictedConvergence, DelayShiftsTheOutputAndItsAdjointMatches) {
   const DelayedLiftedModel delayed(nominal, 2);
   const Eigen::MatrixXd dense = delayed.ToDense();
   EXPECT_TRUE(dense.topRows(6).isZero());
-  const Eigen::VectorXd u = RandomReference(nominal.input_size());
-  const Eigen::VectorXd e = RandomReference(nominal.output_size()).reverse();
+  const Eigen::VectorXd u =
+      testing::RandomNormalVector(nominal.input_size(), 7);
+  const Eigen::VectorXd e =
+      testing::RandomNormalVector(nominal.output_size(), 7).reverse();
   EXPECT_LT((delayed.Apply(u) - dense * u).norm(), 1e-12 * u.norm());
   EXPECT_LT((delayed.Adjoint(e) - dense.transpose() * e).norm(),
             1e-12 * e.norm());

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <random>
 
+#include "tests/support/random_normal.h"
 #include "tests/support/temp_dir.h"
 
 namespace hbird {
@@ -18,14 +19,6 @@ namespace {
 
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-Eigen::VectorXd Random(int size, unsigned seed) {
-  std::mt19937 generator(seed);
-  std::normal_distribution<double> normal(0.0, 0.1);
-  Eigen::VectorXd v(size);
-  for (int i = 0; i < size; ++i) v[i] = normal(generator);
-  return v;
-}
 
 LearningState TwoTrials(InputSource source) {
   LearningState state;
@@ -36,16 +29,16 @@ LearningState TwoTrials(InputSource source) {
   state.next_trial = 3;
   state.num_samples = 20;
   state.relative_degrees = {1, 1, 2};
-  state.input_nm = Random(60, 1);
+  state.input_nm = testing::RandomNormalVector(60, 1);
   for (unsigned k = 0; k < 2; ++k) {
     LearntTrial trial;
-    trial.error_rad = Random(60, 10 + k);
+    trial.error_rad = testing::RandomNormalVector(60, 10 + k);
     trial.error_rad[7] = 1e-300;  // subnormal-adjacent values survive too
     trial.error_rad[8] = -0.0;
     trial.error_2norm_rad = ErrorTwoNorms(trial.error_rad);
     trial.log_sha256 = std::string(64, static_cast<char>('a' + k));
     if (source == InputSource::kLog)
-      trial.applied_input_nm = Random(60, 20 + k);
+      trial.applied_input_nm = testing::RandomNormalVector(60, 20 + k);
     state.trials.push_back(trial);
   }
   return state;

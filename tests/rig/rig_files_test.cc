@@ -10,20 +10,11 @@
 #include <random>
 
 #include "hbird/base/numeric_csv.h"
+#include "tests/support/random_normal.h"
 #include "tests/support/temp_dir.h"
 
 namespace hbird {
 namespace {
-
-Eigen::MatrixXd Random(int rows, int cols, unsigned seed) {
-  std::mt19937 generator(seed);
-  std::normal_distribution<double> normal(0.0, 0.1);
-  Eigen::MatrixXd m(rows, cols);
-  for (int i = 0; i < rows; ++i) {
-    for (int j = 0; j < cols; ++j) m(i, j) = normal(generator);
-  }
-  return m;
-}
 
 class RigFilesTest : public ::testing::Test {
  protected:
@@ -44,8 +35,8 @@ class RigFilesTest : public ::testing::Test {
 };
 
 TEST_F(RigFilesTest, LogReadsBackBitIdentical) {
-  const Eigen::MatrixXd angles = Random(101, 3, 1);
-  const Eigen::MatrixXd torque = Random(101, 3, 2);
+  const Eigen::MatrixXd angles = testing::RandomNormalMatrix(101, 3, 1);
+  const Eigen::MatrixXd torque = testing::RandomNormalMatrix(101, 3, 2);
   const std::string path = Write("log.csv", FormatRigLog(0.01, angles, torque));
   const RigLog log = ReadRigLog(path, 0.01, 101);
   EXPECT_EQ(log.angles_rad, angles);
@@ -86,8 +77,9 @@ TEST_F(RigFilesTest, BadLogsGiveOneLocatedLine) {
 }
 
 TEST_F(RigFilesTest, InputFileCarriesTorqueAndRotorCommands) {
-  const Eigen::MatrixXd torque = Random(5, 3, 3);
-  Eigen::MatrixXd controls = Random(5, 4, 4).cwiseAbs() * 1e5;
+  const Eigen::MatrixXd torque = testing::RandomNormalMatrix(5, 3, 3);
+  Eigen::MatrixXd controls =
+      testing::RandomNormalMatrix(5, 4, 4).cwiseAbs() * 1e5;
   controls(2, 1) = -1.0;  // a mixer can ask for a negative W: Omega is 0
   const std::string text = FormatRigInput(0.01, torque, controls);
   const std::string path = Write("input.csv", text);
@@ -100,8 +92,9 @@ TEST_F(RigFilesTest, InputFileCarriesTorqueAndRotorCommands) {
 }
 
 TEST_F(RigFilesTest, ALogCutShortIsRefusedEvenInsideANumber) {
-  const Eigen::MatrixXd angles = Random(5, 3, 6);
-  const std::string whole = FormatRigLog(0.01, angles, Random(5, 3, 7));
+  const Eigen::MatrixXd angles = testing::RandomNormalMatrix(5, 3, 6);
+  const std::string whole =
+      FormatRigLog(0.01, angles, testing::RandomNormalMatrix(5, 3, 7));
   ASSERT_EQ(ErrorOf(whole, 5), "(accepted)");
   // Cut inside the last cell: "0.0123..." becomes "0.01", still a number,
   // and only the missing newline shows that the row is not complete.
@@ -115,7 +108,8 @@ TEST_F(RigFilesTest, ALogCutShortIsRefusedEvenInsideANumber) {
   }
   // Input files are held to the same rule.
   const std::string input =
-      FormatRigInput(0.01, Random(3, 3, 8), Random(3, 4, 9).cwiseAbs());
+      FormatRigInput(0.01, testing::RandomNormalMatrix(3, 3, 8),
+                     testing::RandomNormalMatrix(3, 4, 9).cwiseAbs());
   EXPECT_THROW(
       ReadRigInput(Write("input.csv", input.substr(0, input.size() - 2)), 0.01,
                    3),
