@@ -19,6 +19,7 @@ function(hbird_part_tests part)
 endfunction()
 
 hbird_part_tests(base SOURCES
+  base/csv_split_test.cc
   base/directory_lock_test.cc
   base/json_number_test.cc
   base/plain_file_output_test.cc
@@ -102,6 +103,7 @@ hbird_part_tests(scenario SOURCES
   LIBS hbird_scenario)
 hbird_part_tests(plant SOURCES
   plant/actuator_authority_test.cc
+  plant/attitude_test.cc
   plant/mjcf_loader_test.cc
   plant/mujoco_messages_test.cc
   plant/model_geometry_test.cc
@@ -134,6 +136,7 @@ hbird_part_tests(plots SOURCES
   LIBS hbird_plots)
 hbird_part_tests(report SOURCES
   report/report_test.cc
+  report/sweep_table_file_test.cc
   LIBS hbird_report)
 hbird_part_tests(matfile SOURCES
   matfile/mat_file_test.cc

@@ -8,13 +8,13 @@
 #include <limits>
 
 #include "hbird/base/channels.h"
+#include "hbird/plant/attitude.h"
+#include "hbird/plant/model_names.h"
 #include "hbird/render/plot_lines.h"
 
 namespace hbird {
 namespace {
 
-constexpr const char* kBodyName = "hummingbird";
-constexpr const char* kJointName = "stand_ball";
 constexpr int kMaxSceneGeoms = 500;
 // Magenta: no material of the model is near it (the props are blue and
 // green), so the ghost reads as the reference, not as a part of the body.
@@ -28,19 +28,6 @@ constexpr double kGhostScale = 1.0;
 constexpr double kGhostMarginM = 0.0005;
 constexpr int kFontCharPx = 8;      // mjFONT_NORMAL at font scale 100, about
 constexpr int kTitleHeightPx = 34;  // a line of mjFONT_BIG and its margin
-
-// q = Rz(yaw) Ry(pitch) Rx(roll), MuJoCo's (w, x, y, z).
-void ZyxEulerToQuat(const std::array<double, 3>& rpy, mjtNum quat[4]) {
-  const mjtNum x_axis[3] = {1, 0, 0};
-  const mjtNum y_axis[3] = {0, 1, 0};
-  const mjtNum z_axis[3] = {0, 0, 1};
-  mjtNum qx[4], qy[4], qz[4], qzy[4];
-  mju_axisAngle2Quat(qx, x_axis, rpy[0]);
-  mju_axisAngle2Quat(qy, y_axis, rpy[1]);
-  mju_axisAngle2Quat(qz, z_axis, rpy[2]);
-  mju_mulQuat(qzy, qz, qy);
-  mju_mulQuat(quat, qzy, qx);
-}
 
 std::string CameraNames(const mjModel* m) {
   std::string names;
@@ -162,12 +149,12 @@ TrialRenderer::TrialRenderer(const mjModel* model,
       ghost_data_(MakeData(model)),
       context_(model, settings.width_px, settings.height_px),
       figure_(std::make_unique<mjvFigure>()) {
-  body_id_ = mj_name2id(model, mjOBJ_BODY, kBodyName);
-  const int joint = mj_name2id(model, mjOBJ_JOINT, kJointName);
+  body_id_ = mj_name2id(model, mjOBJ_BODY, model_names::kBody);
+  const int joint = mj_name2id(model, mjOBJ_JOINT, model_names::kBallJoint);
   if (body_id_ < 0 || joint < 0 || model->jnt_type[joint] != mjJNT_BALL) {
     throw RenderError(
         fmt::format("model has no body '{}' on a ball joint '{}' to render",
-                    kBodyName, kJointName));
+                    model_names::kBody, model_names::kBallJoint));
   }
   ball_qpos_address_ = model->jnt_qposadr[joint];
   for (int g = 0; g < model->ngeom; ++g) {
@@ -212,7 +199,10 @@ void TrialRenderer::RemoveBody() {
 
 void TrialRenderer::AddGhost(const TrialReplay::Sample& sample) {
   mjtNum* qpos = ghost_data_->qpos + ball_qpos_address_;
-  ZyxEulerToQuat(sample.reference_rad, qpos);
+  EulerZyxToWxyz(
+      Eigen::Vector3d(sample.reference_rad[0], sample.reference_rad[1],
+                      sample.reference_rad[2]),
+      qpos);
   mj_kinematics(model_, ghost_data_.get());
   for (int g : body_geoms_) {
     mjvGeom* geom = AppendGeom(scene_.get());

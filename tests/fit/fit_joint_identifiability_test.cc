@@ -1,6 +1,7 @@
 // The joint identifiability analysis on Jacobians whose answers are known
 // by hand: two parameters that trade off exactly, and the linearised
 // interval of one parameter against sigma / |J|.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,8 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
 
 TEST(JointIdentifiabilityTest,
      TwoColumnsThatCancelLeaveTheirProductUndetermined) {
@@ -27,7 +30,7 @@ TEST(JointIdentifiabilityTest,
   // Moving ln a and ln b together changes nothing: a * b is not determined.
   EXPECT_NEAR(joint.undetermined[0].exponents[0], 1.0, 1e-9);
   EXPECT_NEAR(joint.undetermined[0].exponents[1], 1.0, 1e-9);
-  EXPECT_NE(joint.undetermined[0].text.find("ln(a)^1"), std::string::npos);
+  EXPECT_THAT(joint.undetermined[0].text, HasSubstr("ln(a)^1"));
 }
 
 TEST(JointIdentifiabilityTest, MoreParametersThanResidualsHaveANullSpace) {

@@ -4,6 +4,7 @@
 // from every start, held-out trials predicted, a value pinned at its range
 // end flagged, under-determined fits refused, bootstrap intervals that
 // contain the truth, and the same result for any number of workers.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,6 +22,9 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
@@ -100,10 +104,8 @@ TEST_F(FitValidationTest, ParametersThatTradeOffAreNotJointlyIdentifiable) {
   EXPECT_GT(result.joint.condition_number, 1e4);
   EXPECT_GT(result.joint.singular_values[0], 0.1);  // q / r is determined
   const std::string summary = FitSummaryText(spec, result);
-  EXPECT_NE(summary.find("NOT DETERMINED jointly: ln(law.settings.q)^1 * "
-                         "ln(law.settings.r)^1"),
-            std::string::npos)
-      << summary;
+  EXPECT_THAT(summary, HasSubstr("NOT DETERMINED jointly: ln(law.settings.q)^1 "
+                                 "* ln(law.settings.r)^1"));
 }
 
 TEST_F(FitValidationTest,
@@ -151,8 +153,8 @@ TEST_F(FitValidationTest, ValueAtItsRangeEndIsFlagged) {
 )");
   const FitResult result = Fit(spec);
   EXPECT_EQ(result.parameters[0].at_bound, "low");
-  EXPECT_NE(FitSummaryText(spec, result).find("AT THE LOW END OF ITS RANGE"),
-            std::string::npos);
+  EXPECT_THAT(FitSummaryText(spec, result),
+              HasSubstr("AT THE LOW END OF ITS RANGE"));
 }
 
 TEST_F(FitValidationTest, UnderdeterminedFitIsRefusedUnlessAsked) {
@@ -168,11 +170,11 @@ TEST_F(FitValidationTest, UnderdeterminedFitIsRefusedUnlessAsked) {
     ADD_FAILURE() << "2 parameters for 2 ratios accepted";
   } catch (const ScenarioError& error) {
     const std::string message = error.what();
-    EXPECT_NE(message.find("fit.parameters: 2 parameters for 2 fitted ratios"),
-              std::string::npos)
+    EXPECT_THAT(message,
+                HasSubstr("fit.parameters: 2 parameters for 2 fitted ratios"))
         << message;
-    EXPECT_NE(message.find("--allow-underdetermined"), std::string::npos);
-    EXPECT_EQ(message.find('\n'), std::string::npos);
+    EXPECT_THAT(message, HasSubstr("--allow-underdetermined"));
+    EXPECT_THAT(message, Not(HasSubstr(std::string(1, '\n'))));
   }
   EXPECT_THROW(Fit(spec), ScenarioError);  // RunFit checks too
   spec.allow_underdetermined = true;

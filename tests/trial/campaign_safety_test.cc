@@ -1,4 +1,5 @@
 // A law update that overflows is divergence, reported where it happens.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,9 @@
 
 namespace hbird {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 TEST(CampaignSafetyTest, AnInputWhoseNormOverflowsIsDivergence) {
   // kp = 1e307 on errors of ~0.05 rad: every input sample is finite
@@ -26,11 +30,8 @@ TEST(CampaignSafetyTest, AnInputWhoseNormOverflowsIsDivergence) {
   EXPECT_TRUE(result.diverged);
   ASSERT_EQ(result.trials.size(), 1u);  // stopped before flying it
   // Named as what it is: finite samples, an overflowing norm.
-  EXPECT_NE(result.divergence_message.find("2-norm overflows"),
-            std::string::npos)
-      << result.divergence_message;
-  EXPECT_EQ(result.divergence_message.find("non-finite"), std::string::npos)
-      << result.divergence_message;
+  EXPECT_THAT(result.divergence_message, HasSubstr("2-norm overflows"));
+  EXPECT_THAT(result.divergence_message, Not(HasSubstr("non-finite")));
 }
 
 }  // namespace
