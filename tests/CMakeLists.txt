@@ -44,6 +44,7 @@ hbird_part_tests(laws SOURCES
 hbird_part_tests(reference SOURCES
   reference/reference_csv_test.cc
   reference/reference_test.cc
+  reference/tracking_settings_test.cc
   LIBS hbird_reference)
 hbird_part_tests(rig SOURCES
   rig/learning_state_test.cc
@@ -99,6 +100,7 @@ hbird_part_tests(scenario SOURCES
   scenario/yaml_document_test.cc
   scenario/stand_preset_test.cc
   scenario/resolved_round_trip_test.cc
+  scenario/tracking_keys_test.cc
   LIBS hbird_scenario)
 hbird_part_tests(plant SOURCES
   plant/actuator_authority_test.cc
@@ -117,6 +119,7 @@ hbird_part_tests(disturbances SOURCES
 hbird_part_tests(trial SOURCES
   trial/campaign_events_test.cc
   trial/campaign_safety_test.cc
+  trial/campaign_tracking_test.cc
   trial/feasibility_test.cc
   trial/lift_rows_test.cc
   trial/mujoco_warning_test.cc

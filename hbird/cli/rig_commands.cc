@@ -25,6 +25,7 @@
 #include "hbird/scenario/scenario_emitter.h"
 #include "hbird/scenario/scenario_file.h"
 #include "hbird/trial/campaign_setup.h"
+#include "hbird/trial/tracking_task.h"
 #include "hbird/trial/trial_runner.h"
 
 namespace hbird {
@@ -150,8 +151,9 @@ Eigen::VectorXd LiftedTorque(const Eigen::MatrixXd& torque, int num_samples) {
 
 // Learns from one log: the trial is appended and the next input set.
 void LearnFromLog(const LearnOptions& options, const Scenario& scenario,
-                  const CampaignSetup& setup, LearningLaw& law,
-                  LearningState& state, std::ostream& out, std::ostream& err) {
+                  const CampaignSetup& setup, const TaskLiftedModel* task,
+                  LearningLaw& law, LearningState& state, std::ostream& out,
+                  std::ostream& err) {
   RigLog log;
   try {
     log = ReadRigLog(options.log_file, scenario.timing.sample_period_s,
@@ -197,14 +199,23 @@ void LearnFromLog(const LearnOptions& options, const Scenario& scenario,
   trial.error_rad = setup.lifted_reference - setup.Lift(log.angles_rad);
   trial.error_2norm_rad = ErrorTwoNorms(trial.error_rad);
   const Eigen::VectorXd next =
-      law.Update(UpdateInputOf(state, trial, state.input_nm), trial.error_rad);
+      law.Update(UpdateInputOf(state, trial, state.input_nm),
+                 LawError(task, trial.error_rad));
   if (next.size() != state.input_nm.size() || !next.allFinite()) {
     throw std::runtime_error(
         fmt::format("the {} update after trial {} produced a non-finite input",
                     scenario.law.name, state.next_trial));
   }
-  out << fmt::format("trial {}: error 2-norm {}\n", state.next_trial,
-                     NormsText(trial.error_2norm_rad));
+  if (task != nullptr) {
+    out << fmt::format(
+        "trial {}: error 2-norm {} (weighted by tracking; whole trial {})\n",
+        state.next_trial,
+        NormsText(WeightedErrorNorms(*task, trial.error_rad).two_norm),
+        NormsText(trial.error_2norm_rad));
+  } else {
+    out << fmt::format("trial {}: error 2-norm {}\n", state.next_trial,
+                       NormsText(trial.error_2norm_rad));
+  }
   state.trials.push_back(std::move(trial));
   state.input_nm = next;
   ++state.next_trial;
@@ -264,9 +275,12 @@ int Learn(const LearnOptions& options, LawRegistry& registry, std::ostream& out,
   PrintNotes(scenario, err);
   const std::string sha = Sha256Hex(EmitResolved(scenario, false));
   const CampaignSetup setup = PrepareCampaign(scenario);
+  const std::unique_ptr<TaskLiftedModel> task =
+      MakeTrackingTask(scenario, setup);
   const std::unique_ptr<LearningLaw> law =
       registry.Create(scenario.law.name, scenario.law.settings, 3);
-  for (const std::string& warning : law->Reset(*setup.lifted)) {
+  for (const std::string& warning :
+       law->Reset(task ? *task : static_cast<const LiftedModel&>(*setup.lifted))) {
     err << "hbird: warning: " << warning << "\n";
   }
 
@@ -303,11 +317,11 @@ int Learn(const LearnOptions& options, LawRegistry& registry, std::ostream& out,
     }
     CheckStateAgainstScenario(state, options, scenario, setup, sha, source);
     try {
-      ReplayLaw(*law, state, options.state_file);
+      ReplayLaw(*law, state, options.state_file, task.get());
     } catch (const LearningStateError& e) {
       throw RigInputError(e.what());
     }
-    LearnFromLog(options, scenario, setup, *law, state, out, err);
+    LearnFromLog(options, scenario, setup, task.get(), *law, state, out, err);
   }
   WriteInputThenState(options, InputFileText(scenario, setup, state.input_nm),
                       state, err);

@@ -59,6 +59,13 @@ std::vector<TrialMetrics> ReadSummary(const fs::path& path) {
       m.error_rms_rad[i] =
           NumberOrNan(entry["error_rms_rad"][kChannelNames[i]]);
     }
+    if (entry.contains("full_error_2norm")) {
+      m.weighted = true;
+      for (std::size_t i = 0; i < kChannelNames.size(); ++i) {
+        m.full_error_2norm[i] =
+            NumberOrNan(entry["full_error_2norm"][kChannelNames[i]]);
+      }
+    }
     m.input_2norm = NumberOrNan(entry["input_2norm"]);
     m.saturated_samples = entry.value("saturated_samples", 0);
     m.diverged = entry.value("diverged", false);

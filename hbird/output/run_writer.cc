@@ -123,9 +123,13 @@ std::string EventsCell(const std::vector<std::string>& names) {
 
 // Units in the names, like trial_NNN.csv's; law_gain is the law's own (its
 // unit depends on the law).
-std::string TrialsCsvHeader() {
+// With `tracking:`, error_* are weighted and full_error_2norm_* follow
+// (the unweighted norm over the whole trial); without, the columns a run
+// always had.
+std::string TrialsCsvHeader(bool weighted) {
   std::string header = "trial";
-  for (const char* metric : {"error_2norm", "error_rms"}) {
+  for (const char* metric : {"error_2norm", "error_rms", "full_error_2norm"}) {
+    if (!weighted && std::string_view(metric) == "full_error_2norm") break;
     for (const char* channel : kChannelNames) {
       header += fmt::format(",{}_{}_rad", metric, channel);
     }
@@ -134,10 +138,13 @@ std::string TrialsCsvHeader() {
 }
 
 // A NaN (a diverged trial's norms, the last trial's law gain) is empty.
-std::string TrialsCsvRow(const TrialMetrics& m) {
+std::string TrialsCsvRow(const TrialMetrics& m, bool weighted) {
   std::string row = fmt::format("{}", m.trial);
   for (const auto* values : {&m.error_2norm, &m.error_rms_rad}) {
     for (double value : *values) row += "," + CsvNumber(value);
+  }
+  if (weighted) {
+    for (double value : m.full_error_2norm) row += "," + CsvNumber(value);
   }
   return row + fmt::format(",{},{},{},{}\n", CsvNumber(m.input_2norm),
                            m.saturated_samples, m.diverged ? 1 : 0,
@@ -175,7 +182,8 @@ RunWriter::RunWriter(const Scenario& scenario, std::string directory,
       planned_trials_(scenario.trials),
       time_series_(scenario.output.time_series),
       events_(scenario.events),
-      trials_csv_(TrialsCsvHeader()) {
+      weighted_(scenario.tracking.Active()),
+      trials_csv_(TrialsCsvHeader(weighted_)) {
   // Runs without events keep the columns they always had.
   if (!events_.empty()) {
     trials_csv_.back() = ',';
@@ -218,7 +226,7 @@ void RunWriter::AddTrial(const TrialRecord& record,
   trials_.push_back({metrics, record.divergence_reason, record.mujoco_warning,
                      record.mujoco_warning_time_s, record.disturbance_seeds,
                      record.measurement_seed});
-  std::string row = TrialsCsvRow(metrics);
+  std::string row = TrialsCsvRow(metrics, weighted_);
   if (!events_.empty()) {
     row.back() = ',';
     row += EventsCell(metrics.events) + "\n";
@@ -266,6 +274,7 @@ void RunWriter::WriteSummary() const {
     trial["trial"] = m.trial;
     trial["error_2norm"] = ChannelObject(m.error_2norm);
     trial["error_rms_rad"] = ChannelObject(m.error_rms_rad);
+    if (weighted_) trial["full_error_2norm"] = ChannelObject(m.full_error_2norm);
     trial["input_2norm"] = JsonNumber<Json>(m.input_2norm);
     trial["saturated_samples"] = m.saturated_samples;
     trial["diverged"] = m.diverged;
@@ -284,6 +293,14 @@ void RunWriter::WriteSummary() const {
     trials.push_back(std::move(trial));
   }
   summary["trials"] = std::move(trials);
+  if (weighted_) {
+    summary["tracking"] = {
+        {"weighted", true},
+        {"note",
+         "error_2norm and error_rms_rad are weighted by tracking: "
+         "sqrt(sum w e^2) and sqrt(sum w e^2 / sum w), the error the law "
+         "learns; full_error_2norm is the unweighted norm over the trial"}};
+  }
   if (!events_.empty()) {
     Json events = Json::array();
     for (const EventSettings& event : events_) {

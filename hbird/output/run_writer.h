@@ -89,6 +89,7 @@ class RunWriter {
   int planned_trials_ = 0;
   bool time_series_ = true;
   std::vector<EventSettings> events_;
+  bool weighted_ = false;  // scenario.tracking.Active()
   Provenance provenance_;
   std::vector<TrialEntry> trials_;
   std::string trials_csv_;  // header and rows so far (rewritten each trial)

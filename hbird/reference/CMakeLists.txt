@@ -5,6 +5,7 @@ add_library(hbird_reference STATIC
   reference.cc
   reference_csv.cc
   reference_settings.cc
+  tracking_settings.cc
 )
 target_link_libraries(hbird_reference PUBLIC hbird_base Eigen3::Eigen)
 target_compile_options(hbird_reference PRIVATE ${HBIRD_WARNINGS})
@@ -14,4 +15,5 @@ hbird_install_part(reference HEADERS
   reference.h
   reference_csv.h
   reference_settings.h
+  tracking_settings.h
 )

@@ -15,13 +15,15 @@ Eigen::VectorXd UpdateInputOf(const LearningState& state,
 }
 
 void ReplayLaw(LearningLaw& law, const LearningState& state,
-               const std::string& state_path) {
+               const std::string& state_path, const TaskLiftedModel* task) {
   Eigen::VectorXd input = Eigen::VectorXd::Zero(state.input_nm.size());
   for (std::size_t k = 0; k < state.trials.size(); ++k) {
     const LearntTrial& trial = state.trials[k];
     Eigen::VectorXd next;
     try {
-      next = law.Update(UpdateInputOf(state, trial, input), trial.error_rad);
+      next = law.Update(UpdateInputOf(state, trial, input),
+                        task != nullptr ? task->Weighted(trial.error_rad)
+                                        : trial.error_rad);
     } catch (const std::exception& error) {
       throw LearningStateError(
           fmt::format("{}: trials[{}]: replaying the {} update failed: {}",

@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 #include <string>
 
+#include "hbird/ilc/task_lifted_model.h"
 #include "hbird/laws/learning_law.h"
 #include "hbird/rig/learning_state.h"
 
@@ -23,12 +24,15 @@ Eigen::VectorXd UpdateInputOf(const LearningState& state,
                               const LearntTrial& trial,
                               const Eigen::VectorXd& commanded);
 
-// Replays `law` (already Reset) over state.trials from a zero input. Throws
+// Replays `law` (already Reset) over state.trials from a zero input, each
+// trial's error weighted by `task` when given (the scenario's `tracking:`,
+// trial/tracking_task.h; the state keeps the unweighted error). Throws
 // LearningStateError naming `state_path` if the update fails, changes the
 // input's size, is not finite, or ends at another input than state.input_nm
 // (the largest difference and its sample in the message).
 void ReplayLaw(LearningLaw& law, const LearningState& state,
-               const std::string& state_path);
+               const std::string& state_path,
+               const TaskLiftedModel* task = nullptr);
 
 }  // namespace hbird
 

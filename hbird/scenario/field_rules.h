@@ -147,6 +147,10 @@ struct TrialListRule {
   bool events = false;
 };
 
+// A point's target angle (rad): a finite number, or the word `reference`
+// (stored as nullopt): the reference's own value at that instant.
+struct TargetRule {};
+
 // Law plugins: shared-library paths, relative to the scenario file, loaded
 // into the registry as they are read.
 struct PluginListRule {};
@@ -186,12 +190,21 @@ struct SectionSpec {
   T* value;
   std::string_view description;
   bool flow = false;
+  // The emitter leaves the section out while it equals T{} (a section
+  // added after runs were shared: their resolved scenario, and so its
+  // SHA-256 in summary.json, stays what it was).
+  bool omit_default = false;
 };
 
 template <typename T>
 SectionSpec<T> Section(std::string_view name, T* value,
                        std::string_view description) {
   return {name, value, description, false};
+}
+template <typename T>
+SectionSpec<T> OptionalSection(std::string_view name, T* value,
+                               std::string_view description) {
+  return {name, value, description, false, true};
 }
 template <typename T>
 SectionSpec<T> FlowSection(std::string_view name, T* value,
@@ -214,7 +227,8 @@ TypedListSpec<T> TypedList(std::string_view name, std::vector<T>* value,
   return {name, value, description};
 }
 
-// A list of maps, each read by its element's Serialize (events).
+// A list of maps, each read by its element's Serialize (events, a
+// channel's tracking points and windows).
 template <typename T>
 struct SectionListSpec {
   std::string_view name;

@@ -13,6 +13,7 @@
 #include "hbird/base/channels.h"
 #include "hbird/base/vec3.h"
 #include "hbird/reference/reference_settings.h"
+#include "hbird/reference/tracking_settings.h"
 
 namespace hbird {
 
@@ -283,6 +284,7 @@ struct Scenario {
   PlantSettings plant;
   TimingSettings timing;
   ReferenceSettings reference;
+  TrackingSettings tracking;  // where tracking matters (default: everywhere)
   FeedbackSettings feedback;
   ControllerModelSettings controller_model;
   LawSettings law;

@@ -84,6 +84,27 @@ void CheckTiming(Scenario* scenario, const Checker& checker) {
   }
 }
 
+// Instants and windows against the timing (the relative degrees, which
+// decide the earliest instant each channel reaches, are checked when G is
+// built: LiftedTrackingWeight).
+void CheckTrackingTimes(Scenario* scenario, const Checker& checker) {
+  const std::optional<TrackingProblem> problem =
+      CheckTracking(scenario->tracking, scenario->timing.sample_period_s,
+                    scenario->timing.trial_length_s);
+  if (!problem) return;
+  // The key if it was written, else the nearest enclosing one that was.
+  std::string path = "tracking." + problem->key;
+  NodeRef ref = checker.Ref(path);
+  for (std::string at = path; !ref.present;) {
+    const std::size_t cut = at.find_last_of(".[");
+    if (cut == std::string::npos) break;
+    at = at.substr(0, cut);
+    ref = checker.Ref(at);
+  }
+  checker.context().Fail(ref.present ? ref.node : checker.Ref("tracking").node,
+                         path, problem->message, ref.key);
+}
+
 void CheckLawName(LawSettings* law, const Checker& checker) {
   if (const LawInfo* info = checker.registry().Find(law->name)) {
     law->name = info->name;  // an alias (the paper's G-ILC) written canonical

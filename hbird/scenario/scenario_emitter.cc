@@ -34,6 +34,7 @@ class EmitArchive {
   template <typename T>
   void Visit(const SectionSpec<T>& section) {
     if (Skip(section.name)) return;
+    if (section.omit_default && *section.value == T{}) return;
     *out_ << YAML::Key << std::string(section.name) << YAML::Value;
     if (section.flow) {
       *out_ << YAML::Flow;
@@ -84,14 +85,15 @@ class EmitArchive {
     *out_ << YAML::EndSeq;
   }
 
-  void Visit(const SectionListSpec<EventSettings>& list) {
+  template <typename T>
+  void Visit(const SectionListSpec<T>& list) {
     *out_ << YAML::Key << std::string(list.name) << YAML::Value;
     if (list.value->empty()) {
       *out_ << YAML::Flow << YAML::BeginSeq << YAML::EndSeq;
       return;
     }
     *out_ << YAML::Comment(std::string(list.description)) << YAML::BeginSeq;
-    for (EventSettings element : *list.value) {
+    for (T element : *list.value) {
       *out_ << YAML::BeginMap;
       EmitArchive child(out_, JoinPath(list.name) + "[]", omit_);
       Serialize(&child, &element);
@@ -183,6 +185,15 @@ void WriteValue(YAML::Emitter* out, AssignmentsRule,
          << YAML::Load(assignment.value_yaml);
   }
   *out << YAML::EndMap;
+}
+
+void WriteValue(YAML::Emitter* out, TargetRule,
+                const std::optional<double>& value) {
+  if (value) {
+    *out << NumberText(*value);
+  } else {
+    *out << "reference";
+  }
 }
 
 void WriteValue(YAML::Emitter* out, const IntegerRule&, int value) {

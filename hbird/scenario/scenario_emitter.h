@@ -34,6 +34,8 @@ void WriteValue(YAML::Emitter* out, const NumberRule& rule,
 void WriteValue(YAML::Emitter* out, PluginListRule rule,
                 const std::vector<std::string>& value);
 void WriteValue(YAML::Emitter* out, const IntegerRule& rule, int value);
+void WriteValue(YAML::Emitter* out, TargetRule rule,
+                const std::optional<double>& value);
 void WriteValue(YAML::Emitter* out, AssignmentsRule rule,
                 const std::vector<EventAssignment>& value);
 void WriteValue(YAML::Emitter* out, SeedRule rule, std::uint64_t value);

@@ -30,6 +30,9 @@ TypeAndRule TypeOf(const IntegerRule& rule, const int*) {
                                  rule.even ? "an even integer" : "an integer",
                                  rule.low, rule.high)};
 }
+TypeAndRule TypeOf(TargetRule, const std::optional<double>*) {
+  return {"number or word", "a number, or reference: r(t_s)"};
+}
 TypeAndRule TypeOf(SeedRule, const std::uint64_t*) {
   return {"integer", "an integer in [0, 2^64)"};
 }
@@ -161,10 +164,11 @@ class KeyListArchive {
     Serialize(&child, &defaults);
   }
 
-  void Visit(const SectionListSpec<EventSettings>& list) {
+  template <typename T>
+  void Visit(const SectionListSpec<T>& list) {
     keys_->push_back({Path(list.name), "list", "each a map", "[]", "",
                       std::string(list.description)});
-    EventSettings defaults;
+    T defaults;
     KeyListArchive child(keys_, Path(list.name) + "[]");
     Serialize(&child, &defaults);
   }

@@ -144,6 +144,20 @@ void Read(const Checker& c, const NodeRef& ref, const TextRule& rule,
   }
 }
 
+// A number, or the word `reference` (nullopt): a tracking point's target.
+void Read(const Checker& c, const NodeRef& ref, TargetRule,
+          std::optional<double>* value) {
+  if (!ref.present) return;
+  if (ref.node.IsScalar() && !IsQuoted(ref.node) &&
+      ref.node.Scalar() == "reference") {
+    *value = std::nullopt;
+    return;
+  }
+  constexpr NumberRule kTarget{"a number (rad) or reference",
+                               kAnyNumber.ok};
+  *value = ReadNumber(c.context(), ref, kTarget);
+}
+
 // One of `names` exactly; returns its index.
 std::size_t ReadChoice(const Checker& c, const NodeRef& ref,
                        const std::vector<std::string>& names) {
@@ -390,6 +404,43 @@ class ReadArchive {
     std::erase_if(channel->terms, [](const ReferenceTerm& term) {
       return term.type == ReferenceType::kZero;
     });
+  }
+
+  // A list of maps of one kind (a channel's tracking points or windows):
+  // each element read by its Serialize, its required keys present.
+  template <typename T>
+  void Visit(const SectionListSpec<T>& list) {
+    const NodeRef ref = Lookup(list.name);
+    list.value->clear();
+    if (!ref.present || ref.node.IsNull()) return;
+    const std::vector<std::string> keys = KeyNames<T>();
+    if (!ref.node.IsSequence()) {
+      checker_->Fail(ref, fmt::format("expected a list of maps with {}, got {}",
+                                      JoinNames(keys), Describe(ref.node)));
+    }
+    for (std::size_t i = 0; i < ref.node.size(); ++i) {
+      const NodeRef element{true, ref.node[i], ref.node,
+                            fmt::format("{}[{}]", ref.path, i)};
+      if (!element.node.IsMap()) {
+        checker_->Fail(element, fmt::format("expected a map with {}, got {}",
+                                            JoinNames(keys),
+                                            Describe(element.node)));
+      }
+      for (const char* required : RequiredKeys(static_cast<T*>(nullptr))) {
+        if (!element.node[required].IsDefined()) {
+          checker_->Fail(element, fmt::format("missing key '{}'", required));
+        }
+      }
+      T value;
+      ReadSection(element, &value, keys);
+      list.value->push_back(std::move(value));
+    }
+  }
+  static std::vector<const char*> RequiredKeys(TrackingPoint*) {
+    return {"t_s"};
+  }
+  static std::vector<const char*> RequiredKeys(TrackingWindow*) {
+    return {"from_s", "to_s"};
   }
 
   void Visit(const SectionListSpec<EventSettings>& list) {

@@ -75,6 +75,7 @@ inline const std::vector<std::string>& DrydenSeverityNames() {
 // Cross-field checks (scenario_checks.cc), run by the reader where listed.
 void CheckScenarioName(Scenario* scenario, const Checker& checker);
 void CheckTiming(Scenario* scenario, const Checker& checker);
+void CheckTrackingTimes(Scenario* scenario, const Checker& checker);
 void CheckLawName(LawSettings* law, const Checker& checker);
 void CheckLawSettings(LawSettings* law, const Checker& checker);
 void CheckRenderLayout(RenderSettings* render, const Checker& checker);
@@ -204,6 +205,44 @@ void Serialize(Archive* a, ReferenceSettings* s) {
     a->Visit(ChannelTerms(kChannelNames[i], &s->channels[i],
                           "r(t) of this channel: a term, or a list of terms "
                           "(their sum)"));
+  }
+}
+
+// Point-to-point tracking (reference/tracking_settings.h): instants and
+// windows per channel; CheckTrackingTimes checks them against the timing.
+template <typename Archive>
+void Serialize(Archive* a, TrackingPoint* s) {
+  a->Visit(Field("t_s", &s->t_s, kNonNegative, "s",
+                 "the instant, on the sample grid, inside the trial"));
+  a->Visit(Field("target_rad", &s->target_rad, TargetRule{}, "rad",
+                 "the angle at t_s (reference: r(t_s))"));
+  a->Visit(Field("weight", &s->weight, kNonNegative, "",
+                 "how much this instant's error counts"));
+}
+
+template <typename Archive>
+void Serialize(Archive* a, TrackingWindow* s) {
+  a->Visit(Field("from_s", &s->from_s, kNonNegative, "s",
+                 "first time the window covers"));
+  a->Visit(Field("to_s", &s->to_s, kNonNegative, "s",
+                 "last time the window covers"));
+  a->Visit(Field("weight", &s->weight, kNonNegative, "",
+                 "how much the error inside counts (target: the reference)"));
+}
+
+template <typename Archive>
+void Serialize(Archive* a, ChannelTracking* s) {
+  a->Visit(SectionList("points", &s->points,
+                       "instants: t_s, target_rad, weight"));
+  a->Visit(SectionList("windows", &s->windows,
+                       "time spans: from_s, to_s, weight"));
+}
+
+template <typename Archive>
+void Serialize(Archive* a, TrackingSettings* s) {
+  for (std::size_t i = 0; i < kChannelNames.size(); ++i) {
+    a->Visit(Section(kChannelNames[i], &s->channels[i],
+                     "this channel's instants and windows"));
   }
 }
 
@@ -401,6 +440,11 @@ void Serialize(Archive* a, Scenario* s) {
   a->Visit(Section("timing", &s->timing, "ILC sampling and trial length"));
   a->Check(s, &CheckTiming);
   a->Visit(Section("reference", &s->reference, "r(t) per channel"));
+  a->Visit(OptionalSection("tracking", &s->tracking,
+                           "where tracking matters: instants and windows "
+                           "per channel, the rest free (absent: the whole "
+                           "trial)"));
+  a->Check(s, &CheckTrackingTimes);
   a->Visit(Section("feedback", &s->feedback, "optional PD stabiliser"));
   a->Visit(Section("controller_model", &s->controller_model,
                    "what the controller believes the plant is"));

@@ -7,6 +7,7 @@ add_library(hbird_trial STATIC
   preparation_checks.cc
   lift_rows.cc
   mujoco_warnings.cc
+  tracking_task.cc
   trial_runner.cc
 )
 target_link_libraries(hbird_trial PUBLIC hbird_plant hbird_disturbances
@@ -24,4 +25,5 @@ hbird_install_part(trial HEADERS
   trial_metrics.h
   trial_record.h
   trial_runner.h
+  tracking_task.h
 )

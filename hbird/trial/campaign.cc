@@ -19,6 +19,7 @@
 #include "hbird/scenario/scenario_events.h"
 #include "hbird/trial/campaign_setup.h"
 #include "hbird/trial/lift_rows.h"
+#include "hbird/trial/tracking_task.h"
 #include "hbird/trial/trial_runner.h"
 
 namespace hbird {
@@ -26,7 +27,8 @@ namespace {
 
 TrialMetrics TrialMetricsOf(const TrialRecord& record,
                             const Eigen::VectorXd& error,
-                            const Eigen::VectorXd& input) {
+                            const Eigen::VectorXd& input,
+                            const TaskLiftedModel* task) {
   TrialMetrics metrics;
   metrics.trial = record.trial;
   const Eigen::VectorXd two_norms = ChannelTwoNorms(error, kChannelCount);
@@ -34,6 +36,13 @@ TrialMetrics TrialMetricsOf(const TrialRecord& record,
   for (int c = 0; c < kChannelCount; ++c) {
     metrics.error_2norm[c] = two_norms[c];
     metrics.error_rms_rad[c] = rms[c];
+  }
+  if (task != nullptr) {
+    const WeightedNorms weighted = WeightedErrorNorms(*task, error);
+    metrics.weighted = true;
+    metrics.full_error_2norm = metrics.error_2norm;
+    metrics.error_2norm = weighted.two_norm;
+    metrics.error_rms_rad = weighted.rms;
   }
   metrics.input_2norm = TotalTwoNorm(input);
   metrics.saturated_samples = record.saturated_samples;
@@ -52,7 +61,10 @@ struct Phase {
   std::shared_ptr<const CampaignSetup> plant;   // plant() flies
   std::shared_ptr<const CampaignSetup> belief;  // model, lifted, degrees
   Eigen::MatrixXd reference;                    // rows x 3
-  Eigen::VectorXd lifted_reference;             // 3N
+  Eigen::VectorXd lifted_reference;             // 3N, instants' targets in
+  // The weighted problem of flown.tracking over belief's lifted model
+  // (nullptr: the whole trajectory); kept while the law refers to it.
+  std::shared_ptr<const TaskLiftedModel> task;
   std::unique_ptr<DisturbanceSet> disturbances;
   std::unique_ptr<TrialRunner> runner;
 };
@@ -86,7 +98,14 @@ std::unique_ptr<Phase> MakePhase(const Scenario& base, int trial,
   const double ts = phase->flown.timing.sample_period_s;
   // Sampled and lifted as the controller counts samples (its degrees).
   phase->reference = SampleReference(phase->flown.reference, ts, belief.rows);
-  phase->lifted_reference = belief.Lift(phase->reference);
+  phase->lifted_reference =
+      TrackedReference(phase->flown, belief, phase->reference);
+  if (previous != nullptr && previous->belief == phase->belief &&
+      previous->flown.tracking == phase->flown.tracking) {
+    phase->task = previous->task;
+  } else {
+    phase->task = MakeTrackingTask(phase->flown, belief);
+  }
   const Plant& plant = phase->plant->plant();
   phase->disturbances = std::make_unique<DisturbanceSet>(
       phase->flown, plant.rotor_positions_m(), plant.model()->opt.timestep);
@@ -94,6 +113,12 @@ std::unique_ptr<Phase> MakePhase(const Scenario& base, int trial,
       plant, TrialSettingsOf(phase->flown, belief.rows));
   phase->runner->set_disturbances(phase->disturbances.get());
   return phase;
+}
+
+// What the law learns on: the task when tracking is weighted, else G.
+const LiftedModel& LawModel(const Phase& phase) {
+  if (phase.task) return *phase.task;
+  return *phase.belief->lifted;
 }
 
 std::vector<std::string> EventNames(const Scenario& base,
@@ -116,7 +141,7 @@ CampaignResult RunCampaign(const Scenario& scenario,
 
   std::unique_ptr<LearningLaw> law = registry.Create(
       phase->flown.law.name, phase->flown.law.settings, kChannelCount);
-  result.warnings = law->Reset(*phase->belief->lifted);
+  result.warnings = law->Reset(LawModel(*phase));
 
   Eigen::VectorXd input = Eigen::VectorXd::Zero(num_samples * 3);
   for (int k = 1; k <= scenario.trials; ++k) {
@@ -146,7 +171,8 @@ CampaignResult RunCampaign(const Scenario& scenario,
       measured_error =
           phase->lifted_reference - belief.Lift(record.measured_rad);
     }
-    TrialMetrics metrics = TrialMetricsOf(record, error, input);
+    TrialMetrics metrics =
+        TrialMetricsOf(record, error, input, phase->task.get());
     metrics.events = EventNames(scenario, phase->flown_events);
     metrics.law_gain = std::nan("");  // the last trial has no successor
     bool reset = false;
@@ -163,18 +189,23 @@ CampaignResult RunCampaign(const Scenario& scenario,
                                   next->flown.law.settings, kChannelCount);
           }
           if (reset || next->flown.law != phase->flown.law ||
-              next->belief != phase->belief) {
-            for (const std::string& warning :
-                 law->Reset(*next->belief->lifted)) {
+              next->belief != phase->belief || next->task != phase->task) {
+            for (const std::string& warning : law->Reset(LawModel(*next))) {
               result.warnings.push_back(
                   fmt::format("from trial {}: {}", k + 1, warning));
             }
           }
           if (reset) input.setZero();
           phase = std::move(next);
-          if (!reset) input = law->Update(input, measured_error);
+          // The new phase's task: its weight is the one the law was reset
+          // with (the error was measured against this trial's targets).
+          if (!reset) {
+            input = law->Update(input, LawError(phase->task.get(),
+                                                measured_error));
+          }
         } else {
-          input = law->Update(input, measured_error);
+          input =
+              law->Update(input, LawError(phase->task.get(), measured_error));
         }
         // Inside: a law whose last_gain fails still reports the trial.
         if (!reset) metrics.law_gain = law->last_gain();
@@ -217,7 +248,7 @@ std::vector<std::string> CheckCampaign(const Scenario& scenario,
   std::unique_ptr<Phase> phase = MakePhase(scenario, 1, nullptr, registry);
   std::unique_ptr<LearningLaw> law = registry.Create(
       phase->flown.law.name, phase->flown.law.settings, kChannelCount);
-  std::vector<std::string> warnings = law->Reset(*phase->belief->lifted);
+  std::vector<std::string> warnings = law->Reset(LawModel(*phase));
   // Every phase the events make, built as the run would build it.
   for (int k = 2; k <= scenario.trials && !scenario.events.empty(); ++k) {
     if (ActiveEvents(scenario, k) == phase->flown_events &&
@@ -229,7 +260,7 @@ std::vector<std::string> CheckCampaign(const Scenario& scenario,
       law = registry.Create(next->flown.law.name, next->flown.law.settings,
                             kChannelCount);
     }
-    for (const std::string& warning : law->Reset(*next->belief->lifted)) {
+    for (const std::string& warning : law->Reset(LawModel(*next))) {
       warnings.push_back(fmt::format("from trial {}: {}", k, warning));
     }
     phase = std::move(next);

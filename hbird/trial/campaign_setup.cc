@@ -55,6 +55,8 @@ CampaignSetup PrepareCampaign(const Scenario& scenario,
   setup.reference = SampleReference(scenario.reference, ts, setup.rows);
   CheckSampledReference(scenario, setup.reference);
   setup.lifted_reference = setup.Lift(setup.reference);
+  ApplyTrackingTargets(scenario.tracking, ts, setup.relative_degrees,
+                       setup.num_samples, &setup.lifted_reference);
   return setup;
 }
 

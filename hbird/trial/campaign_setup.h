@@ -28,7 +28,9 @@ struct CampaignSetup {
   int rows = 0;         // recorded rows per trial: N + the largest degree
   std::unique_ptr<StateSpaceLiftedModel> lifted;
   Eigen::MatrixXd reference;         // rows x 3, r(n Ts)
-  Eigen::VectorXd lifted_reference;  // 3N, shifted by the relative degrees
+  // 3N, shifted by the relative degrees; tracking instants' targets in
+  // place (trial/tracking_task.h).
+  Eigen::VectorXd lifted_reference;
 
   // The plant the trials fly.
   const Plant& plant() const { return perturbed ? *perturbed : nominal; }

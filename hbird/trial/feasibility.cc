@@ -6,6 +6,7 @@
 
 #include "hbird/base/channels.h"
 #include "hbird/ilc/lifted_model.h"
+#include "hbird/trial/tracking_task.h"
 #include "hbird/laws/predicted_convergence.h"
 
 namespace hbird {
@@ -101,8 +102,13 @@ Feasibility CheckFeasibility(const Scenario& scenario,
     }
   }
 
-  const LiftedModel& g = *setup.lifted;
-  const Eigen::VectorXd& e1 = setup.lifted_reference;  // trial 1: u = 0
+  // With `tracking:` the law learns the weighted problem: predict that one.
+  const std::unique_ptr<TaskLiftedModel> task =
+      MakeTrackingTask(scenario, setup);
+  const LiftedModel& g =
+      task ? static_cast<const LiftedModel&>(*task) : *setup.lifted;
+  // Trial 1: u = 0.
+  const Eigen::VectorXd e1 = LawError(task.get(), setup.lifted_reference);
   const double sigma = LargestSingularValue(g);
   f.gain_bound = 2.0 / (sigma * sigma);
   auto created = registry.Create(scenario.law.name, scenario.law.settings, 3);

@@ -11,8 +11,14 @@ namespace hbird {
 
 struct TrialMetrics {
   int trial = 0;
-  std::array<double, 3> error_2norm = {0, 0, 0};  // rad, over the N samples
+  // rad, over the N samples; with `tracking:` the weighted norm
+  // sqrt(sum w e^2) (and RMS sqrt(sum w e^2 / sum w)), the one the law
+  // learns (trial/tracking_task.h).
+  std::array<double, 3> error_2norm = {0, 0, 0};
   std::array<double, 3> error_rms_rad = {0, 0, 0};
+  // With `tracking:` only: the unweighted 2-norm over the whole trial.
+  bool weighted = false;
+  std::array<double, 3> full_error_2norm = {0, 0, 0};
   double input_2norm = 0.0;  // N m, lifted ILC input of this trial
   int saturated_samples = 0;
   bool diverged = false;
