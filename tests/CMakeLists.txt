@@ -118,6 +118,7 @@ hbird_part_tests(disturbances SOURCES
   LIBS hbird_disturbances hbird_trial)
 hbird_part_tests(trial SOURCES
   trial/campaign_events_test.cc
+  trial/campaign_constrained_test.cc
   trial/campaign_safety_test.cc
   trial/campaign_tracking_test.cc
   trial/feasibility_test.cc

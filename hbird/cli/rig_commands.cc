@@ -206,7 +206,7 @@ void LearnFromLog(const LearnOptions& options, const Scenario& scenario,
         fmt::format("the {} update after trial {} produced a non-finite input",
                     scenario.law.name, state.next_trial));
   }
-  if (task != nullptr) {
+  if (scenario.tracking.Active()) {
     out << fmt::format(
         "trial {}: error 2-norm {} (weighted by tracking; whole trial {})\n",
         state.next_trial,
@@ -275,8 +275,8 @@ int Learn(const LearnOptions& options, LawRegistry& registry, std::ostream& out,
   PrintNotes(scenario, err);
   const std::string sha = Sha256Hex(EmitResolved(scenario, false));
   const CampaignSetup setup = PrepareCampaign(scenario);
-  const std::unique_ptr<TaskLiftedModel> task =
-      MakeTrackingTask(scenario, setup);
+  const std::unique_ptr<TaskLiftedModel> task = MakeTrackingTask(
+      scenario, setup, LawUsesInputLimits(registry, scenario.law.name));
   const std::unique_ptr<LearningLaw> law =
       registry.Create(scenario.law.name, scenario.law.settings, 3);
   for (const std::string& warning :

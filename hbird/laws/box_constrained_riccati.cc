@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -12,6 +13,10 @@ namespace hbird {
 namespace {
 
 constexpr int kMaxNewtonIterations = 60;
+// Primal-dual active-set iterations before falling back to projected
+// Newton (PDAS terminates finitely on M-matrix Hessians; on others it may
+// cycle, which the fallback catches).
+constexpr int kMaxActiveSetIterations = 25;
 constexpr double kArmijo = 1e-4;  // sufficient-decrease fraction
 
 Eigen::VectorXd Clamp(const Eigen::VectorXd& x, const Eigen::VectorXd& lower,
@@ -227,6 +232,53 @@ double BoxConstrainedRiccatiSolver::Cost(const Eigen::VectorXd& error,
   return cost + du.dot(r_lifted.cwiseProduct(du));
 }
 
+std::optional<Eigen::VectorXd> BoxConstrainedRiccatiSolver::SolveActiveSet(
+    const Eigen::VectorXd& error, const Eigen::VectorXd& lower,
+    const Eigen::VectorXd& upper, const Eigen::VectorXd& start) {
+  const int size = num_samples_ * model_.num_inputs();
+  // side: -1 held at lower, +1 at upper, 0 free. Warm start: the sides of
+  // the last solve (a campaign's saturated stretch moves little from trial
+  // to trial); else where the unconstrained step leaves the box.
+  std::vector<signed char> side(size, 0);
+  if (static_cast<int>(side_.size()) == size) {
+    side = side_;
+  } else {
+    for (int i = 0; i < size; ++i) {
+      side[i] = start(i) > upper(i) ? 1 : start(i) < lower(i) ? -1 : 0;
+    }
+  }
+  std::vector<char> held(size);
+  Eigen::VectorXd values = Eigen::VectorXd::Zero(size);
+  for (int iteration = 0; iteration < kMaxActiveSetIterations; ++iteration) {
+    ++last_iterations_;
+    for (int i = 0; i < size; ++i) {
+      held[i] = side[i] != 0;
+      values(i) = side[i] > 0 ? upper(i) : side[i] < 0 ? lower(i) : 0.0;
+    }
+    Factorise(held);
+    const Eigen::VectorXd x = SolveHeld(error, values);
+    const Eigen::VectorXd gradient = Gradient(error, x);
+    // The multiplier of a held input is -gradient (>= 0 at upper, <= 0 at
+    // lower when right); a free one must lie inside the box.
+    bool changed = false;
+    for (int i = 0; i < size; ++i) {
+      signed char next = side[i];
+      if (side[i] > 0 && gradient(i) > 0.0) next = 0;
+      if (side[i] < 0 && gradient(i) < 0.0) next = 0;
+      if (side[i] == 0 && x(i) > upper(i)) next = 1;
+      if (side[i] == 0 && x(i) < lower(i)) next = -1;
+      changed = changed || next != side[i];
+      side[i] = next;
+    }
+    if (!changed) {
+      side_ = side;  // the KKT conditions hold: the optimum
+      return x;
+    }
+  }
+  side_.clear();
+  return std::nullopt;
+}
+
 Eigen::VectorXd BoxConstrainedRiccatiSolver::Solve(const Eigen::VectorXd& error,
                                                    const Eigen::VectorXd& lower,
                                                    const Eigen::VectorXd& upper,
@@ -243,6 +295,10 @@ Eigen::VectorXd BoxConstrainedRiccatiSolver::Solve(const Eigen::VectorXd& error,
   }
   last_iterations_ = 0;
   last_factorisations_ = 0;
+  if (std::optional<Eigen::VectorXd> solved =
+          SolveActiveSet(error, lower, upper, start)) {
+    return *solved;
+  }
   const double reference = AdjointQ(error).norm() + 1e-300;
   Eigen::VectorXd x = Clamp(start, lower, upper);
   double cost = Cost(error, x);

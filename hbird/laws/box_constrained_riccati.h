@@ -23,6 +23,7 @@
 #define HBIRD_LAWS_BOX_CONSTRAINED_RICCATI_H_
 
 #include <Eigen/Dense>
+#include <optional>
 #include <vector>
 
 #include "hbird/ilc/linear_model.h"
@@ -55,6 +56,17 @@ class BoxConstrainedRiccatiSolver {
   double Cost(const Eigen::VectorXd& error, const Eigen::VectorXd& du) const;
 
  private:
+  // Primal-dual active-set method (Hintermueller, Ito & Kunisch, SIAM J.
+  // Optim. 2002): solve with the held set at its bounds, then move every
+  // held input whose multiplier has the wrong sign to the free set and
+  // every free input outside the box onto its bound, all at once; done
+  // when nothing moves (the KKT conditions then hold exactly). Warm-started
+  // from the last solve's sides. nullopt if it has not settled within its
+  // iteration budget (Solve then runs projected Newton).
+  std::optional<Eigen::VectorXd> SolveActiveSet(const Eigen::VectorXd& error,
+                                                const Eigen::VectorXd& lower,
+                                                const Eigen::VectorXd& upper,
+                                                const Eigen::VectorXd& start);
   // Refactorises for `held` (1 = input element held at its value), from the
   // latest time whose pattern changed down to 0.
   void Factorise(const std::vector<char>& held);
@@ -82,6 +94,7 @@ class BoxConstrainedRiccatiSolver {
   // (A - B_F K_t)^T of the last factorisation.
   std::vector<char> held_;
   bool factorised_ = false;
+  std::vector<signed char> side_;  // the last active-set solve's sides
   std::vector<Eigen::MatrixXd> cost_next_;
   std::vector<Eigen::MatrixXd> feedback_;
   std::vector<Eigen::MatrixXd> feedforward_;

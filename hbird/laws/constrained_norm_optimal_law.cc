@@ -30,7 +30,8 @@ LawDescription ConstrainedNormOptimalLaw::Info() {
         {},
         0.0,
         true}},
-      {}};
+      {},
+      /*uses_input_limits=*/true};
 }
 
 std::vector<std::string> ConstrainedNormOptimalLaw::Reset(

@@ -18,6 +18,10 @@ struct LawDescription {
   // Other names a scenario may use for it (the paper's, e.g. "G-ILC"); the
   // resolved scenario writes `name`.
   std::vector<std::string> aliases = {};
+  // True for a law that honours input limits inside its update (it reads
+  // them from the TaskLiftedModel it is reset with, ilc/task_lifted_model.h):
+  // a campaign then gives it the plant's torque authority about hover.
+  bool uses_input_limits = false;
 };
 
 }  // namespace hbird

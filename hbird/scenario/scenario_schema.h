@@ -213,7 +213,7 @@ void Serialize(Archive* a, ReferenceSettings* s) {
 template <typename Archive>
 void Serialize(Archive* a, TrackingPoint* s) {
   a->Visit(Field("t_s", &s->t_s, kNonNegative, "s",
-                 "the instant, on the sample grid, inside the trial"));
+                 "the instant (required), on the sample grid, in the trial"));
   a->Visit(Field("target_rad", &s->target_rad, TargetRule{}, "rad",
                  "the angle at t_s (reference: r(t_s))"));
   a->Visit(Field("weight", &s->weight, kNonNegative, "",
@@ -223,9 +223,9 @@ void Serialize(Archive* a, TrackingPoint* s) {
 template <typename Archive>
 void Serialize(Archive* a, TrackingWindow* s) {
   a->Visit(Field("from_s", &s->from_s, kNonNegative, "s",
-                 "first time the window covers"));
+                 "first time the window covers (required)"));
   a->Visit(Field("to_s", &s->to_s, kNonNegative, "s",
-                 "last time the window covers"));
+                 "last time the window covers (required)"));
   a->Visit(Field("weight", &s->weight, kNonNegative, "",
                  "how much the error inside counts (target: the reference)"));
 }

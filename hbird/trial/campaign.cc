@@ -101,10 +101,13 @@ std::unique_ptr<Phase> MakePhase(const Scenario& base, int trial,
   phase->lifted_reference =
       TrackedReference(phase->flown, belief, phase->reference);
   if (previous != nullptr && previous->belief == phase->belief &&
-      previous->flown.tracking == phase->flown.tracking) {
+      previous->flown.tracking == phase->flown.tracking &&
+      previous->flown.law.name == phase->flown.law.name) {
     phase->task = previous->task;
   } else {
-    phase->task = MakeTrackingTask(phase->flown, belief);
+    phase->task = MakeTrackingTask(
+        phase->flown, belief,
+        LawUsesInputLimits(registry, phase->flown.law.name));
   }
   const Plant& plant = phase->plant->plant();
   phase->disturbances = std::make_unique<DisturbanceSet>(
@@ -172,7 +175,8 @@ CampaignResult RunCampaign(const Scenario& scenario,
           phase->lifted_reference - belief.Lift(record.measured_rad);
     }
     TrialMetrics metrics =
-        TrialMetricsOf(record, error, input, phase->task.get());
+        TrialMetricsOf(record, error, input,
+                       flown.tracking.Active() ? phase->task.get() : nullptr);
     metrics.events = EventNames(scenario, phase->flown_events);
     metrics.law_gain = std::nan("");  // the last trial has no successor
     bool reset = false;

@@ -103,8 +103,8 @@ Feasibility CheckFeasibility(const Scenario& scenario,
   }
 
   // With `tracking:` the law learns the weighted problem: predict that one.
-  const std::unique_ptr<TaskLiftedModel> task =
-      MakeTrackingTask(scenario, setup);
+  const std::unique_ptr<TaskLiftedModel> task = MakeTrackingTask(
+      scenario, setup, LawUsesInputLimits(registry, scenario.law.name));
   const LiftedModel& g =
       task ? static_cast<const LiftedModel&>(*task) : *setup.lifted;
   // Trial 1: u = 0.

@@ -22,8 +22,18 @@ namespace {
 }  // namespace
 
 std::unique_ptr<TaskLiftedModel> MakeTrackingTask(const Scenario& scenario,
-                                                  const CampaignSetup& belief) {
-  if (!scenario.tracking.Active()) return nullptr;
+                                                  const CampaignSetup& belief,
+                                                  bool with_input_limits) {
+  Eigen::VectorXd lower, upper;
+  if (with_input_limits) {
+    upper = belief.nominal.TorqueAuthority();
+    lower = -upper;
+  }
+  if (!scenario.tracking.Active()) {
+    if (!with_input_limits) return nullptr;
+    return std::make_unique<TaskLiftedModel>(*belief.lifted, Eigen::VectorXd(),
+                                             lower, upper);
+  }
   Eigen::VectorXd weight;
   try {
     weight = LiftedTrackingWeight(
@@ -37,7 +47,13 @@ std::unique_ptr<TaskLiftedModel> MakeTrackingTask(const Scenario& scenario,
               "expected at least one instant or window with a weight > 0 "
               "(every sample is free: there is nothing to learn)");
   }
-  return std::make_unique<TaskLiftedModel>(*belief.lifted, std::move(weight));
+  return std::make_unique<TaskLiftedModel>(*belief.lifted, std::move(weight),
+                                           lower, upper);
+}
+
+bool LawUsesInputLimits(const LawRegistry& registry, const std::string& name) {
+  const LawInfo* info = registry.Find(name);
+  return info != nullptr && info->uses_input_limits;
 }
 
 Eigen::VectorXd TrackedReference(const Scenario& scenario,

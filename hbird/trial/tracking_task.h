@@ -12,16 +12,24 @@
 #include <memory>
 
 #include "hbird/ilc/task_lifted_model.h"
+#include "hbird/laws/law_registry.h"
 #include "hbird/scenario/scenario.h"
 #include "hbird/trial/campaign_setup.h"
 
 namespace hbird {
 
-// nullptr when scenario.tracking is not Active. The task refers to
-// `belief.lifted`, which must outlive it. Throws ScenarioError at the key
-// of an instant the channel's output cannot reach.
-std::unique_ptr<TaskLiftedModel> MakeTrackingTask(const Scenario& scenario,
-                                                  const CampaignSetup& belief);
+// nullptr when scenario.tracking is not Active and no limits are asked
+// for. `with_input_limits` (a law whose LawDescription::uses_input_limits):
+// the box +-belief.nominal.TorqueAuthority() per channel, the rotors'
+// authority about hover on the plant the controller believes in. The task
+// refers to `belief.lifted`, which must outlive it. Throws ScenarioError at
+// the key of an instant the channel's output cannot reach.
+std::unique_ptr<TaskLiftedModel> MakeTrackingTask(
+    const Scenario& scenario, const CampaignSetup& belief,
+    bool with_input_limits = false);
+
+// Whether the registry's law `name` honours input limits (false if unknown).
+bool LawUsesInputLimits(const LawRegistry& registry, const std::string& name);
 
 // The lifted reference (3N) of the sampled `reference` (rows x 3) with each
 // instant's target_rad in place: what the error is measured against.

@@ -11,6 +11,9 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "hbird/base/exit_code.h"
 #include "hbird/cli/rig_commands.h"
@@ -120,9 +123,10 @@ class LearnEqualsRunTest : public ::testing::Test {
 
   void ExpectLearnEqualsRun(const std::string& law, LawRegistry& registry,
                             const std::string& settings,
-                            const std::string& input_from = "commanded") {
+                            const std::string& input_from = "commanded",
+                            const std::string& extra = "") {
     SCOPED_TRACE(law + " {" + settings + "} --input-from " + input_from);
-    const std::string scenario = WriteScenario(law, settings);
+    const std::string scenario = WriteScenario(law, settings, extra);
     const std::vector<Eigen::MatrixXd> run = RunInputs(scenario, registry);
     // Trial 3 is the first whose input a restarted trial count changes.
     ASSERT_GE(run.size(), 3u);
@@ -149,6 +153,24 @@ TEST_F(LearnEqualsRunTest, EveryLawInTheRegistry) {
   ASSERT_GE(registry.laws().size(), 6u);
   for (const LawInfo& info : registry.laws()) {
     ExpectLearnEqualsRun(info.name, registry, SettingsYaml(info));
+  }
+}
+
+// `tracking:` reaches the law the same way through the rig: the state keeps
+// the unweighted error, learn and its replay weight it as the campaign does.
+TEST_F(LearnEqualsRunTest, PointToPointLearningThroughTheRig) {
+  LawRegistry registry = LawRegistry::Builtin();
+  const std::string tracking =
+      "tracking:\n"
+      "  roll: {points: [{t_s: 0.5, target_rad: 0.03}, {t_s: 1.2}]}\n"
+      "  pitch: {windows: [{from_s: 0.6, to_s: 0.9, weight: 2}]}\n";
+  for (const auto& [law, settings] :
+       std::vector<std::pair<std::string, std::string>>{
+           {"norm-optimal", "solver: riccati, q_growth: 3"},
+           {"norm-optimal", "solver: dense"},
+           {"gradient-optimal", "first_trials: 2"},
+           {"gradient", ""}}) {
+    ExpectLearnEqualsRun(law, registry, settings, "commanded", tracking);
   }
 }
 
