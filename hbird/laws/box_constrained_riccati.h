@@ -1,18 +1,22 @@
 // The norm-optimal step inside a box (Chu & Owens, IJC 2010): with
 //   f(du) = ||e - G du||_Q^2 + ||du||_R^2,  lower <= du <= upper,
-// solved by a projected Newton method (Bertsekas, SIAM J. Control Optim.
-// 1982) whose every Newton step is the LQ problem of
+// solved by a primal-dual active-set method (Hintermueller, Ito & Kunisch,
+// SIAM J. Optim. 2002), warm-started from the last solve's sides, with a
+// projected Newton method (Bertsekas, SIAM J. Control Optim. 1982) as its
+// fallback. Every step of either is the LQ problem of
 // norm_optimal_riccati.h with the inputs on the active bounds held fixed:
 // a Riccati recursion in which a held input is no longer a decision
 // variable but a known forcing term. So each iteration costs O(N n^3), like
 // the unconstrained factorisation, never the O((N m)^3) of a dense QP.
 //
-// Why this method: the problem is a strictly convex QP with simple bounds,
-// for which projected Newton identifies the active set in a few iterations
-// and then takes the exact step (finite termination once it is right);
-// its steps are exactly the structured LQ solves hbird already trusts, and
-// the factorisation of the last active set is kept, so a campaign whose
-// saturated stretch does not move pays one cheap solve per trial.
+// Why this method: the problem is a strictly convex QP with simple bounds.
+// Active-set steps change the whole held set at once and stop exactly when
+// the KKT conditions hold (projected Newton changes it only where the
+// projection arc cuts and zigzags on many isolated saturated samples); the
+// steps are the structured LQ solves hbird already trusts, and the
+// factorisation of the last held set is kept, so a campaign whose saturated
+// samples do not move pays one held solve and one gradient per trial
+// (docs/constrained.md: 4.4x the unconstrained update at N = 1000 x 3).
 // Successive projection (alternating the unconstrained step and the box)
 // converges only linearly, and a projected gradient on an ill-conditioned
 // R + G^T Q G (small R) needs thousands of iterations.

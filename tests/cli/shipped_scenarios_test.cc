@@ -79,7 +79,8 @@ double ReferenceNorm(const ChannelReference& r, double sample_period_s,
 
 bool StartsAtRest(const Scenario& s) {
   const Vec3 zero = {0.0, 0.0, 0.0};
-  return s.disturbances.empty() && s.plant.com_offset_m == zero &&
+  // With tracking the reported norm is the weighted one, not r's.
+  return !s.tracking.Active() && s.disturbances.empty() && s.plant.com_offset_m == zero &&
          s.perturbation.com_offset_m == zero &&
          s.stand.initial_angle_std_rad == zero &&
          s.stand.initial_rate_std_radps == zero;
@@ -130,7 +131,9 @@ TEST(ShippedScenariosTest, EveryFileParsesRoundTripsAndRunsOneTrial) {
       // A file with events runs up to the trial the last one starts at.
       std::vector<std::string> overrides = kShort;
       const Scenario full =
-          LoadScenarioFile(file, testing::BuiltinLaws(), {kShort[1]});
+          LoadScenarioFile(file, testing::BuiltinLaws(), {});
+      // Tracking instants are times of the trial: keep its length.
+      if (full.tracking.Active()) overrides.pop_back();
       for (const EventSettings& event : full.events) {
         overrides[0] = fmt::format(
             "trials={}",

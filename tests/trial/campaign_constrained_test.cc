@@ -24,7 +24,7 @@ struct ConstrainedRun {
 ConstrainedRun RunAuthorityScenario(const std::string& law) {
   const Scenario scenario = LoadScenarioFile(
       testing::ShippedScenarioPath("authority_120_constrained"),
-      BuiltinLaws(), {"law.name=" + law, "trials=9"});
+      BuiltinLaws(), {"law.name=" + law});
   ConstrainedRun run;
   run.authority_nm = PrepareCampaign(scenario).nominal.TorqueAuthority();
   run.result = RunCampaign(
