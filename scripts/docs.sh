@@ -3,7 +3,8 @@
 # missing from the nav fails) into build/site, after checking that the
 # generated pages are current: the reference pages equal what build/hbird
 # prints, and the scenario tables in README.md and docs/ equal what the
-# scenario files say. Needs a built build/hbird (scripts/test.sh builds it).
+# scenario files say, and the measured-result blocks are stamped by the
+# script that made them. Needs a built build/hbird (scripts/test.sh builds it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -20,6 +21,9 @@ for page in scenario-keys laws cli; do
   fi
 done
 python3 scripts/docs/scenario_table.py --check README.md docs/reference/scenarios.md || stale=1
+# Measured results are made by scripts/docs/measured.py from real runs (too
+# slow for CI to repeat): every block must be one it knows, with its stamp.
+python3 scripts/docs/measured.py --check || stale=1
 ((stale == 0)) || exit 1
 
 start=$SECONDS

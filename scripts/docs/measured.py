@@ -19,6 +19,7 @@ block can be typed by hand without saying so.
 """
 import csv
 import datetime
+import json
 import os
 import pathlib
 import platform
@@ -94,8 +95,67 @@ def sensitivity_grid():
     return (stamp("build/hbird sweep scenarios/sensitivity_bandwidth_qr.yaml "
                   "-j 2") + "\n".join(lines) + "\n")
 
+def campaign(scenario, overrides):
+    """summary.json of `hbird run` with these --set overrides."""
+    with tempfile.TemporaryDirectory() as out:
+        command = [str(HBIRD), "run", scenario, "-q", "--no-plots", "--out",
+                   out]
+        for override in overrides:
+            command += ["--set", override]
+        run(command)
+        return json.load(open(pathlib.Path(out) / "summary.json",
+                              encoding="utf-8"))
+
+
+def paper_loops():
+    """Table 3's setting on each loop and controller model: pitch norms."""
+    cases = [
+        ("gradient-optimal, PD loop, analytic (`paper_gilc`)",
+         "scenarios/paper_gilc.yaml", ["controller_model.source=analytic"]),
+        ("gradient-optimal, PD loop, linearised MJCF",
+         "scenarios/paper_gilc.yaml", ["controller_model.source=linearised"]),
+        ("gradient-optimal, open loop, analytic", "scenarios/paper_gilc.yaml",
+         ["feedback.enabled=false", "controller_model.source=analytic"]),
+        ("gradient-optimal, open loop, linearised MJCF",
+         "scenarios/paper_gilc.yaml",
+         ["feedback.enabled=false", "controller_model.source=linearised"]),
+        ("norm-optimal, PD loop, analytic (`paper_noilc`)",
+         "scenarios/paper_noilc.yaml", ["controller_model.source=analytic"]),
+        ("norm-optimal, PD loop, linearised MJCF",
+         "scenarios/paper_noilc.yaml", ["controller_model.source=linearised"]),
+        ("norm-optimal, open loop, r = 1e-4", "scenarios/paper_noilc.yaml",
+         ["feedback.enabled=false", "controller_model.source=analytic"]),
+        ("norm-optimal, open loop, r = 300 (`open_loop_noilc`)",
+         "scenarios/open_loop_noilc.yaml", []),
+    ]
+    lines = ["| law, loop, controller model | trial 1 | 3 | 6 | 16 | 16 / 1 | "
+             "every trial lower? |", "|---|---|---|---|---|---|---|",
+             # The paper's own values (Table 3, pitch), typed from the paper
+             # as in hbird/output/paper_tables.cc.
+             "| paper, G-ILC (Table 3) | 1.92 | 1.38 | 0.532 | 0.309 | 16% | "
+             "yes |",
+             "| paper, NO-ILC (Table 3) | 1.92 | 1.24 | 0.476 | 0.121 | 6.3% | "
+             "yes |"]
+    for label, scenario, overrides in cases:
+        summary = campaign(scenario, overrides)
+        pitch = [t["error_2norm"]["pitch"] for t in summary["trials"]]
+        if len(pitch) < 16:
+            lines.append(f"| {label} | stopped after trial {len(pitch)}: "
+                         f"{summary['stopped']['message']} |||||| |")
+            continue
+        rises = [k + 1 for k in range(1, len(pitch))
+                 if pitch[k] >= pitch[k - 1]]
+        lower = "yes" if not rises else f"no (trial {rises[0]} is not)"
+        cells = " | ".join(f"{pitch[k - 1]:.3g}" for k in (1, 3, 6, 16))
+        lines.append(f"| {label} | {cells} | {100 * pitch[15] / pitch[0]:.2g}%"
+                     f" | {lower} |")
+    return (stamp("build/hbird run SCENARIO -q --no-plots --set KEY=VALUE "
+                  "(each row's keys: scripts/docs/measured.py)") +
+            "\n".join(lines) + "\n")
+
 
 GENERATORS = {
+    "paper-loops": paper_loops,
     "paper-tables": paper_tables,
     "sensitivity-grid": sensitivity_grid,
 }
