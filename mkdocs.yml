@@ -46,6 +46,7 @@ nav:
       - The stand: explanation/stand.md
       - Disturbances: explanation/disturbances.md
       - Controller models: explanation/controller-models.md
+      - Robustness (certified region): robustness.md
   - Developers:
       - Architecture: architecture.md
       - Tests and CI: developer/testing.md

@@ -37,6 +37,12 @@ law:
   name: norm-optimal
   settings: {r: 300}
 
+# The set `hbird robust` certifies (docs/robustness.md), on the sweep's 9
+# values.
+uncertainty:
+  com_offset_z_m: [-0.002, 0.002]
+  points: 9
+
 sweep:
   grid:
     perturbation.com_offset_m: {linspace: [-0.002, 0.002, 9], format: "[0, 0, {}]"}

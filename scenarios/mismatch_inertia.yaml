@@ -39,6 +39,12 @@ controller_model:
 law:
   name: norm-optimal
 
+# The set `hbird robust` certifies (docs/robustness.md): the sweep's range,
+# on the sweep's own 17 log-spaced values.
+uncertainty:
+  inertia_scale_roll_pitch: [0.25, 4]
+  points: 17
+
 sweep:
   grid:
     perturbation.inertia_scale: {logspace: [0.25, 4, 17], format: "[{}, {}, 1]"}

@@ -33,6 +33,11 @@ controller_model:
 law:
   name: norm-optimal
 
+# The set `hbird robust` certifies (docs/robustness.md).
+uncertainty:
+  motor_time_constant_s: [0, 0.1]
+  points: 21
+
 sweep:
   grid:
     perturbation.motor_time_constant_s: [0, 0.005, 0.0125, 0.025, 0.05, 0.1]

@@ -32,6 +32,7 @@ hbird_part_tests(ilc SOURCES
   ilc/error_metrics_test.cc
   ilc/lifted_model_test.cc
   ilc/linear_model_test.cc
+  ilc/robust_monotone_test.cc
   LIBS hbird_ilc)
 hbird_part_tests(laws SOURCES
   laws/constrained_law_test.cc
@@ -121,6 +122,7 @@ hbird_part_tests(trial SOURCES
   trial/lift_rows_test.cc
   trial/mujoco_warning_test.cc
   trial/paper_scenarios_test.cc
+  trial/robust_region_test.cc
   LIBS hbird_trial)
 hbird_part_tests(output SOURCES
   output/previous_results_test.cc
@@ -162,6 +164,7 @@ hbird_part_tests(cli SOURCES
   cli/report_command_test.cc
   cli/results_one_run_test.cc
   cli/rig_commands_test.cc
+  cli/robust_command_test.cc
   cli/schema_command_test.cc
   cli/rig_learn_equals_run_test.cc
   cli/shipped_scenarios_test.cc

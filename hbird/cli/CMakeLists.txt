@@ -10,6 +10,7 @@ add_library(hbird_commands STATIC
   render_command.cc
   report_command.cc
   rig_commands.cc
+  robust_command.cc
   schema_command.cc
   sweep_commands.cc
 )
@@ -33,6 +34,7 @@ hbird_install_part(commands DIRECTORY cli HEADERS
   render_command.h
   report_command.h
   rig_commands.h
+  robust_command.h
   schema_command.h
   sweep_commands.h
 )

@@ -14,6 +14,7 @@
 #include "hbird/base/directory_lock.h"
 #include "hbird/cli/command_errors.h"
 #include "hbird/cli/report_command.h"
+#include "hbird/cli/robust_command.h"
 #include "hbird/fit/fit_spec.h"
 #include "hbird/laws/law_config.h"
 #include "hbird/laws/plugin_loader.h"
@@ -116,10 +117,12 @@ std::vector<std::string> CheckRunnable(const Scenario& scenario,
 // Feasibility before trial 1 (trial/feasibility.h): its lines to `lines`
 // (each prefixed), its warnings to `err`.
 void ReportFeasibility(const Scenario& scenario, const LawRegistry& registry,
+                       const FeasibilityOptions& options,
                        const std::string& prefix, std::ostream* lines,
                        std::ostream& err, const std::string& warn_prefix) {
   const CampaignSetup setup = PrepareCampaign(scenario);
-  const Feasibility feasibility = CheckFeasibility(scenario, setup, registry);
+  const Feasibility feasibility =
+      CheckFeasibility(scenario, setup, registry, options);
   if (lines != nullptr) {
     for (const std::string& line : FeasibilityLines(feasibility)) {
       *lines << prefix << line << "\n";
@@ -140,8 +143,8 @@ void PrintNotes(const Scenario& scenario, std::ostream& err) {
 
 int ValidateCommand(const std::vector<std::string>& files,
                     const std::vector<std::string>& overrides,
-                    LawRegistry& registry, std::ostream& out,
-                    std::ostream& err) {
+                    LawRegistry& registry, std::ostream& out, std::ostream& err,
+                    const FeasibilityOptions& feasibility) {
   int exit_code = kExitOk;
   for (const std::string& file : files) {
     try {
@@ -179,7 +182,15 @@ int ValidateCommand(const std::vector<std::string>& files,
       for (const std::string& warning : warnings) {
         err << "hbird: warning: " << file << ": " << warning << "\n";
       }
-      ReportFeasibility(scenario, registry, "  ", &out, err, file + ": ");
+      ReportFeasibility(scenario, registry, feasibility, "  ", &out, err,
+                        file + ": ");
+      if (scenario.uncertainty.declared()) {
+        // The certified region (hbird robust), in brief.
+        for (const std::string& line :
+             RobustSummaryLines(ComputeRobustRegion(scenario, registry))) {
+          out << "  robust: " << line << "\n";
+        }
+      }
     } catch (const std::exception& error) {
       err << kErrorPrefix << error.what() << "\n";
       exit_code = kExitBadInput;
@@ -215,7 +226,7 @@ int RunCommand(const RunOptions& options, LawRegistry& registry,
   // itself next, with its own line and exit code (`validate` reports it).
   try {
     std::ostringstream lines, warnings;
-    ReportFeasibility(scenario, registry,
+    ReportFeasibility(scenario, registry, options.feasibility,
                       "hbird: feasibility: ", options.quiet ? nullptr : &lines,
                       warnings, "");
     err << lines.str() << warnings.str();

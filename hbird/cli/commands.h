@@ -14,6 +14,7 @@
 #include "hbird/laws/law_registry.h"
 #include "hbird/scenario/scenario.h"
 #include "hbird/trial/campaign.h"
+#include "hbird/trial/feasibility.h"
 
 namespace hbird {
 
@@ -30,10 +31,11 @@ void PrintNotes(const Scenario& scenario, std::ostream& err);
 // controller's model. "FILE: ok (...)" on `out` and the run's warnings on
 // `err`, or "hbird: error: <one line>" on `err`. kExitBadInput if any file
 // is bad.
+// `feasibility`: how the prediction before trial 1 is made (as `run`'s).
 int ValidateCommand(const std::vector<std::string>& files,
                     const std::vector<std::string>& overrides,
-                    LawRegistry& registry, std::ostream& out,
-                    std::ostream& err);
+                    LawRegistry& registry, std::ostream& out, std::ostream& err,
+                    const FeasibilityOptions& feasibility = {});
 
 // Builds the registry of a run: the built-in laws plus every `--plugin`
 // file, in order, with `consent` for the plugins files name (plugin_consent.h).
@@ -50,6 +52,7 @@ struct RunOptions {
   bool quiet = false;                  // no per-trial progress lines
   bool plots = true;  // convergence.png, tracking.png, input.png (gnuplot)
   bool mat = false;   // also run.mat (report.html is always written)
+  FeasibilityOptions feasibility;  // --predict-by-update
   // Called with the run directory once the campaign has written it, e.g. to
   // render videos (`hbird run --render`; rendering lives outside this
   // library), while this command still holds the directory's lock.

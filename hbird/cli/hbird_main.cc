@@ -21,6 +21,7 @@
 #include "hbird/cli/render_command.h"
 #include "hbird/cli/report_command.h"
 #include "hbird/cli/rig_commands.h"
+#include "hbird/cli/robust_command.h"
 #include "hbird/cli/schema_command.h"
 #include "hbird/cli/sweep_commands.h"
 #include "hbird/laws/law_registry.h"
@@ -150,6 +151,22 @@ int main(int argc, char** argv) {
 
   add_plugin_option(replay);
 
+  CLI::App* robust = app.add_subcommand(
+      "robust",
+      "Where in the scenario's uncertainty set the law is certified to "
+      "converge monotonically");
+  hbird::RobustOptions robust_options;
+  robust->add_option("FILE", robust_options.scenario_file, "Scenario YAML file")
+      ->required();
+  robust->add_option("--set", robust_options.overrides, kSetHelp)
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  robust->add_option("--json", robust_options.json_file,
+                     "Also write the region as JSON to this file");
+  robust->add_option("--csv", robust_options.csv_file,
+                     "Also write one row per grid point as CSV to this file");
+  add_plugin_option(robust);
+
   CLI::App* new_scenario = app.add_subcommand(
       "new", "Start a scenario of your own from a shipped one (NAME.yaml)");
   hbird::NewOptions new_options;
@@ -176,6 +193,15 @@ int main(int argc, char** argv) {
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
   add_plugin_option(validate);
+  hbird::FeasibilityOptions validate_feasibility;
+  constexpr const char* kPredictHelp =
+      "Predict a law that is not u + L e (form other) by running its own "
+      "update on the controller's model, for at most SECONDS of wall time";
+  validate
+      ->add_option("--predict-by-update",
+                   validate_feasibility.predict_by_update_s, kPredictHelp)
+      ->type_name("SECONDS")
+      ->check(CLI::Range(0.0, 86400.0));
 
   CLI::App* run = app.add_subcommand("run", "Run a scenario's campaign");
   hbird::RunOptions run_options;
@@ -188,6 +214,10 @@ int main(int argc, char** argv) {
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
   run->add_flag("--quiet,-q", run_options.quiet, "No per-trial progress");
+  run->add_option("--predict-by-update",
+                  run_options.feasibility.predict_by_update_s, kPredictHelp)
+      ->type_name("SECONDS")
+      ->check(CLI::Range(0.0, 86400.0));
   add_plugin_option(run);
   bool run_render = false;
   run->add_flag("--render", run_render,
@@ -360,6 +390,10 @@ int main(int argc, char** argv) {
           return hbird::ReplayCommand(replay_options, *registry, std::cout,
                                       std::cerr);
         }
+        if (robust->parsed()) {
+          return hbird::RobustCommand(robust_options, *registry, std::cout,
+                                      std::cerr);
+        }
         if (new_scenario->parsed()) {
           return hbird::NewCommand(new_options, *registry, std::cout,
                                    std::cerr);
@@ -375,7 +409,8 @@ int main(int argc, char** argv) {
         }
         if (validate->parsed()) {
           return hbird::ValidateCommand(validate_files, validate_overrides,
-                                        *registry, std::cout, std::cerr);
+                                        *registry, std::cout, std::cerr,
+                                        validate_feasibility);
         }
         if (sweep->parsed()) {
           return hbird::SweepCommand(sweep_options, sweep_shard, *registry,

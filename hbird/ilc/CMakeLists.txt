@@ -4,6 +4,7 @@ add_library(hbird_ilc STATIC
   error_metrics.cc
   lifted_model.cc
   linear_model.cc
+  robust_monotone.cc
   task_lifted_model.cc
 )
 target_link_libraries(hbird_ilc PUBLIC hbird_base Eigen3::Eigen)
@@ -15,5 +16,6 @@ hbird_install_part(ilc HEADERS
   error_metrics.h
   lifted_model.h
   linear_model.h
+  robust_monotone.h
   task_lifted_model.h
 )

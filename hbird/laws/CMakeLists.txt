@@ -18,6 +18,7 @@ add_library(hbird_laws STATIC
   plugin_law.cc
   plugin_loader.cc
   predicted_convergence.cc
+  simulated_prediction.cc
   shared_library.cc
 )
 target_link_libraries(hbird_laws PUBLIC hbird_ilc PRIVATE ${CMAKE_DL_LIBS})
@@ -45,5 +46,6 @@ hbird_install_part(laws HEADERS
   plugin_law.h
   plugin_loader.h
   predicted_convergence.h
+  simulated_prediction.h
   shared_library.h
 )

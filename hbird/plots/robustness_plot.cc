@@ -47,6 +47,17 @@ const Json& Predicted(const Json& c) {
              : none;
 }
 
+bool MeasuredMonotone(const Json& c) {
+  return c.contains("measured") && c["measured"].is_object() &&
+         c["measured"].value("monotone", false);
+}
+// 1: certified monotone (docs/robustness.md), 0: not, NaN: no certificate.
+std::string Certified(const Json& c) {
+  if (!c.contains("predicted") || !c["predicted"].is_object()) return "NaN";
+  const Json& v = c["predicted"].value("certified_monotone", Json());
+  return v.is_boolean() ? (v.get<bool>() ? "1" : "0") : "NaN";
+}
+
 // gnuplot reads "NaN" as a missing value: the point is not drawn.
 std::string Number(double value) {
   return std::isnan(value) ? std::string("NaN") : fmt::format("{}", value);
@@ -146,8 +157,9 @@ RobustnessScript RobustnessPlotScript(const Json& table) {
     for (std::size_t a : coordinates) {
       row += Number(c["parameters"][a]["value"].get<double>()) + " ";
     }
-    row += fmt::format("{} {} {} {}\n", ratio, std::log10(ratio),
-                       converged ? 1 : 0, Number(Capped(Predicted(c), cap)));
+    row += fmt::format("{} {} {} {} {} {}\n", ratio, std::log10(ratio),
+                       converged ? 1 : 0, Number(Capped(Predicted(c), cap)),
+                       MeasuredMonotone(c) ? 1 : 0, Certified(c));
     groups[group.empty() ? "all" : group] += row;
   }
   for (const auto& [name, rows] : groups) out.data += rows + "\n\n";
@@ -157,6 +169,8 @@ RobustnessScript RobustnessPlotScript(const Json& table) {
   const std::size_t log_column = n + 2;
   const std::size_t converged_column = n + 3;
   const std::size_t predicted_column = n + 4;
+  const std::size_t monotone_column = n + 5;
+  const std::size_t certified_column = n + 6;
   const auto key = [&](std::size_t a) {
     return table["keys"][a].get<std::string>();
   };
@@ -185,7 +199,9 @@ RobustnessScript RobustnessPlotScript(const Json& table) {
       Quoted(kPictureName));
   // The page title names the sweep; each panel's says what it shows.
   const std::string title =
-      name + ": final error ratio, measured (filled) and predicted (open)";
+      name +
+      ": final error ratio, measured (filled) and predicted (open); "
+      "squares: certified monotone";
   if (panels > 1) {
     script += fmt::format("set multiplot layout {},{} title {}\n", rows,
                           columns, Quoted(title));
@@ -206,10 +222,13 @@ RobustnessScript RobustnessPlotScript(const Json& table) {
           "  '' index {} using 1:(${} < 1 ? $2 : 1/0) with points pt 2 ps 1.5 "
           "lc rgb 'black' title 'measured: not converging', \\\n"
           "  '' index {} using 1:(${} >= 1 ? $2 : 1/0) with points pt 6 ps 2.5 "
-          "lw 2 lc rgb 'black' title 'predicted: not converging'\n",
+          "lw 2 lc rgb 'black' title 'predicted: not converging', \\\n"
+          "  '' index {} using 1:(${} == 1 ? $2 : 1/0) with points pt 4 ps 3.4 "
+          "lw 2 lc rgb '#1a9850' title 'certified monotone "
+          "(||I - G_true L|| < 1)'\n",
           Quoted(panels == 1 ? title : group), Quoted(key(coordinates[0])),
           Quoted(key(coordinates[1])), data_path, index, log_column, index,
-          converged_column, index, predicted_column);
+          converged_column, index, predicted_column, index, certified_column);
       ++index;
     }
   } else {
@@ -238,6 +257,17 @@ RobustnessScript RobustnessPlotScript(const Json& table) {
             Quoted(prefix + "measured"), index, axis + 1, predicted_column,
             grid ? "linespoints" : "points", colour,
             Quoted(prefix + "predicted"));
+        // The certified region over the measured outcome: a square round
+        // each certified case, a cross on each measured non-monotone one.
+        plot += fmt::format(
+            "'' index {} using {}:(${} == 1 ? ${} : 1/0) with points pt 4 "
+            "ps 2.4 lw 2 lc rgb '{}' title {}, \\\n"
+            "  '' index {} using {}:(${} == 0 ? ${} : 1/0) with points pt 2 "
+            "ps 1.4 lw 1.5 lc rgb 'black' {}, \\\n  ",
+            index, axis + 1, certified_column, measured_column, colour,
+            Quoted(prefix + "certified monotone (||I - G_true L|| < 1)"), index,
+            axis + 1, monotone_column, measured_column,
+            index == 0 ? "title 'measured: not monotone'" : "notitle");
         ++index;
       }
       script += plot +

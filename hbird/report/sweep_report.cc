@@ -138,6 +138,42 @@ std::vector<std::string> SeriesOfCases(const Json& cases,
   return series;
 }
 
+// How the certified region (docs/robustness.md) met the measured outcome.
+std::string CertificateParagraph(const Json& cases) {
+  int certified = 0, broken = 0, without = 0;
+  for (const Json& c : cases) {
+    const Json& p = Section(c, "predicted");
+    const Json v =
+        p.is_object() ? p.value("certified_monotone", Json()) : Json();
+    if (!v.is_boolean()) {
+      ++without;
+      continue;
+    }
+    if (!v.get<bool>()) continue;
+    ++certified;
+    if (!Section(c, "measured").value("monotone", false)) ++broken;
+  }
+  std::string text = fmt::format(
+      "<p id=\"certified\">Certified monotone (||I - G_true L||_2 &lt; 1 on "
+      "the case's linearised plant, a fixed linear law only; squares in "
+      "robustness.png): {} of {} cases",
+      certified, cases.size());
+  if (without > 0) {
+    text += fmt::format(
+        "; {} without a certificate (a law whose gain varies or that is not "
+        "u + L e, or E not formed)",
+        without);
+  }
+  text += broken == 0 ? ". No certified case was measured non-monotone."
+                      : fmt::format(
+                            ". <strong>{} certified case(s) were "
+                            "measured non-monotone</strong> (the "
+                            "nonlinear plant or noise left the "
+                            "linear model).",
+                            broken);
+  return text + "</p>\n";
+}
+
 }  // namespace
 
 std::string SweepReportHtml(const std::string& directory,
@@ -195,6 +231,7 @@ std::string SweepReportHtml(const std::string& directory,
       "Measured final error ratio ||e_K|| / ||e_1|| over the sweep");
   html += figure.empty() ? "<p>No robustness.png (gnuplot missing?).</p>\n"
                          : figure;
+  html += CertificateParagraph(cases);
   std::vector<RatioPoint> points;
   const std::vector<std::string> series = SeriesOfCases(cases, keys.size());
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -250,11 +287,12 @@ std::string SweepReportHtml(const std::string& directory,
       std::find(keys.begin(), keys.end(), "law") == keys.end() &&
       std::find(keys.begin(), keys.end(), "law.name") == keys.end();
   if (law_column) headings.push_back("law");
-  headings.insert(headings.end(),
-                  {"diverged", "monotone", "final ratio", "rate", "last ratio",
-                   "trials to 10%", "trials to 1%", "predicted final ratio",
-                   "predicted rate", "predicted rho(E)", "predicted ||E||",
-                   "agree", "error", "re-run and render"});
+  headings.insert(
+      headings.end(),
+      {"diverged", "monotone", "final ratio", "rate", "last ratio",
+       "trials to 10%", "trials to 1%", "predicted final ratio",
+       "predicted rate", "predicted rho(E)", "predicted ||E||",
+       "certified monotone", "agree", "error", "re-run and render"});
   std::vector<std::vector<TableCell>> rows;
   for (const Json& c : cases) {
     const Json& m = Section(c, "measured");
@@ -287,6 +325,11 @@ std::string SweepReportHtml(const std::string& directory,
          {"final_ratio", "rate", "spectral_radius", "norm_2"}) {
       row.push_back(NumberCell(NumberOrFlag(p, key)));
     }
+    TableCell certified = TextCell(YesNo(p, "certified_monotone"));
+    if (certified.html == "yes" && !m.value("monotone", false)) {
+      certified.css_class = "text bad";  // a certificate the case broke
+    }
+    row.push_back(certified);
     TableCell agree = TextCell(YesNo(c, "agree"));
     if (agree.html == "no") agree.css_class = "text warn";
     row.push_back(agree);
@@ -330,6 +373,9 @@ std::string SweepReportHtml(const std::string& directory,
        "contraction per trial the model predicts",
        "spectral radius of the model's error map E (below 1: converges)",
        "2-norm of E (below 1: monotone convergence)",
+       "||I - G_true L||_2 < 1 for a fixed linear law: monotone convergence "
+       "guaranteed on the linearised plant (docs/robustness.md); empty: the "
+       "law has no such certificate",
        "prediction and measurement agree on convergence",
        "why the case could not run",
        "the shell command that re-runs this case and renders its videos"});

@@ -123,6 +123,35 @@ struct PerturbationSettings {
   bool operator==(const PerturbationSettings&) const = default;
 };
 
+// An uncertainty set over the perturbation keys (`hbird robust`,
+// docs/robustness.md): a box, one interval [low, high] per uncertain key,
+// sampled on a grid of `points` values per interval (scale factors
+// log-spaced, the others evenly). An empty list: the key keeps the value
+// `perturbation` gives it. Empty everywhere: no set declared.
+struct UncertaintySettings {
+  std::vector<double> inertia_scale_roll;   // body x inertia factor
+  std::vector<double> inertia_scale_pitch;  // body y
+  std::vector<double> inertia_scale_yaw;    // body z
+  // Roll and pitch scaled together (the frame is symmetric in x and y).
+  std::vector<double> inertia_scale_roll_pitch;
+  std::vector<double> mass_scale;
+  std::vector<double> motor_time_constant_s;
+  std::vector<double> com_offset_x_m;  // added to plant.com_offset_m
+  std::vector<double> com_offset_y_m;
+  std::vector<double> com_offset_z_m;
+  int points = 9;              // grid values per interval, ends included
+  int frequency_points = 256;  // omega in [0, pi] rad/sample, ends included
+
+  bool operator==(const UncertaintySettings&) const = default;
+  bool declared() const {
+    return !inertia_scale_roll.empty() || !inertia_scale_pitch.empty() ||
+           !inertia_scale_yaw.empty() || !inertia_scale_roll_pitch.empty() ||
+           !mass_scale.empty() || !motor_time_constant_s.empty() ||
+           !com_offset_x_m.empty() || !com_offset_y_m.empty() ||
+           !com_offset_z_m.empty();
+  }
+};
+
 struct LawSettings {
   std::string name = "norm-optimal";  // canonical (an alias is resolved)
   std::map<std::string, std::vector<double>> settings;
@@ -287,6 +316,7 @@ struct Scenario {
   ControllerModelSettings controller_model;
   LawSettings law;
   PerturbationSettings perturbation;
+  UncertaintySettings uncertainty;
   std::vector<DisturbanceSettings> disturbances;
   AerodynamicsSettings aerodynamics;
   MeasurementSettings measurement;

@@ -283,3 +283,50 @@ void ApplyStandPresetElsewhere(Scenario* scenario, const Checker&) {
 }
 
 }  // namespace hbird
+
+namespace hbird {
+
+void CheckUncertainty(UncertaintySettings* u, const Checker& checker) {
+  const std::pair<const char*, const std::vector<double>*> intervals[] = {
+      {"inertia_scale_roll", &u->inertia_scale_roll},
+      {"inertia_scale_pitch", &u->inertia_scale_pitch},
+      {"inertia_scale_yaw", &u->inertia_scale_yaw},
+      {"inertia_scale_roll_pitch", &u->inertia_scale_roll_pitch},
+      {"mass_scale", &u->mass_scale},
+      {"motor_time_constant_s", &u->motor_time_constant_s},
+      {"com_offset_x_m", &u->com_offset_x_m},
+      {"com_offset_y_m", &u->com_offset_y_m},
+      {"com_offset_z_m", &u->com_offset_z_m}};
+  long long grid = 1;
+  for (const auto& [key, values] : intervals) {
+    if (values->empty()) continue;
+    const NodeRef ref = checker.Ref(JoinPath("uncertainty", key));
+    if (values->size() != 2) {
+      checker.Fail(ref, fmt::format("expected an interval [low, high] (or [] "
+                                    "for perturbation's value), got {} numbers",
+                                    values->size()));
+    }
+    if ((*values)[0] > (*values)[1]) {
+      checker.Fail(ref, fmt::format("expected low <= high, got [{}, {}]",
+                                    (*values)[0], (*values)[1]));
+    }
+    grid *= (*values)[0] == (*values)[1] ? 1 : u->points;
+    if (grid > kMaxUncertaintyGridPoints) {
+      checker.Fail(checker.Ref("uncertainty.points"),
+                   fmt::format("expected at most {} grid points in all "
+                               "(points ^ uncertain keys), got more with "
+                               "points = {}: lower uncertainty.points",
+                               kMaxUncertaintyGridPoints, u->points));
+    }
+  }
+  const bool together = !u->inertia_scale_roll_pitch.empty();
+  if (together &&
+      (!u->inertia_scale_roll.empty() || !u->inertia_scale_pitch.empty())) {
+    checker.Fail(
+        checker.Ref("uncertainty.inertia_scale_roll_pitch"),
+        "expected either inertia_scale_roll_pitch or inertia_scale_roll / "
+        "inertia_scale_pitch, got both");
+  }
+}
+
+}  // namespace hbird

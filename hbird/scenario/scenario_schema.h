@@ -84,6 +84,11 @@ void NoteOpenStandUnderDisturbance(Scenario* scenario, const Checker& checker);
 // stand.preset sets the keys it owns before they are read (stand_preset.h).
 void ApplyStandPreset(StandSettings* stand, const Checker& checker);
 void ApplyStandPresetElsewhere(Scenario* scenario, const Checker& checker);
+void CheckUncertainty(UncertaintySettings* uncertainty, const Checker& checker);
+
+// Grid points of an uncertainty set above which `hbird robust` is refused
+// (each point is one dense SVD of the 3N x 3N error map).
+inline constexpr int kMaxUncertaintyGridPoints = 4096;
 
 template <typename Archive>
 void Serialize(Archive* a, PlantSettings* s) {
@@ -265,6 +270,35 @@ void Serialize(Archive* a, PerturbationSettings* s) {
 }
 
 template <typename Archive>
+void Serialize(Archive* a, UncertaintySettings* s) {
+  a->Visit(Field("inertia_scale_roll", &s->inertia_scale_roll, kScale, "",
+                 "body x inertia factor [low, high] ([]: perturbation's)"));
+  a->Visit(Field("inertia_scale_pitch", &s->inertia_scale_pitch, kScale, "",
+                 "body y inertia factor [low, high] ([]: perturbation's)"));
+  a->Visit(Field("inertia_scale_yaw", &s->inertia_scale_yaw, kScale, "",
+                 "body z inertia factor [low, high] ([]: perturbation's)"));
+  a->Visit(Field(
+      "inertia_scale_roll_pitch", &s->inertia_scale_roll_pitch, kScale, "",
+      "body x and y inertia, one factor [low, high] ([]: perturbation's)"));
+  a->Visit(Field("mass_scale", &s->mass_scale, kScale, "",
+                 "mass factor [low, high] ([]: perturbation's)"));
+  a->Visit(Field("motor_time_constant_s", &s->motor_time_constant_s, kMotorLag,
+                 "s", "motor lag [low, high] ([]: perturbation's)"));
+  a->Visit(Field("com_offset_x_m", &s->com_offset_x_m, kComOffset, "m",
+                 "CoM offset, body x [low, high] ([]: perturbation's)"));
+  a->Visit(Field("com_offset_y_m", &s->com_offset_y_m, kComOffset, "m",
+                 "CoM offset, body y [low, high] ([]: perturbation's)"));
+  a->Visit(Field("com_offset_z_m", &s->com_offset_z_m, kComOffset, "m",
+                 "CoM offset, body z [low, high] ([]: perturbation's)"));
+  a->Visit(Field("points", &s->points, IntegerRule{2, 1025}, "",
+                 "grid values per interval, ends included"));
+  a->Visit(Field("frequency_points", &s->frequency_points,
+                 IntegerRule{2, 100000}, "",
+                 "gradient's frequency condition: omega values in [0, pi]"));
+  a->Check(s, &CheckUncertainty);
+}
+
+template <typename Archive>
 void Serialize(Archive* a, RenderSettings* s) {
   a->Visit(Field("width_px", &s->width_px,
                  IntegerRule{kMinSidePx, kMaxSidePx, true}, "px",
@@ -407,6 +441,8 @@ void Serialize(Archive* a, Scenario* s) {
   a->Visit(Section("law", &s->law, "the learning law"));
   a->Visit(Section("perturbation", &s->perturbation,
                    "the true plant relative to the nominal `plant`"));
+  a->Visit(Section("uncertainty", &s->uncertainty,
+                   "a box of true plants for `hbird robust`"));
   a->Visit(Section("render", &s->render, "hbird run --render, hbird render"));
   a->Visit(
       TypedList("disturbances", &s->disturbances, "wrench sources, summed"));

@@ -24,6 +24,7 @@
 #include "hbird/base/sha256.h"
 #include "hbird/base/text_file.h"
 #include "hbird/ilc/lifted_model.h"
+#include "hbird/ilc/robust_monotone.h"
 #include "hbird/laws/law_registry.h"
 #include "hbird/laws/predicted_convergence.h"
 #include "hbird/output/previous_results.h"
@@ -103,6 +104,12 @@ Json Predict(const LawRegistry& registry, const Scenario& scenario,
               {"fixed_map", fixed_map},
               {"e1_measured", from_measurement}};
   if (std::isfinite(beta_1)) out["beta_1"] = beta_1;
+  // The certificate (docs/robustness.md): only a law that is one fixed map
+  // u + L e has one, ||I - G_true L||_2 < 1 on this case's linearised plant;
+  // null when the law has none or E was not formed (max_dense_size).
+  out["certified_monotone"] = fixed_map && std::isfinite(p.norm_2)
+                                  ? Json(CertifiedMonotone(p.norm_2))
+                                  : Json();
   return out;
 }
 
@@ -219,7 +226,7 @@ std::string SweepTableCsv(const Json& table) {
       ",diverged,monotone,final_ratio,rate,last_ratio,"
       "trials_to_10_percent,trials_to_1_percent,"
       "predicted_final_ratio,predicted_rate,predicted_spectral_radius,"
-      "predicted_norm_2,predicted_monotone,agree,error\n";
+      "predicted_norm_2,predicted_monotone,certified_monotone,agree,error\n";
   for (const Json& c : table["cases"]) {
     csv += Csv(c["case"]);
     for (const Json& p : c["parameters"]) csv += "," + Csv(p["label"]);
@@ -241,8 +248,8 @@ std::string SweepTableCsv(const Json& table) {
            "," + trials_to("trials_to_1_percent") + "," +
            field(p, "final_ratio") + "," + field(p, "rate") + "," +
            field(p, "spectral_radius") + "," + field(p, "norm_2") + "," +
-           field(p, "monotone") + "," + field(c, "agree") + "," +
-           Csv(c["error"]) + "\n";
+           field(p, "monotone") + "," + field(p, "certified_monotone") + "," +
+           field(c, "agree") + "," + Csv(c["error"]) + "\n";
   }
   return csv;
 }

@@ -5,6 +5,7 @@ add_library(hbird_trial STATIC
   campaign_setup.cc
   feasibility.cc
   preparation_checks.cc
+  robust_region.cc
   lift_rows.cc
   mujoco_warnings.cc
   trial_runner.cc
@@ -20,6 +21,7 @@ hbird_install_part(trial HEADERS
   feasibility.h
   lift_rows.h
   mujoco_warnings.h
+  robust_region.h
   campaign_result.h
   trial_metrics.h
   trial_record.h

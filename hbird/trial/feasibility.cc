@@ -7,6 +7,7 @@
 #include "hbird/base/channels.h"
 #include "hbird/ilc/lifted_model.h"
 #include "hbird/laws/predicted_convergence.h"
+#include "hbird/laws/simulated_prediction.h"
 
 namespace hbird {
 namespace {
@@ -75,9 +76,19 @@ Eigen::MatrixXd ReferenceTorque(const Plant& plant,
   return torque;
 }
 
+namespace {
+
+// The contraction part of CheckFeasibility; may throw (from the law).
+void PredictContractionOf(const Scenario& scenario, const CampaignSetup& setup,
+                          const LawRegistry& registry,
+                          const FeasibilityOptions& options, Feasibility* out);
+
+}  // namespace
+
 Feasibility CheckFeasibility(const Scenario& scenario,
                              const CampaignSetup& setup,
-                             const LawRegistry& registry) {
+                             const LawRegistry& registry,
+                             const FeasibilityOptions& options) {
   Feasibility f;
   const Plant& plant = setup.plant();
   const Eigen::MatrixXd torque =
@@ -102,17 +113,63 @@ Feasibility CheckFeasibility(const Scenario& scenario,
   }
 
   const LiftedModel& g = *setup.lifted;
-  const Eigen::VectorXd& e1 = setup.lifted_reference;  // trial 1: u = 0
   const double sigma = LargestSingularValue(g);
   f.gain_bound = 2.0 / (sigma * sigma);
+  const Feasibility torque_only = f;
+  try {
+    PredictContractionOf(scenario, setup, registry, options, &f);
+  } catch (const std::exception& error) {
+    f = torque_only;
+    f.prediction_skipped = fmt::format("the prediction of law '{}' failed: {}",
+                                       scenario.law.name, error.what());
+  }
+  return f;
+}
+
+namespace {
+
+void PredictContractionOf(const Scenario& scenario, const CampaignSetup& setup,
+                          const LawRegistry& registry,
+                          const FeasibilityOptions& options, Feasibility* out) {
+  Feasibility& f = *out;
+  const LiftedModel& g = *setup.lifted;
+  const Eigen::VectorXd& e1 = setup.lifted_reference;  // trial 1: u = 0
   auto created = registry.Create(scenario.law.name, scenario.law.settings, 3);
   created->Reset(g);
+  const bool other = created->form() == LawForm::kOther;
   LinearPrediction plan =
       PlanLinearPrediction(std::move(created), scenario.law.name, g, e1);
   f.fixed_map = !plan.frozen;
+  if (plan.law == nullptr && other && options.predict_by_update_s > 0) {
+    // Asked for: the law's own update on the nominal model, a fresh law.
+    auto law = registry.Create(scenario.law.name, scenario.law.settings, 3);
+    law->Reset(g);
+    const SimulatedPrediction s = SimulateOwnUpdate(
+        *law, g, e1, scenario.trials, options.predict_by_update_s);
+    f.by_own_update = true;
+    f.fixed_map = false;
+    f.own_update_trials = static_cast<int>(s.error_norms.size());
+    f.own_update_requested = s.trials_requested;
+    f.own_update_complete = s.complete;
+    f.own_update_seconds = s.seconds;
+    f.predicted_final_ratio = s.final_ratio;
+    f.predicted_monotone = s.monotone;
+    if (!s.complete) {
+      f.warnings.push_back(fmt::format(
+          "the prediction by the law's own update stopped at the "
+          "{:.3g} s limit after {} of {} trials (raise "
+          "--predict-by-update)",
+          options.predict_by_update_s, f.own_update_trials, scenario.trials));
+    }
+    return;
+  }
   if (plan.law == nullptr) {
     f.prediction_skipped = plan.skipped;
-    return f;
+    if (other) {
+      f.prediction_skipped +=
+          " (--predict-by-update SECONDS runs its own update on the model)";
+    }
+    return;
   }
   LearningLaw* law = plan.law.get();
   const bool with_spectrum = g.output_size() <= kFeasibilityDenseLimit;
@@ -155,8 +212,9 @@ Feasibility CheckFeasibility(const Scenario& scenario,
         "(||E||_2 >= 1 for this e_1): expect a transient rise before it "
         "converges");
   }
-  return f;
 }
+
+}  // namespace
 
 std::vector<std::string> FeasibilityLines(const Feasibility& f) {
   std::vector<std::string> lines;
@@ -167,6 +225,17 @@ std::vector<std::string> FeasibilityLines(const Feasibility& f) {
       f.authority_nm[0], f.authority_nm[1], f.authority_nm[2]));
   if (!f.prediction_skipped.empty()) {
     lines.push_back("no contraction prediction: " + f.prediction_skipped);
+    lines.push_back(fmt::format(
+        "monotone gain bound of a gradient step 2 / sigma_max(G)^2 = {:.4g}",
+        f.gain_bound));
+    return lines;
+  }
+  if (f.by_own_update) {
+    lines.push_back(fmt::format(
+        "predicted on the nominal model by the law's own update ({} of {} "
+        "trials): ||e_last|| / ||e_1|| = {:.3g}{}",
+        f.own_update_trials, f.own_update_requested, f.predicted_final_ratio,
+        f.predicted_monotone ? " (monotone)" : " (not monotone)"));
     lines.push_back(fmt::format(
         "monotone gain bound of a gradient step 2 / sigma_max(G)^2 = {:.4g}",
         f.gain_bound));

@@ -45,15 +45,34 @@ struct Feasibility {
   // Why the contraction was not predicted (the law does not declare itself
   // a fixed linear map, LearningLaw::form); empty when it was.
   std::string prediction_skipped;
+  // For a law of form other, predicted by running its own update on the
+  // nominal model (FeasibilityOptions::predict_by_update_s > 0): the
+  // trials computed of those asked for, and the wall time it took.
+  bool by_own_update = false;
+  int own_update_trials = 0;
+  int own_update_requested = 0;
+  bool own_update_complete = false;
+  double own_update_seconds = kNaN;
   double gain_bound = kNaN;           // 2 / sigma_max(G)^2
   double gradient_gain = kNaN;        // beta when L = beta G^T, else NaN
   std::vector<std::string> warnings;  // what will go wrong, what to change
 };
 
-// `setup` must be PrepareCampaign(scenario).
+struct FeasibilityOptions {
+  // > 0: a law that is no fixed linear map (form other) is predicted by
+  // running its own update on the nominal lifted model for the scenario's
+  // trials, stopping after this much wall time (laws/simulated_prediction.h);
+  // 0: not predicted, with a note.
+  double predict_by_update_s = 0.0;
+};
+
+// `setup` must be PrepareCampaign(scenario). A prediction that fails (the
+// law throws while predicted) is no error: `prediction_skipped` says why,
+// so validate and run print the same line.
 Feasibility CheckFeasibility(const Scenario& scenario,
                              const CampaignSetup& setup,
-                             const LawRegistry& registry);
+                             const LawRegistry& registry,
+                             const FeasibilityOptions& options = {});
 
 // The body torque (rows x 3, N m) the true plant needs to follow
 // `reference_rad` (rows x 3 ZYX angles at sample period ts).

@@ -345,13 +345,42 @@ TEST_F(PluginCliTest, ValidateNotesALawOfUndeclaredForm) {
   EXPECT_NE(result.output.find(
                 "  no contraction prediction: law 'test-q-filtered' does not "
                 "declare itself a fixed linear map u_(k+1) = u_k + L e_k, so "
-                "it is not predicted as one\n"),
+                "it is not predicted as one (--predict-by-update SECONDS runs "
+                "its own update on the model)\n"),
             std::string::npos)
       << result.output;
   EXPECT_EQ(result.output.find("predicted on the nominal model"),
             std::string::npos)
       << result.output;
   EXPECT_EQ(result.output.find("warning"), std::string::npos) << result.output;
+}
+
+// Asked for, validate and run predict the Q-filtered law by its own update
+// (never as u + L e) and print the same line.
+TEST_F(PluginCliTest, ValidateAndRunPredictALawOfFormOtherByItsOwnUpdate) {
+  const std::string scenario = Scenario("undeclared", "{name: test-q-filtered}",
+                                        "plugins: [lib/laws.so]\n");
+  const Result validated = RunHbirdShell(
+      "validate --allow-plugins --predict-by-update 30 '" + scenario + "'");
+  EXPECT_EQ(validated.exit_code, 0) << validated.output;
+  const std::string line =
+      "predicted on the nominal model by the law's own "
+      "update (";
+  const std::size_t at = validated.output.find(line);
+  ASSERT_NE(at, std::string::npos) << validated.output;
+  const std::string prediction =
+      validated.output.substr(at, validated.output.find('\n', at) - at);
+  EXPECT_EQ(validated.output.find("no contraction prediction"),
+            std::string::npos)
+      << validated.output;
+  const Result ran = RunHbirdShell(
+      "run --allow-plugins --predict-by-update 30 --no-plots --out '" +
+      scenario + ".run' '" + scenario + "'");
+  EXPECT_EQ(ran.exit_code, 0) << ran.output;
+  EXPECT_NE(ran.output.find("hbird: feasibility: " + prediction + "\n"),
+            std::string::npos)
+      << prediction << "\n"
+      << ran.output;
 }
 
 }  // namespace

@@ -43,10 +43,11 @@ TEST(RobustnessPlotTest, GridCurvePlotsPredictedBesideMeasuredWithItsTicks) {
   table["cases"].push_back(Case(2, {4}, 5.0, 7.0));
   const RobustnessScript plot = RobustnessPlotScript(table);
   ASSERT_EQ(plot.problem, "");
-  // Rows: x, measured, log10 measured, converged, predicted.
-  EXPECT_TRUE(ContainsText(plot.data, "0.25 0.01 -2 1 0.02\n"));
-  EXPECT_TRUE(ContainsText(plot.data, "4 5 0.69897000433601886 0 7\n") ||
-              ContainsText(plot.data, "4 5 0.6989700043360189 0 7\n"))
+  // Rows: x, measured, log10 measured, converged, predicted, measured
+  // monotone, certified (NaN: no certificate).
+  EXPECT_TRUE(ContainsText(plot.data, "0.25 0.01 -2 1 0.02 0 NaN\n"));
+  EXPECT_TRUE(ContainsText(plot.data, "4 5 0.69897000433601886 0 7 0 NaN\n") ||
+              ContainsText(plot.data, "4 5 0.6989700043360189 0 7 0 NaN\n"))
       << plot.data;
   EXPECT_TRUE(ContainsText(plot.script, "using 1:2 with linespoints"));
   EXPECT_TRUE(ContainsText(plot.script, "using 1:5 with linespoints"));
@@ -55,6 +56,35 @@ TEST(RobustnessPlotTest, GridCurvePlotsPredictedBesideMeasuredWithItsTicks) {
   EXPECT_TRUE(ContainsText(plot.script, "set logscale x\n"));
   EXPECT_TRUE(
       ContainsText(plot.script, "set xtics ('0.25' 0.25, '1' 1, '4' 4)"));
+}
+
+// The certified region over the measured one: a square on each certified
+// case (at its measured ratio), a cross on each measured non-monotone case.
+TEST(RobustnessPlotTest, CertifiedCasesAreSquaredAndNonMonotoneOnesCrossed) {
+  Json table = {{"name", "inertia"},
+                {"mode", "grid"},
+                {"keys", {"perturbation.inertia_scale"}},
+                {"cases", Json::array()}};
+  table["cases"].push_back(Case(0, {0.5}, 0.01, 0.02));
+  table["cases"].push_back(Case(1, {1}, 0.001, 0.001));
+  table["cases"].push_back(Case(2, {4}, 5.0, 7.0));
+  table["cases"][0]["measured"]["monotone"] = true;
+  table["cases"][0]["predicted"]["certified_monotone"] = true;
+  table["cases"][1]["measured"]["monotone"] = true;
+  table["cases"][1]["predicted"]["certified_monotone"] = false;
+  const RobustnessScript plot = RobustnessPlotScript(table);
+  ASSERT_EQ(plot.problem, "");
+  EXPECT_TRUE(ContainsText(plot.data, "0.5 0.01 -2 1 0.02 1 1\n")) << plot.data;
+  EXPECT_TRUE(ContainsText(plot.data, " 1 0.001 1 0\n")) << plot.data;
+  EXPECT_TRUE(ContainsText(plot.data, " 0 7 0 NaN\n")) << plot.data;
+  EXPECT_TRUE(ContainsText(plot.script,
+                           "using 1:($7 == 1 ? $2 : 1/0) with points pt 4"))
+      << plot.script;
+  EXPECT_TRUE(ContainsText(plot.script,
+                           "using 1:($6 == 0 ? $2 : 1/0) with points pt 2"))
+      << plot.script;
+  EXPECT_TRUE(
+      ContainsText(plot.script, "certified monotone (||I - G_true L|| < 1)"));
 }
 
 TEST(RobustnessPlotTest, MonteCarloHasOnePanelPerSweptSetting) {

@@ -274,18 +274,19 @@ TEST(SweepTableCsvTest, NoRepeatedLawColumnAndEmptyWhereNoValue) {
   std::string header;
   std::getline(csv, header);
   // The swept `law` column is the law's name: no law_name beside it.
-  EXPECT_EQ(header,
-            "case,perturbation.mass_scale,law,diverged,monotone,final_ratio,"
-            "rate,last_ratio,trials_to_10_percent,trials_to_1_percent,"
-            "predicted_final_ratio,predicted_rate,predicted_spectral_radius,"
-            "predicted_norm_2,predicted_monotone,agree,error");
+  EXPECT_EQ(
+      header,
+      "case,perturbation.mass_scale,law,diverged,monotone,final_ratio,"
+      "rate,last_ratio,trials_to_10_percent,trials_to_1_percent,"
+      "predicted_final_ratio,predicted_rate,predicted_spectral_radius,"
+      "predicted_norm_2,predicted_monotone,certified_monotone,agree,error");
   std::string row;
   std::getline(csv, row);
-  EXPECT_EQ(row, "0,1.5,norm-optimal,1,0,,,,,,,,,,,0,");
+  EXPECT_EQ(row, "0,1.5,norm-optimal,1,0,,,,,,,,,,,,0,");
   std::getline(csv, row);  // -1 (case files written before): never reached
-  EXPECT_EQ(row, "1,1.5,norm-optimal,1,0,,,,,,,,,,,0,");
+  EXPECT_EQ(row, "1,1.5,norm-optimal,1,0,,,,,,,,,,,,0,");
   std::getline(csv, row);
-  EXPECT_EQ(row, "2,1.5,norm-optimal,1,0,,,,4,,,,,,,0,");
+  EXPECT_EQ(row, "2,1.5,norm-optimal,1,0,,,,4,,,,,,,,0,");
 
   // Without a swept law the law's name has its own column.
   table["keys"] = {"perturbation.mass_scale"};

@@ -114,10 +114,92 @@ TEST(FeasibilityTest, LawOfUndeclaredFormIsNotPredicted) {
   EXPECT_TRUE(f.warnings.empty()) << f.warnings.front();
   EXPECT_EQ(f.prediction_skipped,
             "law 'undeclared' does not declare itself a fixed linear map "
-            "u_(k+1) = u_k + L e_k, so it is not predicted as one");
+            "u_(k+1) = u_k + L e_k, so it is not predicted as one "
+            "(--predict-by-update SECONDS runs its own update on the model)");
   const std::vector<std::string> lines = FeasibilityLines(f);
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[1], "no contraction prediction: " + f.prediction_skipped);
+}
+
+// Asked for (--predict-by-update), the same law is predicted by its own
+// update on the nominal model: the ratio equals the closed form of
+// u_{k+1} = 0.9 (u_k + 0.5 e_k) on the dense G, and differs from what the
+// old u + L e reading (L e = Update(0, e) = 0.45 e) predicted.
+TEST(FeasibilityTest, LawOfFormOtherIsPredictedByItsOwnUpdateWhenAsked) {
+  int updates = 0;
+  LawRegistry registry = LawRegistry::Builtin();
+  LawInfo info;
+  info.name = "undeclared";
+  info.summary = "a Q-filtered P-type law";
+  info.create = [&updates](const LawConfig&) {
+    return std::unique_ptr<LearningLaw>(
+        std::make_unique<UndeclaredLaw>(&updates));
+  };
+  registry.Register(std::move(info));
+  const Scenario scenario =
+      LoadScenarioFile(testing::ShippedScenarioPath("paper_gilc"), registry,
+                       {"law.name=undeclared", "law.settings={}",
+                        "timing.trial_length_s=3", "trials=8"});
+  const CampaignSetup setup = PrepareCampaign(scenario);
+  FeasibilityOptions options;
+  options.predict_by_update_s = 60;
+  const Feasibility f = CheckFeasibility(scenario, setup, registry, options);
+  EXPECT_TRUE(f.by_own_update);
+  EXPECT_TRUE(f.own_update_complete);
+  EXPECT_EQ(f.own_update_trials, 8);
+  EXPECT_EQ(updates, 7);
+  EXPECT_TRUE(f.prediction_skipped.empty()) << f.prediction_skipped;
+
+  const Eigen::MatrixXd g = setup.lifted->ToDense();
+  const Eigen::VectorXd& r = setup.lifted_reference;
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(g.cols());
+  Eigen::VectorXd plus_le = r;  // e_{k+1} = (I - 0.45 G) e_k
+  for (int k = 1; k < 8; ++k) {
+    u = 0.9 * (u + 0.5 * (r - g * u));
+    plus_le -= 0.45 * (g * plus_le);
+  }
+  const double truth = (r - g * u).norm() / r.norm();
+  const double old_reading = plus_le.norm() / r.norm();
+  EXPECT_NEAR(f.predicted_final_ratio, truth, 1e-9 * truth);
+  EXPECT_GT(std::abs(old_reading - truth), 0.01 * truth)
+      << "the fixture no longer tells the two readings apart";
+  const std::vector<std::string> lines = FeasibilityLines(f);
+  ASSERT_GE(lines.size(), 2u);
+  EXPECT_NE(lines[1].find("by the law's own update (8 of 8 trials)"),
+            std::string::npos)
+      << lines[1];
+}
+
+// A law that throws while it is predicted is no error of the scenario: the
+// prediction says it failed (validate and run print this same line).
+class ThrowingLaw final : public LearningLaw {
+ public:
+  std::vector<std::string> Reset(const LiftedModel&) override { return {}; }
+  LawForm form() const override { return LawForm::kFixedLinear; }
+  Eigen::VectorXd Update(const Eigen::VectorXd&,
+                         const Eigen::VectorXd&) override {
+    throw std::runtime_error("no update today");
+  }
+};
+
+TEST(FeasibilityTest, APredictionThatFailsIsANoteNotAnError) {
+  LawRegistry registry = LawRegistry::Builtin();
+  LawInfo info;
+  info.name = "throwing";
+  info.summary = "throws in Update";
+  info.create = [](const LawConfig&) {
+    return std::unique_ptr<LearningLaw>(std::make_unique<ThrowingLaw>());
+  };
+  registry.Register(std::move(info));
+  const Scenario scenario = LoadScenarioFile(
+      testing::ShippedScenarioPath("paper_gilc"), registry,
+      {"law.name=throwing", "law.settings={}", "timing.trial_length_s=2"});
+  const CampaignSetup setup = PrepareCampaign(scenario);
+  const Feasibility f = CheckFeasibility(scenario, setup, registry);
+  EXPECT_EQ(f.prediction_skipped,
+            "the prediction of law 'throwing' failed: no update today");
+  EXPECT_TRUE(std::isnan(f.predicted_final_ratio));
+  EXPECT_GT(f.peak_torque_nm.norm(), 0.0);  // the torque part is kept
 }
 
 TEST(FeasibilityTest, StepBeyondTheAuthorityWarnsItWillSaturate) {
