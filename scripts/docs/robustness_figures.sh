@@ -2,9 +2,13 @@
 # The certified vs flown intervals of docs/robustness.md: `hbird robust` on
 # each shipped mismatch sweep (its own law, and fixed-beta gradient), as a
 # Markdown table with the date, machine and commands. Usage:
-#   bash scripts/docs/robustness_figures.sh [build/hbird] > table.md
+#   bash scripts/docs/robustness_figures.sh [build/hbird [PNG]] > table.md
+# With PNG, also a MuJoCo sweep of the inertia range (9 values, norm-optimal
+# and fixed-beta gradient, the shipped file's trials) and its robustness.png
+# (certified squares over the measured outcome) copied to PNG.
 set -euo pipefail
 hbird=${1:-build/hbird}
+png=${2:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cases=(
@@ -50,3 +54,26 @@ print(f"| {sys.argv[2]} | {law} | {axis['key'].split('.')[1]} | "
 PY
   i=$((i + 1))
 done
+
+if [ -n "$png" ]; then
+  # The shipped inertia sweep with another grid: the file up to its sweep
+  # section, the model by its absolute path.
+  model=$(cd models && pwd)/hummingbird_stand.xml
+  sed -n '/^sweep:/q;p' scenarios/mismatch_inertia.yaml |
+    sed "s#model_file: .*#model_file: $model#" >"$work/inertia.yaml"
+  cat >>"$work/inertia.yaml" <<YAML
+sweep:
+  grid:
+    perturbation.inertia_scale: {logspace: [0.25, 4, 9], format: "[{}, {}, 1]"}
+    law:
+      - {name: norm-optimal, settings: {r: 1.0e-4}}
+      - {name: gradient}
+YAML
+  "$hbird" sweep "$work/inertia.yaml" -q --out "$work/sweep" >/dev/null
+  cp "$work/sweep/robustness.png" "$png"
+  echo
+  echo "The MuJoCo sweep behind the picture (\`$hbird sweep\` of the shipped"
+  echo "inertia file with the grid \`perturbation.inertia_scale: {logspace: [0.25, 4,"
+  echo "9]}\` x \`law: [norm-optimal r = 1e-4, gradient]\`):"
+  grep -o '<p id="certified">[^<]*' "$work/sweep/report.html" | sed 's/<p id="certified">//; s/&lt;/</g'
+fi

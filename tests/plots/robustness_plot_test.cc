@@ -123,7 +123,7 @@ TEST(RobustnessPlotTest, ACaseWithoutPredictionIsNotDrawnAsOne) {
   missing["predicted"] = {{"error", "no first trial"}};
   table["cases"].push_back(missing);
   const RobustnessScript plot = RobustnessPlotScript(table);
-  EXPECT_TRUE(ContainsText(plot.data, "2 0.5 -0.3010299956639812 1 NaN\n"))
+  EXPECT_TRUE(ContainsText(plot.data, "2 0.5 -0.3010299956639812 1 NaN 0 NaN\n"))
       << plot.data;
 }
 
