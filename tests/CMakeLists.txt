@@ -32,6 +32,7 @@ hbird_part_tests(ilc SOURCES
   ilc/error_metrics_test.cc
   ilc/lifted_model_test.cc
   ilc/linear_model_test.cc
+  ilc/markov_identification_test.cc
   ilc/robust_monotone_test.cc
   LIBS hbird_ilc)
 hbird_part_tests(laws SOURCES

@@ -4,6 +4,7 @@ add_library(hbird_ilc STATIC
   error_metrics.cc
   lifted_model.cc
   linear_model.cc
+  markov_identification.cc
   robust_monotone.cc
   task_lifted_model.cc
 )
@@ -16,6 +17,7 @@ hbird_install_part(ilc HEADERS
   error_metrics.h
   lifted_model.h
   linear_model.h
+  markov_identification.h
   robust_monotone.h
   task_lifted_model.h
 )
