@@ -16,6 +16,7 @@
 #include "hbird/cli/command_set.h"
 #include "hbird/cli/render_command.h"
 #include "hbird/cli/report_command.h"
+#include "hbird/cli/robust_command.h"
 #include "hbird/fit/fit_spec.h"
 #include "hbird/laws/law_config.h"
 #include "hbird/laws/plugin_loader.h"
@@ -118,10 +119,12 @@ std::vector<std::string> CheckRunnable(const Scenario& scenario,
 // Feasibility before trial 1 (trial/feasibility.h): its lines to `lines`
 // (each prefixed), its warnings to `err`.
 void ReportFeasibility(const Scenario& scenario, const LawRegistry& registry,
+                       const FeasibilityOptions& options,
                        const std::string& prefix, std::ostream* lines,
                        std::ostream& err, const std::string& warn_prefix) {
   const CampaignSetup setup = PrepareCampaign(scenario);
-  const Feasibility feasibility = CheckFeasibility(scenario, setup, registry);
+  const Feasibility feasibility =
+      CheckFeasibility(scenario, setup, registry, options);
   if (lines != nullptr) {
     for (const std::string& line : FeasibilityLines(feasibility)) {
       *lines << prefix << line << "\n";
@@ -144,6 +147,7 @@ int ValidateCommand(const ValidateOptions& options, LawRegistry& registry,
                     std::ostream& out, std::ostream& err) {
   const std::vector<std::string>& files = options.files;
   const std::vector<std::string>& overrides = options.overrides;
+  const FeasibilityOptions& feasibility = options.feasibility;
   int exit_code = kExitOk;
   for (const std::string& file : files) {
     try {
@@ -181,7 +185,15 @@ int ValidateCommand(const ValidateOptions& options, LawRegistry& registry,
       for (const std::string& warning : warnings) {
         err << "hbird: warning: " << file << ": " << warning << "\n";
       }
-      ReportFeasibility(scenario, registry, "  ", &out, err, file + ": ");
+      ReportFeasibility(scenario, registry, feasibility, "  ", &out, err,
+                        file + ": ");
+      if (scenario.uncertainty.declared()) {
+        // The certified region (hbird robust), in brief.
+        for (const std::string& line :
+             RobustSummaryLines(ComputeRobustRegion(scenario, registry))) {
+          out << "  robust: " << line << "\n";
+        }
+      }
     } catch (const std::exception& error) {
       err << kErrorPrefix << error.what() << "\n";
       exit_code = kExitBadInput;
@@ -217,7 +229,7 @@ int RunCommand(const RunOptions& options, LawRegistry& registry,
   // itself next, with its own line and exit code (`validate` reports it).
   try {
     std::ostringstream lines, warnings;
-    ReportFeasibility(scenario, registry,
+    ReportFeasibility(scenario, registry, options.feasibility,
                       "hbird: feasibility: ", options.quiet ? nullptr : &lines,
                       warnings, "");
     err << lines.str() << warnings.str();
@@ -319,6 +331,22 @@ int RunCommand(const RunOptions& options, LawRegistry& registry,
   return after_run_code != kExitOk ? after_run_code : report_code;
 }
 
+namespace {
+
+// --predict-by-update SECONDS, on validate and run alike.
+void AddPredictByUpdateOption(CLI::App* command,
+                              FeasibilityOptions* feasibility) {
+  command
+      ->add_option("--predict-by-update", feasibility->predict_by_update_s,
+                   "Predict a law that is not u + L e (form other) by running "
+                   "its own update on the controller's model, for at most "
+                   "SECONDS of wall time")
+      ->type_name("SECONDS")
+      ->check(CLI::Range(0.0, 86400.0));
+}
+
+}  // namespace
+
 void AddLawsCommand(CommandSet& commands) {
   CLI::App* command =
       commands.Add("laws", "List the learning laws and their settings",
@@ -341,6 +369,7 @@ void AddValidateCommand(CommandSet& commands) {
       ->required();
   CommandSet::AddSetOption(command, &options->overrides);
   commands.AddLawOptions(command);
+  AddPredictByUpdateOption(command, &options->feasibility);
 }
 
 void AddRunCommand(CommandSet& commands) {
@@ -378,6 +407,7 @@ void AddRunCommand(CommandSet& commands) {
                       "runs/<name>)");
   CommandSet::AddSetOption(command, &run.overrides);
   command->add_flag("--quiet,-q", run.quiet, "No per-trial progress");
+  AddPredictByUpdateOption(command, &run.feasibility);
   commands.AddLawOptions(command);
   command->add_flag(
       "--render", options->render,

@@ -14,6 +14,7 @@
 #include "hbird/laws/law_registry.h"
 #include "hbird/scenario/scenario.h"
 #include "hbird/trial/campaign.h"
+#include "hbird/trial/feasibility.h"
 
 namespace hbird {
 
@@ -35,6 +36,8 @@ void PrintNotes(const Scenario& scenario, std::ostream& err);
 struct ValidateOptions {
   std::vector<std::string> files;      // scenario, sweep or fit files
   std::vector<std::string> overrides;  // --set, applied to each file
+  // How the prediction before trial 1 is made (as `run`'s).
+  FeasibilityOptions feasibility;  // --predict-by-update
 };
 int ValidateCommand(const ValidateOptions& options, LawRegistry& registry,
                     std::ostream& out, std::ostream& err);
@@ -54,6 +57,7 @@ struct RunOptions {
   bool quiet = false;                  // no per-trial progress lines
   bool plots = true;  // convergence.png, tracking.png, input.png (gnuplot)
   bool mat = false;   // also run.mat (report.html is always written)
+  FeasibilityOptions feasibility;  // --predict-by-update
   // Called with the run directory once the campaign has written it, e.g. to
   // render videos (`hbird run --render`; rendering lives outside this
   // library), while this command still holds the directory's lock.

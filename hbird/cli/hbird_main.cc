@@ -15,6 +15,7 @@
 #include "hbird/cli/render_command.h"
 #include "hbird/cli/report_command.h"
 #include "hbird/cli/rig_commands.h"
+#include "hbird/cli/robust_command.h"
 #include "hbird/cli/schema_command.h"
 #include "hbird/cli/sweep_commands.h"
 #include "hbird/plant/mujoco_messages.h"
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   hbird::AddRenderCommand(commands);
   hbird::AddSweepCommand(commands);
   hbird::AddMergeCommand(commands);
+  hbird::AddRobustCommand(commands);
   hbird::AddFitCommand(commands);
   hbird::AddPaperCommand(commands);
   hbird::AddLawsCommand(commands);

@@ -282,8 +282,8 @@ int Learn(const LearnOptions& options, LawRegistry& registry, std::ostream& out,
       scenario, setup, LawUsesInputLimits(registry, scenario.law.name));
   const std::unique_ptr<LearningLaw> law =
       registry.Create(scenario.law.name, scenario.law.settings, 3);
-  for (const std::string& warning :
-       law->Reset(task ? *task : static_cast<const LiftedModel&>(*setup.lifted))) {
+  for (const std::string& warning : law->Reset(
+           task ? *task : static_cast<const LiftedModel&>(*setup.lifted))) {
     err << "hbird: warning: " << warning << "\n";
   }
 

@@ -5,6 +5,7 @@ add_library(hbird_trial STATIC
   campaign_setup.cc
   feasibility.cc
   preparation_checks.cc
+  robust_region.cc
   lift_rows.cc
   mujoco_warnings.cc
   tracking_task.cc
@@ -21,6 +22,7 @@ hbird_install_part(trial HEADERS
   feasibility.h
   lift_rows.h
   mujoco_warnings.h
+  robust_region.h
   campaign_result.h
   trial_metrics.h
   trial_record.h

@@ -346,11 +346,38 @@ TEST_F(PluginCliTest, ValidateNotesALawOfUndeclaredForm) {
       result.output,
       HasSubstr("  no contraction prediction: law 'test-q-filtered' does not "
                 "declare itself a fixed linear map u_(k+1) = u_k + L e_k, so "
-                "it is not predicted as one\n"))
+                "it is not predicted as one (--predict-by-update SECONDS runs "
+                "its own update on the model)\n"))
       << result.output;
   EXPECT_THAT(result.output, Not(HasSubstr("predicted on the nominal model")))
       << result.output;
   EXPECT_THAT(result.output, Not(HasSubstr("warning"))) << result.output;
+}
+
+// Asked for, validate and run predict the Q-filtered law by its own update
+// (never as u + L e) and print the same line.
+TEST_F(PluginCliTest, ValidateAndRunPredictALawOfFormOtherByItsOwnUpdate) {
+  const std::string scenario = Scenario("undeclared", "{name: test-q-filtered}",
+                                        "plugins: [lib/laws.so]\n");
+  const Result validated = RunHbirdShell(
+      "validate --allow-plugins --predict-by-update 30 '" + scenario + "'");
+  EXPECT_EQ(validated.exit_code, 0) << validated.output;
+  const std::string line =
+      "predicted on the nominal model by the law's own "
+      "update (";
+  const std::size_t at = validated.output.find(line);
+  ASSERT_NE(at, std::string::npos) << validated.output;
+  const std::string prediction =
+      validated.output.substr(at, validated.output.find('\n', at) - at);
+  EXPECT_THAT(validated.output, Not(HasSubstr("no contraction prediction")))
+      << validated.output;
+  const Result ran = RunHbirdShell(
+      "run --allow-plugins --predict-by-update 30 --no-plots --out '" +
+      scenario + ".run' '" + scenario + "'");
+  EXPECT_EQ(ran.exit_code, 0) << ran.output;
+  EXPECT_THAT(ran.output, HasSubstr("hbird: feasibility: " + prediction + "\n"))
+      << prediction << "\n"
+      << ran.output;
 }
 
 }  // namespace

@@ -48,16 +48,47 @@ TEST(RobustnessPlotTest, GridCurvePlotsPredictedBesideMeasuredWithItsTicks) {
   table["cases"].push_back(Case(2, {4}, 5.0, 7.0));
   const RobustnessScript plot = RobustnessPlotScript(table);
   ASSERT_EQ(plot.problem, "");
-  // Rows: x, measured, log10 measured, converged, predicted.
-  EXPECT_THAT(plot.data, HasSubstr("0.25 0.01 -2 1 0.02\n"));
-  EXPECT_THAT(plot.data, AnyOf(HasSubstr("4 5 0.69897000433601886 0 7\n"),
-                               HasSubstr("4 5 0.6989700043360189 0 7\n")));
+  // Rows: x, measured, log10 measured, converged, predicted, measured
+  // monotone, certified (NaN: no certificate).
+  EXPECT_THAT(plot.data, HasSubstr("0.25 0.01 -2 1 0.02 0 NaN\n"));
+  EXPECT_THAT(plot.data,
+              AnyOf(HasSubstr("4 5 0.69897000433601886 0 7 0 NaN\n"),
+                    HasSubstr("4 5 0.6989700043360189 0 7 0 NaN\n")));
   EXPECT_THAT(plot.script, HasSubstr("using 1:2 with linespoints"));
   EXPECT_THAT(plot.script, HasSubstr("using 1:5 with linespoints"));
   EXPECT_THAT(plot.script, HasSubstr("title 'predicted'"));
   // 0.25 to 4 spans more than a decade: log x, ticks at the grid's values.
   EXPECT_THAT(plot.script, HasSubstr("set logscale x\n"));
   EXPECT_THAT(plot.script, HasSubstr("set xtics ('0.25' 0.25, '1' 1, '4' 4)"));
+}
+
+// The certified region over the measured one: a square on each certified
+// case (at its measured ratio), a cross on each measured non-monotone case.
+TEST(RobustnessPlotTest, CertifiedCasesAreSquaredAndNonMonotoneOnesCrossed) {
+  Json table = {{"name", "inertia"},
+                {"mode", "grid"},
+                {"keys", {"perturbation.inertia_scale"}},
+                {"cases", Json::array()}};
+  table["cases"].push_back(Case(0, {0.5}, 0.01, 0.02));
+  table["cases"].push_back(Case(1, {1}, 0.001, 0.001));
+  table["cases"].push_back(Case(2, {4}, 5.0, 7.0));
+  table["cases"][0]["measured"]["monotone"] = true;
+  table["cases"][0]["predicted"]["certified_monotone"] = true;
+  table["cases"][1]["measured"]["monotone"] = true;
+  table["cases"][1]["predicted"]["certified_monotone"] = false;
+  const RobustnessScript plot = RobustnessPlotScript(table);
+  ASSERT_EQ(plot.problem, "");
+  EXPECT_THAT(plot.data, HasSubstr("0.5 0.01 -2 1 0.02 1 1\n")) << plot.data;
+  EXPECT_THAT(plot.data, HasSubstr(" 1 0.001 1 0\n")) << plot.data;
+  EXPECT_THAT(plot.data, HasSubstr(" 0 7 0 NaN\n")) << plot.data;
+  EXPECT_THAT(plot.script,
+              HasSubstr("using 1:($7 == 1 ? $2 : 1/0) with points pt 4"))
+      << plot.script;
+  EXPECT_THAT(plot.script,
+              HasSubstr("using 1:($6 == 0 ? $2 : 1/0) with points pt 2"))
+      << plot.script;
+  EXPECT_THAT(plot.script,
+              HasSubstr("certified monotone (||I - G_true L|| < 1)"));
 }
 
 TEST(RobustnessPlotTest, MonteCarloHasOnePanelPerSweptSetting) {
@@ -96,7 +127,7 @@ TEST(RobustnessPlotTest, ACaseWithoutPredictionIsNotDrawnAsOne) {
   missing["predicted"] = {{"error", "no first trial"}};
   table["cases"].push_back(missing);
   const RobustnessScript plot = RobustnessPlotScript(table);
-  EXPECT_THAT(plot.data, HasSubstr("2 0.5 -0.3010299956639812 1 NaN\n"))
+  EXPECT_THAT(plot.data, HasSubstr("2 0.5 -0.3010299956639812 1 NaN 0 NaN\n"))
       << plot.data;
 }
 

@@ -17,8 +17,10 @@
 namespace hbird {
 namespace {
 
-using ::testing::HasSubstr;
+using ::testing::Not;
+
 using testing::BuiltinLaws;
+using ::testing::HasSubstr;
 
 std::string TrackingScenarioText(const std::string& tracking) {
   return "plant: {model_file: " + testing::ShippedModelPath() +
@@ -42,8 +44,8 @@ const char kTwoPoints[] =
 
 Scenario ParseTracking(const std::string& tracking,
                        const std::vector<std::string>& overrides = {}) {
-  return ParseScenario(TrackingScenarioText(tracking), "t.yaml",
-                       BuiltinLaws(), overrides);
+  return ParseScenario(TrackingScenarioText(tracking), "t.yaml", BuiltinLaws(),
+                       overrides);
 }
 
 std::string TrackingError(const std::string& tracking,
@@ -96,11 +98,11 @@ TEST(TrackingKeysTest, SetChangesAPointAndEventsMayToo) {
   EXPECT_EQ(set.tracking.channels[0].points[1].t_s, 3.5);
   EXPECT_FALSE(set.tracking.channels[0].points[0].target_rad.has_value());
 
-  const Scenario with_event = ParseTracking(
-      std::string(kTwoPoints) +
-      "events:\n"
-      "  - from_trial: 3\n"
-      "    set: {'tracking.roll.points[0].target_rad': 0.07}\n");
+  const Scenario with_event =
+      ParseTracking(std::string(kTwoPoints) +
+                    "events:\n"
+                    "  - from_trial: 3\n"
+                    "    set: {'tracking.roll.points[0].target_rad': 0.07}\n");
   const Scenario later = ApplyEvents(with_event, {0}, BuiltinLaws());
   EXPECT_EQ(later.tracking.channels[0].points[0].target_rad, 0.07);
   EXPECT_EQ(with_event.tracking.channels[0].points[0].target_rad, 0.05);
@@ -143,7 +145,7 @@ TEST(TrackingKeysTest, BadValuesAreRefusedAtTheirKeyInOneLine) {
   for (const Case& c : cases) {
     const std::string message = TrackingError(c.tracking);
     EXPECT_THAT(message, HasSubstr(c.expected)) << c.tracking;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_THAT(message, Not(HasSubstr(std::string(1, '\n')))) << message;
   }
   EXPECT_THAT(TrackingError(kTwoPoints, {"tracking.roll.points[0].t_s=-2"}),
               HasSubstr("--set tracking.roll.points[0].t_s=-2: expected a "
@@ -158,8 +160,7 @@ TEST(TrackingKeysTest, TheSchemaListsEveryTrackingKey) {
         "tracking.roll.points[].target_rad", "tracking.roll.points[].weight",
         "tracking.yaw.windows[].from_s", "tracking.yaw.windows[].to_s",
         "tracking.pitch.windows[].weight"}) {
-    EXPECT_NE(std::find(paths.begin(), paths.end(), path), paths.end())
-        << path;
+    EXPECT_NE(std::find(paths.begin(), paths.end(), path), paths.end()) << path;
   }
 }
 
