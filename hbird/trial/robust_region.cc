@@ -8,6 +8,7 @@
 #include "hbird/ilc/lifted_model.h"
 #include "hbird/laws/predicted_convergence.h"
 #include "hbird/plant/plant_linearisation.h"
+#include "hbird/scenario/scenario_error.h"
 #include "hbird/trial/campaign_setup.h"
 
 namespace hbird {
@@ -109,7 +110,7 @@ RobustRegion ComputeRobustRegion(const Scenario& scenario,
   region.frequency_points = scenario.uncertainty.frequency_points;
   region.delay_samples = scenario.perturbation.input_delay_samples;
   if (region.axes.empty()) {
-    throw std::runtime_error(
+    throw ScenarioError(
         fmt::format("{}: uncertainty: expected at least one interval (e.g. "
                     "inertia_scale_roll_pitch: [0.5, 2]), got none",
                     Where(scenario)));
@@ -119,7 +120,7 @@ RobustRegion ComputeRobustRegion(const Scenario& scenario,
   region.num_samples = setup.num_samples;
   region.lifted_size = g.output_size();
   if (g.output_size() > dense_limit || g.input_size() > dense_limit) {
-    throw std::runtime_error(fmt::format(
+    throw ScenarioError(fmt::format(
         "{}: timing.trial_length_s: expected at most {} lifted samples (3N) "
         "for the dense error maps of `hbird robust`, got {}: shorten the "
         "trial or lengthen timing.sample_period_s",

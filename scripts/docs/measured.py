@@ -84,7 +84,7 @@ def sensitivity_grid():
     loops = list(dict.fromkeys(row[loop_key] for row in rows))
     rs = list(dict.fromkeys(row[r_key] for row in rows))
     cell = {(row[r_key], row[loop_key]): row["final_ratio"] for row in rows}
-    lines = ["| r \\\\ " + loop_key + " | " + " | ".join(loops) + " |",
+    lines = ["| r \\\\ loop | " + " | ".join(loops) + " |",
              "|---" * (len(loops) + 1) + "|"]
     for r in rs:
         values = []

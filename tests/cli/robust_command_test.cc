@@ -103,8 +103,7 @@ TEST(RobustCommandTest, ValidatePrintsTheSameSummary) {
   std::string line;
   int lines = 0;
   while (std::getline(summary, line) && !line.empty()) {
-    EXPECT_THAT(out.str(), HasSubstr("  robust: " + line + "
-"))
+    EXPECT_THAT(out.str(), HasSubstr("  robust: " + line + "\n"))
         << line << "\n"
         << out.str();
     ++lines;
