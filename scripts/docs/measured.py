@@ -154,7 +154,192 @@ def paper_loops():
             "\n".join(lines) + "\n")
 
 
+def sweep_rows(sweep_file):
+    """sweep.csv of `hbird sweep FILE -j 2`, its rows as dicts."""
+    with tempfile.TemporaryDirectory() as out:
+        run([str(HBIRD), "sweep", sweep_file, "-j", "2", "-q", "--out", out])
+        return list(csv.DictReader(open(pathlib.Path(out) / "sweep.csv",
+                                        encoding="utf-8")))
+
+
+def short(label):
+    """A grid value to 4 significant digits (a label is text)."""
+    try:
+        return f"{float(label):.4g}"
+    except ValueError:
+        return label
+
+
+def ranges(labels, flags):
+    """The grid values where `flags` hold, as runs: "a .. b, c"."""
+    runs, start, last = [], None, None
+    for label, flag in zip(labels, flags):
+        if flag and start is None:
+            start = label
+        if flag:
+            last = label
+        if not flag and start is not None:
+            runs.append(start if start == last else f"{start} .. {last}")
+            start = None
+    if start is not None:
+        runs.append(start if start == last else f"{start} .. {last}")
+    return ", ".join(runs) if runs else "none"
+
+
+def mismatch_sweeps():
+    """The three shipped mismatch sweeps: where each law converges, is
+    monotone, is predicted to contract, is certified."""
+    files = [("scenarios/mismatch_inertia.yaml", "perturbation.inertia_scale"),
+             ("scenarios/mismatch_com_offset.yaml",
+              "perturbation.com_offset_m"),
+             ("scenarios/mismatch_motor_lag.yaml",
+              "perturbation.motor_time_constant_s")]
+    lines = ["| sweep | case group | values | final ratio < 1 | monotone | "
+             "final ratio (range) | certified (\\|\\|I - G_true L\\|\\| < 1) |",
+             "|---|---|---|---|---|---|---|"]
+    for sweep_file, axis in files:
+        rows = sweep_rows(sweep_file)
+        group_key = next(k for k in rows[0] if k not in ("case", axis) and
+                         k in ("law", "law_name", "feedback.enabled"))
+        for group in dict.fromkeys(r[group_key] for r in rows):
+            mine = [r for r in rows if r[group_key] == group]
+            labels = [short(r[axis]) for r in mine]
+            converged = [r["diverged"] == "0" and r["final_ratio"] != "" and
+                         float(r["final_ratio"]) < 1 for r in mine]
+            monotone = [r["monotone"] == "1" for r in mine]
+            certified = [r.get("certified_monotone") == "1" for r in mine]
+            ratios = [float(r["final_ratio"]) for r in mine
+                      if r["final_ratio"] != ""]
+            spread = (f"{min(ratios):.2g} .. {max(ratios):.2g}" if ratios
+                      else "")
+            name = pathlib.Path(sweep_file).stem
+            label = group if len(group) < 40 else group[:37] + "..."
+            lines.append(
+                f"| `{name}` | {group_key} {label} | {labels[0]} .. "
+                f"{labels[-1]} ({len(labels)}) | {ranges(labels, converged)} | "
+                f"{ranges(labels, monotone)} | {spread} | "
+                f"{ranges(labels, certified)} |")
+    return (stamp("build/hbird sweep scenarios/mismatch_{inertia,com_offset,"
+                  "motor_lag}.yaml -j 2") + "\n".join(lines) + "\n")
+
+
+def bench_campaigns():
+    """Physics steps/s of raw mj_step and of whole campaigns, one run."""
+    command = ["build/hbird_bench",
+               "--benchmark_filter=BM_RawMjStep|BM_Campaign/(gradient_optimal|"
+               "gradient_fixed|norm_optimal_dense|norm_optimal_riccati)/",
+               "--benchmark_format=json"]
+    results = json.loads(run(command))["benchmarks"]
+    rate = {b["name"].split("/min_time")[0]: b["steps_per_s"] for b in results}
+    at_rest = rate["BM_RawMjStep/at_rest"]
+    turning = rate["BM_RawMjStep/turning"]
+    rows = [("raw `mj_step`, at rest", "BM_RawMjStep/at_rest"),
+            ("raw `mj_step`, turning", "BM_RawMjStep/turning"),
+            ("campaign, gradient-optimal (`paper_gilc`)",
+             "BM_Campaign/gradient_optimal"),
+            ("campaign, gradient, fixed beta", "BM_Campaign/gradient_fixed"),
+            ("campaign, norm-optimal, Riccati solver (`paper_noilc`)",
+             "BM_Campaign/norm_optimal_riccati"),
+            ("campaign, norm-optimal, dense solver",
+             "BM_Campaign/norm_optimal_dense")]
+    lines = ["| | steps/s | time per step vs raw at rest | vs raw turning |",
+             "|---|---|---|---|"]
+    for label, name in rows:
+        steps = rate[name]
+        lines.append(f"| {label} | {steps:,.0f} | {at_rest / steps:.2f}x | "
+                     f"{turning / steps:.2f}x |")
+    return (stamp("build/hbird_bench --benchmark_filter='BM_RawMjStep|"
+                  "BM_Campaign/...'") + "\n".join(lines) + "\n")
+
+
+def bench_medians(names, repetitions=5):
+    """Median CPU time (ms) of each benchmark, interleaved repetitions."""
+    pattern = "|".join(names)
+    command = ["build/hbird_bench", f"--benchmark_filter={pattern}",
+               f"--benchmark_repetitions={repetitions}",
+               "--benchmark_enable_random_interleaving=true",
+               "--benchmark_report_aggregates_only=true",
+               "--benchmark_format=json"]
+    results = json.loads(run(command))["benchmarks"]
+    medians = {}
+    for b in results:
+        if b.get("aggregate_name") != "median":
+            continue
+        scale = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b["time_unit"]]
+        medians[b["run_name"].split("/min_time")[0]] = b["cpu_time"] * scale
+    return command, medians
+
+
+def bench_plugin():
+    """A law through the plugin boundary against the same law built in."""
+    command, t = bench_medians(
+        ["BM_Campaign/(gradient_optimal|plugin_gradient_optimal)/",
+         "BM_LawUpdate/(gradient_optimal|plugin_gradient_optimal)$"])
+    built_in, plugin = (t["BM_Campaign/gradient_optimal"],
+                        t["BM_Campaign/plugin_gradient_optimal"])
+    update, plugin_update = (t["BM_LawUpdate/gradient_optimal"],
+                             t["BM_LawUpdate/plugin_gradient_optimal"])
+    return (stamp("build/hbird_bench --benchmark_filter='BM_Campaign/"
+                  "(gradient_optimal|plugin_gradient_optimal)/|BM_LawUpdate/"
+                  "...' --benchmark_repetitions=5 "
+                  "--benchmark_enable_random_interleaving=true") +
+            "| medians of CPU time | built in | as a plugin | ratio |\n"
+            "|---|---|---|---|\n"
+            f"| campaign (`paper_gilc`) | {built_in:.0f} ms | {plugin:.0f} ms "
+            f"| {plugin / built_in:.3f} |\n"
+            f"| one update, N = 1000 x 3 | {1e3 * update:.0f} us | "
+            f"{1e3 * plugin_update:.0f} us | {plugin_update / update:.3f} |\n")
+
+
+def bench_disturbance():
+    """What evaluating and applying a disturbance costs a campaign."""
+    names = ["gradient_optimal", "gradient_optimal_paper_gust_no_effect",
+             "gradient_optimal_dryden_no_effect", "gradient_optimal_paper_gust",
+             "gradient_optimal_dryden"]
+    command, t = bench_medians(["BM_Campaign/(" + "|".join(names) + ")/"])
+    base = t["BM_Campaign/gradient_optimal"]
+    labels = {"gradient_optimal": "undisturbed `paper_gilc`",
+              "gradient_optimal_paper_gust_no_effect":
+                  "the paper's gust evaluated, zero wrench applied",
+              "gradient_optimal_dryden_no_effect":
+                  "Dryden turbulence evaluated, zero wrench applied",
+              "gradient_optimal_paper_gust": "the paper's gust acting",
+              "gradient_optimal_dryden": "Dryden turbulence acting"}
+    lines = ["| campaign (medians of CPU time) | time | vs undisturbed |",
+             "|---|---|---|"]
+    for name in names:
+        value = t["BM_Campaign/" + name]
+        lines.append(f"| {labels[name]} | {value:.0f} ms | "
+                     f"{100 * (value / base - 1):+.1f}% |")
+    return (stamp("build/hbird_bench --benchmark_filter='BM_Campaign/"
+                  "(gradient_optimal...)/' --benchmark_repetitions=5 "
+                  "--benchmark_enable_random_interleaving=true") +
+            "\n".join(lines) + "\n")
+
+
+def bench_python():
+    """A law written in Python against the built-in dense norm-optimal."""
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "build" / "python"))
+    command = ["/usr/bin/python3", "bench/python_law_bench.py", "--cpu",
+               "--repetitions", "3"]
+    print("measured: " + " ".join(command), file=sys.stderr)
+    done = subprocess.run(command, cwd=ROOT, env=env, capture_output=True,
+                          text=True)
+    if done.returncode != 0:
+        sys.exit(f"measured: python_law_bench.py exited {done.returncode}:\n"
+                 f"{done.stderr}")
+    body = "\n".join("    " + line for line in done.stdout.strip().splitlines())
+    return (stamp("PYTHONPATH=build/python /usr/bin/python3 "
+                  "bench/python_law_bench.py --cpu --repetitions 3") +
+            "What it printed:\n\n" + body + "\n")
+
+
 GENERATORS = {
+    "bench-python": bench_python,
+    "bench-plugin": bench_plugin,
+    "bench-disturbance": bench_disturbance,
+    "bench-campaigns": bench_campaigns,
+    "mismatch-sweeps": mismatch_sweeps,
     "paper-loops": paper_loops,
     "paper-tables": paper_tables,
     "sensitivity-grid": sensitivity_grid,
