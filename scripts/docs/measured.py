@@ -223,13 +223,22 @@ def mismatch_sweeps():
                   "motor_lag}.yaml -j 2") + "\n".join(lines) + "\n")
 
 
+def bench_json(command):
+    """The benchmarks' results: hbird_bench's own reporter prints ratios
+    on the console, so the JSON goes to a file."""
+    with tempfile.TemporaryDirectory() as out:
+        path = pathlib.Path(out) / "bench.json"
+        run(command + [f"--benchmark_out={path}",
+                       "--benchmark_out_format=json"])
+        return json.load(open(path, encoding="utf-8"))["benchmarks"]
+
+
 def bench_campaigns():
     """Physics steps/s of raw mj_step and of whole campaigns, one run."""
     command = ["build/hbird_bench",
                "--benchmark_filter=BM_RawMjStep|BM_Campaign/(gradient_optimal|"
-               "gradient_fixed|norm_optimal_dense|norm_optimal_riccati)/",
-               "--benchmark_format=json"]
-    results = json.loads(run(command))["benchmarks"]
+               "gradient_fixed|norm_optimal_dense|norm_optimal_riccati)/"]
+    results = bench_json(command)
     rate = {b["name"].split("/min_time")[0]: b["steps_per_s"] for b in results}
     at_rest = rate["BM_RawMjStep/at_rest"]
     turning = rate["BM_RawMjStep/turning"]
@@ -258,9 +267,8 @@ def bench_medians(names, repetitions=5):
     command = ["build/hbird_bench", f"--benchmark_filter={pattern}",
                f"--benchmark_repetitions={repetitions}",
                "--benchmark_enable_random_interleaving=true",
-               "--benchmark_report_aggregates_only=true",
-               "--benchmark_format=json"]
-    results = json.loads(run(command))["benchmarks"]
+               "--benchmark_report_aggregates_only=true"]
+    results = bench_json(command)
     medians = {}
     for b in results:
         if b.get("aggregate_name") != "median":
