@@ -94,6 +94,31 @@ std::string WithPortableModel(const std::string& text,
   return out + text.substr(last);
 }
 
+// The template's own run directory (`output:` block, `directory:` line)
+// becomes runs/NAME, so the new scenario's results never land in, and move
+// aside, the template's. A template without one gets the default, which
+// is runs/NAME already.
+std::string WithOwnOutputDirectory(const std::string& text,
+                                   const std::string& name) {
+  static const std::regex directory_line(
+      "^([ \\t]+directory:[ \\t]*)(\"[^\"\\n]*\"|[^#\\n]*?)([ \\t]*(#.*)?)$");
+  std::istringstream lines(text);
+  std::string out, line;
+  bool in_output = false;
+  while (std::getline(lines, line)) {
+    if (!line.empty() && line[0] != ' ' && line[0] != '\t' && line[0] != '#') {
+      in_output = line.rfind("output:", 0) == 0;
+    }
+    std::smatch m;
+    if (in_output && std::regex_match(line, m, directory_line)) {
+      line = m[1].str() + "runs/" + name + m[3].str();
+    }
+    out += line + "\n";
+  }
+  if (!text.empty() && text.back() != '\n') out.pop_back();
+  return out;
+}
+
 // Creates `path` exclusively (never over a file, never through a link).
 void WriteNewFile(const std::string& path, const std::string& text) {
   const int fd = open(
@@ -142,7 +167,9 @@ int NewCommand(const NewOptions& options, LawRegistry& registry,
     const std::string path = options.output_file.empty()
                                  ? options.name + ".yaml"
                                  : options.output_file;
-    WriteNewFile(path, Retitled(WithPortableModel(text, template_path),
+    WriteNewFile(path, Retitled(WithOwnOutputDirectory(
+                                    WithPortableModel(text, template_path),
+                                    options.name),
                                 options.name, options.from));
     try {
       LoadScenarioFile(path, registry);  // as `run` reads it, from here

@@ -38,6 +38,10 @@ TEST(NewCommandTest, ANewScenarioRunsAndItsMovedRunDirectoryRunsAgain) {
   const std::string text = NewFileText(file);
   EXPECT_THAT(text, HasSubstr("\nname: mine\n"));
   EXPECT_THAT(text, HasSubstr("# Gradient ILC"));  // the template's comments
+  // Its own run directory, never the template's (whose results a run of
+  // the copy would otherwise move aside).
+  EXPECT_THAT(text, HasSubstr("\n  directory: runs/mine\n"));
+  EXPECT_THAT(text, Not(HasSubstr("runs/paper_gilc")));
 
   const fs::path run = home.path() / "run";
   const auto flown = RunHbirdArgs({"run", file.string(), "--set", "trials=2",
