@@ -342,7 +342,29 @@ def bench_python():
             "What it printed:\n\n" + body + "\n")
 
 
+def fit_parallel():
+    """One fit with -j 1 and -j 2: wall time, and whether fit.json agrees."""
+    fit_file = "scenarios/fit_table3_noilc.yaml"
+    walls, texts = {}, {}
+    for jobs in (1, 2):
+        with tempfile.TemporaryDirectory() as out:
+            start = datetime.datetime.now()
+            run([str(HBIRD), "fit", fit_file, "-q", "-j", str(jobs), "--out",
+                 out])
+            walls[jobs] = (datetime.datetime.now() - start).total_seconds()
+            texts[jobs] = (pathlib.Path(out) / "fit.json").read_bytes()
+    load = os.getloadavg()[0]
+    same = "identical" if texts[1] == texts[2] else "DIFFERENT"
+    return (stamp(f"build/hbird fit {fit_file} -q -j 1, then -j 2") +
+            "| workers | wall time | speed-up |\n|---|---|---|\n"
+            f"| 1 | {walls[1]:.2f} s | 1 |\n"
+            f"| 2 | {walls[2]:.2f} s | {walls[1] / walls[2]:.2f}x |\n\n"
+            f"fit.json of the two runs: {same}; load average {load:.1f} "
+            "when it ended.\n")
+
+
 GENERATORS = {
+    "fit-parallel": fit_parallel,
     "bench-python": bench_python,
     "bench-plugin": bench_plugin,
     "bench-disturbance": bench_disturbance,
