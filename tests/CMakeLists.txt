@@ -98,6 +98,7 @@ add_dependencies(hbird_laws_tests ${HBIRD_TEST_PLUGINS})
 hbird_part_tests(scenario SOURCES
   scenario/shipped_files_test.cc
   scenario/scenario_file_test.cc
+  scenario/uncertainty_keys_test.cc
   scenario/scenario_limits_test.cc
   scenario/scenario_schema_test.cc
   scenario/yaml_document_test.cc

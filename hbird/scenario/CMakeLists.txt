@@ -4,6 +4,7 @@ add_library(hbird_scenario STATIC
   disturbance_types.cc
   event_assignments_reader.cc
   key_location.cc
+  law_settings_reader.cc
   plugin_list_reader.cc
   shipped_files.cc
   reference_keys.cc

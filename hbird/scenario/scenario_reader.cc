@@ -1,6 +1,7 @@
 // The reader archive and one Read overload per field rule (an event's
 // `set:` map, AssignmentsRule, is read in event_assignments_reader.cc, the
-// `plugins:` list, PluginListRule, in plugin_list_reader.cc).
+// `plugins:` list, PluginListRule, in plugin_list_reader.cc, and
+// `law.settings`, LawSettingsRule, in law_settings_reader.cc).
 #include "hbird/scenario/scenario_reader.h"
 
 #include <fmt/format.h>
@@ -18,6 +19,7 @@
 #include "hbird/laws/plugin_loader.h"
 #include "hbird/reference/reference_csv.h"
 #include "hbird/scenario/event_assignments_reader.h"
+#include "hbird/scenario/law_settings_reader.h"
 #include "hbird/scenario/plugin_list_reader.h"
 #include "hbird/scenario/scenario_limits.h"
 #include "hbird/scenario/scenario_schema.h"
@@ -25,11 +27,6 @@
 #include "hbird/scenario/yaml_scalars.h"
 
 namespace hbird {
-namespace {
-
-namespace fs = std::filesystem;
-
-// --- One value per rule: absent keeps the default already in `value`. -----
 
 double ReadNumber(const ErrorContext& context, const NodeRef& ref,
                   const NumberRule& rule) {
@@ -49,6 +46,12 @@ double ReadNumber(const ErrorContext& context, const NodeRef& ref,
   }
   return *value;
 }
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// --- One value per rule: absent keeps the default already in `value`. -----
 
 void Read(const Checker& c, const NodeRef& ref, const NumberRule& rule,
           double* value) {
@@ -153,8 +156,7 @@ void Read(const Checker& c, const NodeRef& ref, TargetRule,
     *value = std::nullopt;
     return;
   }
-  constexpr NumberRule kTarget{"a number (rad) or reference",
-                               kAnyNumber.ok};
+  constexpr NumberRule kTarget{"a number (rad) or reference", kAnyNumber.ok};
   *value = ReadNumber(c.context(), ref, kTarget);
 }
 
@@ -232,52 +234,6 @@ void ReadTrialList(const Checker& c, const NodeRef& ref, int trials,
                       Describe(element)));
     }
     value->push_back(static_cast<int>(*trial));
-  }
-}
-
-// Keys belong to the law (CheckLawSettings asks the registry); here only
-// their shape: a number or a list of numbers each.
-void Read(Checker& c, const NodeRef& ref, LawSettingsRule,
-          std::map<std::string, std::vector<double>>* value) {
-  if (!ref.present || ref.node.IsNull()) return;
-  if (!ref.node.IsMap()) {
-    c.Fail(ref, "expected a map of law settings, got " + Describe(ref.node));
-  }
-  constexpr NumberRule kSettingValue{"a number or a list of numbers",
-                                     kAnyNumber.ok};
-  for (auto it = ref.node.begin(); it != ref.node.end(); ++it) {
-    const YAML::Node key = it->first;
-    if (!key.IsScalar()) {
-      c.context().Fail(key, ref.path,
-                       "expected a setting name, got " + Describe(key));
-    }
-    const std::string path = JoinPath(ref.path, key.Scalar());
-    if (value->count(key.Scalar()) != 0) {
-      c.context().Fail(key, path,
-                       fmt::format("duplicate key '{}'", key.Scalar()));
-    }
-    const NodeRef entry{true, it->second, key, path};
-    std::vector<double> numbers;
-    if (entry.node.IsSequence()) {
-      for (std::size_t i = 0; i < entry.node.size(); ++i) {
-        numbers.push_back(ReadNumber(
-            c.context(),
-            NodeRef{true, entry.node[i], key, fmt::format("{}[{}]", path, i)},
-            kSettingValue));
-      }
-    } else if (entry.node.IsScalar() && !ParseDouble(entry.node) &&
-               !entry.node.Scalar().empty()) {
-      // A word, for a choice setting: CheckLawSettings maps it to its index
-      // (or refuses it); NaN holds its place.
-      numbers.push_back(std::numeric_limits<double>::quiet_NaN());
-    } else if (entry.node.IsScalar()) {
-      numbers.push_back(ReadNumber(c.context(), entry, kSettingValue));
-    } else {
-      c.Fail(entry, fmt::format("expected {}, got {}", kSettingValue.expected,
-                                Describe(entry.node)));
-    }
-    (*value)[key.Scalar()] = std::move(numbers);
-    c.Record(entry);
   }
 }
 
@@ -422,9 +378,9 @@ class ReadArchive {
       const NodeRef element{true, ref.node[i], ref.node,
                             fmt::format("{}[{}]", ref.path, i)};
       if (!element.node.IsMap()) {
-        checker_->Fail(element, fmt::format("expected a map with {}, got {}",
-                                            JoinNames(keys),
-                                            Describe(element.node)));
+        checker_->Fail(element,
+                       fmt::format("expected a map with {}, got {}",
+                                   JoinNames(keys), Describe(element.node)));
       }
       for (const char* required : RequiredKeys(static_cast<T*>(nullptr))) {
         if (!element.node[required].IsDefined()) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "hbird/laws/law_registry.h"
+#include "hbird/scenario/field_rules.h"
 #include "hbird/scenario/scenario.h"
 #include "hbird/scenario/yaml_context.h"
 
@@ -56,6 +57,12 @@ class Checker {
   std::map<std::string, NodeRef> refs_;
   mutable std::vector<std::string> notes_;  // checks are const; notes are not
 };
+
+// The number at `ref` by `rule` (finite unless the rule takes infinity);
+// otherwise a one-line ScenarioError naming the key. Every reader of a
+// number calls it (law_settings_reader.cc too).
+double ReadNumber(const ErrorContext& context, const NodeRef& ref,
+                  const NumberRule& rule);
 
 // `root` must be a map. `source_name` names the file in messages; its
 // directory resolves plant.model_file and its stem is the default name.

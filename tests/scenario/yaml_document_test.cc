@@ -117,8 +117,7 @@ TEST(YamlDocumentTest, TextThatIsNotUtf8IsRefusedAtItsFirstBadByte) {
                                      "got the byte 0xBD"));
   }
   EXPECT_THROW(LoadYamlDocument("\xC3", "cut.yaml"), ScenarioError);
-  EXPECT_EQ(LoadYamlDocument("name: caf\xC3\xA9\n", "ok.yaml")["name"]
-                .Scalar(),
+  EXPECT_EQ(LoadYamlDocument("name: caf\xC3\xA9\n", "ok.yaml")["name"].Scalar(),
             "caf\xC3\xA9");
 }
 
