@@ -74,8 +74,10 @@ Eigen::MatrixXd ReferenceTorque(const Plant& plant,
 
 namespace {
 
-// The contraction part of CheckFeasibility; may throw (from the law).
-void PredictContractionOf(const Scenario& scenario, const CampaignSetup& setup,
+// The contraction part of CheckFeasibility, on the problem the law learns
+// (`g`, the trial-1 error `e1`); may throw (from the law).
+void PredictContractionOf(const Scenario& scenario, const LiftedModel& g,
+                          const Eigen::VectorXd& e1,
                           const LawRegistry& registry,
                           const FeasibilityOptions& options, Feasibility* out);
 
@@ -117,7 +119,9 @@ Feasibility CheckFeasibility(const Scenario& scenario,
   f.gain_bound = 2.0 / (sigma * sigma);
   const Feasibility torque_only = f;
   try {
-    PredictContractionOf(scenario, setup, registry, options, &f);
+    // Trial 1: u = 0.
+    const Eigen::VectorXd e1 = LawError(task.get(), setup.lifted_reference);
+    PredictContractionOf(scenario, g, e1, registry, options, &f);
   } catch (const std::exception& error) {
     f = torque_only;
     f.prediction_skipped = fmt::format("the prediction of law '{}' failed: {}",
@@ -128,17 +132,11 @@ Feasibility CheckFeasibility(const Scenario& scenario,
 
 namespace {
 
-void PredictContractionOf(const Scenario& scenario, const CampaignSetup& setup,
+void PredictContractionOf(const Scenario& scenario, const LiftedModel& g,
+                          const Eigen::VectorXd& e1,
                           const LawRegistry& registry,
                           const FeasibilityOptions& options, Feasibility* out) {
   Feasibility& f = *out;
-  // With `tracking:` the law learns the weighted problem: predict that one.
-  const std::unique_ptr<TaskLiftedModel> task = MakeTrackingTask(
-      scenario, setup, LawUsesInputLimits(registry, scenario.law.name));
-  const LiftedModel& g =
-      task ? static_cast<const LiftedModel&>(*task) : *setup.lifted;
-  // Trial 1: u = 0.
-  const Eigen::VectorXd e1 = LawError(task.get(), setup.lifted_reference);
   auto created = registry.Create(scenario.law.name, scenario.law.settings, 3);
   created->Reset(g);
   const bool other = created->form() == LawForm::kOther;
