@@ -73,7 +73,8 @@ Eigen::VectorXd LiftedFrom(const py::array& given, int samples, int channels,
   if (!flat && !*by_sample) {
     std::string shape;
     for (py::ssize_t d = 0; d < array.ndim(); ++d) {
-      shape += (d ? ", " : "") + std::to_string(array.shape(d));
+      if (d > 0) shape += ", ";
+      shape += std::to_string(array.shape(d));
     }
     throw py::value_error(
         fmt::format("{}: expected shape ({},) or ({}, {}), got ({}{})", what,
@@ -88,7 +89,7 @@ py::array LiftedTo(const Eigen::VectorXd& v, int samples, int channels,
   DoubleArray out =
       by_sample ? DoubleArray({samples, channels}) : DoubleArray(v.size());
   std::copy(v.data(), v.data() + v.size(), out.mutable_data());
-  return std::move(out);
+  return out;
 }
 
 }  // namespace

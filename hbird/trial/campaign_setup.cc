@@ -20,7 +20,7 @@ Eigen::VectorXd CampaignSetup::Lift(const Eigen::MatrixXd& rows_3) const {
 
 CampaignSetup PrepareCampaign(const Scenario& scenario,
                               bool model_from_true_plant) {
-  CampaignSetup setup{Plant::Load(scenario.plant)};
+  CampaignSetup setup(Plant::Load(scenario.plant));
   // The controller's model comes from the nominal plant; the trials fly the
   // true one, which differs from it only by scenario.perturbation.
   if (!(scenario.perturbation == PerturbationSettings{})) {

@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "hbird/ilc/lifted_model.h"
@@ -19,6 +20,9 @@
 namespace hbird {
 
 struct CampaignSetup {
+  explicit CampaignSetup(Plant nominal_plant)
+      : nominal(std::move(nominal_plant)) {}
+
   Plant nominal;
   std::optional<Plant>
       perturbed;              // set when scenario.perturbation is not identity

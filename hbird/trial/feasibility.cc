@@ -179,6 +179,11 @@ void PredictContractionOf(const Scenario& scenario, const LiftedModel& g,
   const ContractionPrediction p =
       PredictContraction(*law, g, e1, scenario.trials, with_spectrum);
   f.predicted_final_ratio = p.final_ratio;
+  if (scenario.trials < 2) {
+    f.ratio_undefined = "a campaign of one trial learns nothing";
+  } else if (e1.norm() == 0.0) {
+    f.ratio_undefined = "the first error is zero: nothing to learn";
+  }
   f.predicted_monotone = p.monotone;
   f.spectral_radius = p.spectral_radius;
   f.norm_2 = p.norm_2;
@@ -250,11 +255,16 @@ std::vector<std::string> FeasibilityLines(const Feasibility& f) {
                         f.norm_2)
           : fmt::format("rho(E) and ||E||_2 not formed (3N above {})",
                         kFeasibilityDenseLimit);
+  const std::string ratio =
+      f.ratio_undefined.empty()
+          ? fmt::format("= {:.3g}{}", f.predicted_final_ratio,
+                        f.predicted_monotone ? " (monotone)"
+                                             : " (not monotone)")
+          : fmt::format("not defined ({})", f.ratio_undefined);
   lines.push_back(fmt::format(
-      "predicted on the nominal model{}: ||e_K|| / ||e_1|| = {:.3g}{}, {}",
-      f.fixed_map ? "" : " (gain frozen at its first value)",
-      f.predicted_final_ratio,
-      f.predicted_monotone ? " (monotone)" : " (not monotone)", spectrum));
+      "predicted on the nominal model{}: ||e_K|| / ||e_1|| {}, {}",
+      f.fixed_map ? "" : " (gain frozen at its first value)", ratio,
+      spectrum));
   std::string gain = fmt::format(
       "monotone gain bound 2 / sigma_max(G)^2 = {:.4g}", f.gain_bound);
   if (std::isfinite(f.gradient_gain)) {

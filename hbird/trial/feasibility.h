@@ -38,6 +38,9 @@ struct Feasibility {
   Eigen::Vector3d peak_torque_nm = Eigen::Vector3d::Zero();
   Eigen::Vector3d authority_nm = Eigen::Vector3d::Zero();
   double predicted_final_ratio = kNaN;  // ||e_K|| / ||e_1||, e_1 = r
+  // Why predicted_final_ratio is NaN although a prediction was made (one
+  // trial, or a zero first error); empty otherwise.
+  std::string ratio_undefined;
   bool predicted_monotone = true;
   double spectral_radius = kNaN;  // of E; NaN above the dense limit
   double norm_2 = kNaN;

@@ -18,6 +18,7 @@ namespace hbird {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 Feasibility FeasibilityOf(const std::vector<std::string>& overrides) {
   const Scenario scenario =
@@ -62,6 +63,20 @@ TEST(FeasibilityTest, ShippedGradientOptimalNeedsNoWarning) {
   // The frozen optimal gain is a gradient step below the bound.
   EXPECT_LT(f.gradient_gain, f.gain_bound);
   EXPECT_EQ(FeasibilityLines(f).size(), 3u);
+}
+
+TEST(FeasibilityTest, OneTrialSaysWhyThereIsNoRatioRatherThanNaN) {
+  const Feasibility f = FeasibilityOf({"trials=1"});
+  EXPECT_TRUE(std::isnan(f.predicted_final_ratio));
+  EXPECT_EQ(f.ratio_undefined, "a campaign of one trial learns nothing");
+  const std::vector<std::string> lines = FeasibilityLines(f);
+  ASSERT_GE(lines.size(), 2u);
+  EXPECT_THAT(lines[1], HasSubstr("||e_K|| / ||e_1|| not defined (a "
+                                  "campaign of one trial learns nothing)"));
+  for (const std::string& line : lines) {
+    EXPECT_THAT(line, Not(HasSubstr("nan"))) << line;
+  }
+  EXPECT_TRUE(FeasibilityOf({}).ratio_undefined.empty());
 }
 
 TEST(FeasibilityTest, GainAboveTheMonotoneBoundWarnsWhatToChange) {
