@@ -402,7 +402,7 @@ void AddRunCommand(CommandSet& commands) {
   RunOptions& run = options->run;
   command->add_option("FILE", run.scenario_file, "Scenario YAML file")
       ->required();
-  command->add_option("--out", run.output_directory,
+  command->add_option("-o,--out", run.output_directory,
                       "Output directory (default: output.directory, "
                       "runs/<name>)");
   CommandSet::AddSetOption(command, &run.overrides);

@@ -52,7 +52,7 @@ void AddFitCommand(CommandSet& commands) {
       ->add_option("FILE", options->file,
                    "Fit YAML file (a scenario with a fit: section)")
       ->required();
-  command->add_option("--out", options->output_directory,
+  command->add_option("-o,--out", options->output_directory,
                       "Output directory (default: <output.directory>_fit)");
   CommandSet::AddSetOption(command, &options->overrides);
   command->add_flag("--quiet,-q", options->quiet, "No progress bar");

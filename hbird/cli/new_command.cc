@@ -197,7 +197,7 @@ void AddNewCommand(CommandSet& commands) {
   command->add_option(
       "--from", options->from,
       "A shipped scenario's name (default paper_noilc) or a scenario file");
-  command->add_option("--out", options->output_file,
+  command->add_option("-o,--out", options->output_file,
                       "The file to write (default NAME.yaml here)");
 }
 

@@ -178,7 +178,7 @@ void AddPaperCommand(CommandSet& commands) {
       ->capture_default_str();
   command
       ->add_option(
-          "--out", options->output_directory,
+          "-o,--out", options->output_directory,
           "Output directory (a run per scenario, table3.csv, table4.csv)")
       ->capture_default_str();
   command->add_flag("--quiet,-q", options->quiet, "No per-trial progress");

@@ -284,7 +284,7 @@ void AddRenderCommand(CommandSet& commands) {
                    "single (a video per trial) or side-by-side (two trials "
                    "in one video); default: render.layout")
       ->check(CLI::IsMember({"single", "side-by-side"}));
-  command->add_option("--out", render.output_file,
+  command->add_option("-o,--out", render.output_file,
                       "Output file (one video or still only)");
   command->add_option("--still", render.still_time_s,
                       "Write one PNG frame at this time (s, within the "

@@ -444,7 +444,7 @@ void AddLearnCommand(CommandSet& commands) {
   command->add_option("--log", options->log_file,
                       "The trial the rig flew (rig log CSV); omit to start");
   command
-      ->add_option("--out", options->input_file,
+      ->add_option("-o,--out", options->input_file,
                    "The next trial's input (CSV), must not exist")
       ->required();
   command
@@ -471,7 +471,7 @@ void AddReplayCommand(CommandSet& commands) {
                    "Input file (CSV, as hbird learn writes it)")
       ->required();
   command
-      ->add_option("--out", options->log_file,
+      ->add_option("-o,--out", options->log_file,
                    "Simulated log (rig log CSV), must not exist")
       ->required();
   command->add_option("--compare", options->compare_file,

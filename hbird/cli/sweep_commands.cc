@@ -111,7 +111,7 @@ void AddSweepCommand(CommandSet& commands) {
       });
   SweepOptions& sweep = options->sweep;
   command->add_option("FILE", sweep.file, "Sweep YAML file")->required();
-  command->add_option("--out", sweep.output_directory,
+  command->add_option("-o,--out", sweep.output_directory,
                       "Output directory (default: <output.directory>_sweep)");
   // --jobs as render has it; --workers, the first name, stays an alias.
   command->add_option("--jobs,-j,--workers", sweep.workers,
@@ -138,7 +138,7 @@ void AddMergeCommand(CommandSet& commands) {
       });
   command->add_option("DIR", options->directories, "Shard output directories")
       ->required();
-  command->add_option("--out", options->output, "Output directory")->required();
+  command->add_option("-o,--out", options->output, "Output directory")->required();
   command->add_flag("--mat", options->mat, "Also write sweep.mat");
 }
 

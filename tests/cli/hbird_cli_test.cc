@@ -91,6 +91,17 @@ TEST_F(HbirdCliTest, MisspelledCommandsAndOptionsGetTheNearestKnownOne) {
   EXPECT_THAT(value.output, Not(HasSubstr("unknown option"))) << value.output;
 }
 
+// Every command that writes somewhere takes -o as its --out, as users of
+// other command-line tools expect.
+TEST_F(HbirdCliTest, EveryOutOptionHasTheShortFormO) {
+  for (const char* command : {"run", "sweep", "merge", "fit", "render", "new",
+                              "paper", "learn", "replay"}) {
+    const Result help = RunHbirdShell(std::string(command) + " --help");
+    EXPECT_EQ(help.exit_code, 0) << command;
+    EXPECT_THAT(help.output, HasSubstr("-o,--out")) << command;
+  }
+}
+
 TEST_F(HbirdCliTest, VersionPrintsBuildVersion) {
   const Result result = RunHbirdShell("--version");
   EXPECT_EQ(result.exit_code, 0);
