@@ -99,6 +99,7 @@ hbird_part_tests(scenario SOURCES
   scenario/shipped_files_test.cc
   scenario/scenario_file_test.cc
   scenario/uncertainty_keys_test.cc
+  scenario/identified_model_keys_test.cc
   scenario/scenario_limits_test.cc
   scenario/scenario_schema_test.cc
   scenario/yaml_document_test.cc
@@ -168,6 +169,7 @@ hbird_part_tests(cli SOURCES
   cli/commands_test.cc
   cli/file_bounds_test.cc
   cli/hbird_cli_test.cc
+  cli/identify_command_test.cc
   cli/new_command_test.cc
   cli/output_safety_test.cc
   cli/paper_report_test.cc

@@ -6,6 +6,7 @@ add_library(hbird_commands STATIC
   command_suggestions.cc
   commands.cc
   fit_command.cc
+  identify_command.cc
   new_command.cc
   paper_report.cc
   render_command.cc
@@ -32,6 +33,7 @@ hbird_install_part(commands DIRECTORY cli HEADERS
   command_suggestions.h
   commands.h
   fit_command.h
+  identify_command.h
   paper_report.h
   render_command.h
   report_command.h

@@ -187,7 +187,12 @@ int ValidateCommand(const ValidateOptions& options, LawRegistry& registry,
       }
       ReportFeasibility(scenario, registry, feasibility, "  ", &out, err,
                         file + ": ");
-      if (scenario.uncertainty.declared()) {
+      if (scenario.uncertainty.declared() &&
+          scenario.controller_model.source == ModelSource::kIdentified) {
+        out << "  robust: not certified: the controller model is identified "
+               "from records (hbird robust certifies the analytic and "
+               "linearised models; docs/identify.md)\n";
+      } else if (scenario.uncertainty.declared()) {
         // The certified region (hbird robust), in brief.
         for (const std::string& line :
              RobustSummaryLines(ComputeRobustRegion(scenario, registry))) {

@@ -10,6 +10,7 @@
 #include "hbird/cli/command_set.h"
 #include "hbird/cli/commands.h"
 #include "hbird/cli/fit_command.h"
+#include "hbird/cli/identify_command.h"
 #include "hbird/cli/new_command.h"
 #include "hbird/cli/paper_report.h"
 #include "hbird/cli/render_command.h"
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
   hbird::AddSweepCommand(commands);
   hbird::AddMergeCommand(commands);
   hbird::AddRobustCommand(commands);
+  hbird::AddIdentifyCommand(commands);
   hbird::AddFitCommand(commands);
   hbird::AddPaperCommand(commands);
   hbird::AddLawsCommand(commands);

@@ -1,14 +1,17 @@
 #include "hbird/ilc/markov_identification.h"
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 namespace hbird {
 
-MarkovEstimate EstimateMarkovBlocks(const std::vector<Eigen::VectorXd>& inputs,
-                                    const std::vector<Eigen::VectorXd>& outputs,
-                                    int m, int p, int num_blocks,
-                                    double ridge) {
+namespace {
+
+MarkovEstimate Estimate(const std::vector<Eigen::VectorXd>& inputs,
+                        const std::vector<Eigen::VectorXd>& outputs, int m,
+                        int p, int num_blocks, double ridge, bool relative) {
   if (inputs.size() != outputs.size() || inputs.size() < 2) {
     throw std::invalid_argument(
         "identification: expected at least two trials of inputs and outputs");
@@ -49,19 +52,57 @@ MarkovEstimate EstimateMarkovBlocks(const std::vector<Eigen::VectorXd>& inputs,
     }
   }
   Eigen::MatrixXd normal = phi.transpose() * phi;
+  MarkovEstimate out;
+  out.normal_mean_diagonal = normal.diagonal().mean();
+  const Eigen::VectorXd eigenvalues =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(normal,
+                                                     Eigen::EigenvaluesOnly)
+          .eigenvalues();  // ascending
+  const double top = eigenvalues[eigenvalues.size() - 1];
+  const double bottom = eigenvalues[0];
+  out.condition_number = bottom > 0 && top > 0
+                             ? std::sqrt(top / bottom)
+                             : std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < eigenvalues.size(); ++i) {
+    if (top > 0 && eigenvalues[i] > kRankTolerance * kRankTolerance * top) {
+      ++out.numerical_rank;
+    }
+  }
+  if (relative) ridge *= out.normal_mean_diagonal;
   normal.diagonal().array() += ridge;
   const Eigen::MatrixXd theta =
       normal.ldlt().solve(phi.transpose() * dy);  // unknowns x p
-  MarkovEstimate out;
   out.ridge = ridge;
   out.equations = rows;
   out.unknowns = unknowns;
+  const Eigen::MatrixXd residual = dy - phi * theta;
   const double scale = dy.norm();
-  out.relative_residual = scale > 0 ? (dy - phi * theta).norm() / scale : 0.0;
+  out.relative_residual = scale > 0 ? residual.norm() / scale : 0.0;
+  for (int j = 0; j < p; ++j) {
+    const double channel = dy.col(j).norm();
+    out.relative_residual_per_output.push_back(
+        channel > 0 ? residual.col(j).norm() / channel : 0.0);
+  }
   for (int i = 0; i < num_blocks; ++i) {
     out.blocks.push_back(theta.block(i * m, 0, m, p).transpose());
   }
   return out;
+}
+
+}  // namespace
+
+MarkovEstimate EstimateMarkovBlocks(const std::vector<Eigen::VectorXd>& inputs,
+                                    const std::vector<Eigen::VectorXd>& outputs,
+                                    int m, int p, int num_blocks,
+                                    double ridge) {
+  return Estimate(inputs, outputs, m, p, num_blocks, ridge, false);
+}
+
+MarkovEstimate EstimateMarkovBlocksRelativeRidge(
+    const std::vector<Eigen::VectorXd>& inputs,
+    const std::vector<Eigen::VectorXd>& outputs, int m, int p, int num_blocks,
+    double relative_ridge) {
+  return Estimate(inputs, outputs, m, p, num_blocks, relative_ridge, true);
 }
 
 Eigen::MatrixXd ToeplitzFromBlocks(const std::vector<Eigen::MatrixXd>& blocks,

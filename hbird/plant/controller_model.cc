@@ -1,13 +1,27 @@
 #include "hbird/plant/controller_model.h"
 
+#include <fmt/format.h>
+
 #include "hbird/ilc/analytic_model.h"
 #include "hbird/plant/plant_linearisation.h"
+#include "hbird/scenario/scenario_error.h"
 
 namespace hbird {
 
 DiscreteLinearModel BuildControllerModel(const Scenario& scenario,
                                          const Plant& plant) {
   const double ts = scenario.timing.sample_period_s;
+  if (scenario.controller_model.source == ModelSource::kIdentified) {
+    // Only its lifted form exists (campaign_setup.cc builds it); a caller
+    // that needs the state space says so rather than guessing one.
+    throw ScenarioError(fmt::format(
+        "{}: controller_model.source: identified: this needs a state-space "
+        "model of the controller, and an identified model ({}) is its "
+        "Markov blocks only (docs/identify.md)",
+        scenario.source_file.empty() ? std::string("scenario")
+                                     : scenario.source_file,
+        scenario.controller_model.file));
+  }
   if (scenario.controller_model.source == ModelSource::kLinearised) {
     return LinearisePlant(plant, scenario.feedback, ts);
   }

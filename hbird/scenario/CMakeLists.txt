@@ -3,6 +3,8 @@
 add_library(hbird_scenario STATIC
   disturbance_types.cc
   event_assignments_reader.cc
+  identified_model_check.cc
+  identified_model_file.cc
   key_location.cc
   law_settings_reader.cc
   plugin_list_reader.cc
@@ -22,7 +24,8 @@ add_library(hbird_scenario STATIC
   yaml_document.cc
   yaml_scalars.cc
 )
-target_link_libraries(hbird_scenario PUBLIC hbird_base hbird_laws hbird_reference yaml-cpp)
+target_link_libraries(hbird_scenario PUBLIC hbird_base hbird_laws hbird_reference yaml-cpp
+                      PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(hbird_scenario PRIVATE ${HBIRD_WARNINGS})
 # shipped_files.cc: where hbird's models and scenarios are (installed,
 # source tree).
@@ -34,6 +37,7 @@ target_compile_definitions(hbird_scenario PRIVATE
 hbird_install_part(scenario HEADERS
   disturbance_types.h
   field_rules.h
+  identified_model_file.h
   shipped_files.h
   scenario.h
   scenario_emitter.h

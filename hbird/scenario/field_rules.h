@@ -174,12 +174,22 @@ struct FieldSpec {
   Rule rule;
   std::string_view unit;  // "" for dimensionless, names, flags
   std::string_view description;
+  // The emitter leaves the key out while it has its default (a key added
+  // after runs were shared: their resolved scenario, and so its SHA-256,
+  // stays what it was).
+  bool omit_default = false;
 };
 
 template <typename T, typename Rule>
 FieldSpec<T, Rule> Field(std::string_view name, T* value, Rule rule,
                          std::string_view unit, std::string_view description) {
   return {name, value, rule, unit, description};
+}
+template <typename T, typename Rule>
+FieldSpec<T, Rule> OptionalField(std::string_view name, T* value, Rule rule,
+                                 std::string_view unit,
+                                 std::string_view description) {
+  return {name, value, rule, unit, description, true};
 }
 
 // A nested map read by the struct's own Serialize. Flow sections are written

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,9 @@
 namespace hbird {
 
 enum class Integrator { kEuler, kRk4 };
-enum class ModelSource { kAnalytic, kLinearised };
+enum class ModelSource { kAnalytic, kLinearised, kIdentified };
+
+struct IdentifiedModel;  // identified_model_file.h
 enum class Discretisation { kZeroOrderHold, kEuler };
 
 // How the stand's joint friction is modelled (README: The stand).
@@ -101,8 +104,19 @@ struct ControllerModelSettings {
   ModelSource source = ModelSource::kLinearised;
   Discretisation discretisation = Discretisation::kZeroOrderHold;  // analytic
   double relative_degree_tolerance = 1e-6;
+  // source identified: the file `hbird identify` wrote (absolute after
+  // reading) and its SHA-256, checked when given (docs/identify.md).
+  std::string file;
+  std::string file_sha256;
+  // The file's model, read with the scenario; not a key. Equal files have
+  // equal hashes, so equality compares the keys only.
+  std::shared_ptr<const IdentifiedModel> identified;
 
-  bool operator==(const ControllerModelSettings&) const = default;
+  bool operator==(const ControllerModelSettings& other) const {
+    return source == other.source && discretisation == other.discretisation &&
+           relative_degree_tolerance == other.relative_degree_tolerance &&
+           file == other.file && file_sha256 == other.file_sha256;
+  }
 };
 
 // The true plant's departure from the nominal one (`plant`), which the

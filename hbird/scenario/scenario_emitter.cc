@@ -27,6 +27,7 @@ class EmitArchive {
   template <typename T, typename Rule>
   void Visit(const FieldSpec<T, Rule>& field) {
     if (Skip(field.name)) return;
+    if (field.omit_default && *field.value == T{}) return;
     *out_ << YAML::Key << std::string(field.name) << YAML::Value;
     WriteValue(out_, field.rule, *field.value);
   }

@@ -31,9 +31,10 @@ inline constexpr int kMaxSidePx = 8192;  // the GL context may allow less
 
 inline constexpr std::array<Choice<Integrator>, 2> kIntegratorChoices = {
     {{"euler", Integrator::kEuler}, {"rk4", Integrator::kRk4}}};
-inline constexpr std::array<Choice<ModelSource>, 2> kModelSourceChoices = {
+inline constexpr std::array<Choice<ModelSource>, 3> kModelSourceChoices = {
     {{"analytic", ModelSource::kAnalytic},
-     {"linearised", ModelSource::kLinearised}}};
+     {"linearised", ModelSource::kLinearised},
+     {"identified", ModelSource::kIdentified}}};
 inline constexpr std::array<Choice<Discretisation>, 2> kDiscretisationChoices =
     {{{"zoh", Discretisation::kZeroOrderHold},
       {"euler", Discretisation::kEuler}}};
@@ -84,6 +85,9 @@ void NoteOpenStandUnderDisturbance(Scenario* scenario, const Checker& checker);
 void ApplyStandPreset(StandSettings* stand, const Checker& checker);
 void ApplyStandPresetElsewhere(Scenario* scenario, const Checker& checker);
 void CheckUncertainty(UncertaintySettings* uncertainty, const Checker& checker);
+// controller_model.source identified: its file read (relative to the
+// scenario), its hash checked and its sample period and N against timing.
+void ReadIdentifiedControllerModel(Scenario* scenario, const Checker& checker);
 
 // Grid points of an uncertainty set above which `hbird robust` is refused
 // (each point is one dense SVD of the 3N x 3N error map).
@@ -235,10 +239,10 @@ void Serialize(Archive* a, TrackingWindow* s) {
 
 template <typename Archive>
 void Serialize(Archive* a, ChannelTracking* s) {
-  a->Visit(SectionList("points", &s->points,
-                       "instants: t_s, target_rad, weight"));
-  a->Visit(SectionList("windows", &s->windows,
-                       "time spans: from_s, to_s, weight"));
+  a->Visit(
+      SectionList("points", &s->points, "instants: t_s, target_rad, weight"));
+  a->Visit(
+      SectionList("windows", &s->windows, "time spans: from_s, to_s, weight"));
 }
 
 template <typename Archive>
@@ -263,13 +267,20 @@ template <typename Archive>
 void Serialize(Archive* a, ControllerModelSettings* s) {
   a->Visit(Field("source", &s->source,
                  ChoiceRule<ModelSource>{kModelSourceChoices}, "",
-                 "the paper's analytic model, or the MJCF linearised"));
+                 "the paper's analytic model, the MJCF linearised, or "
+                 "identified from trial records (`hbird identify`, file)"));
   a->Visit(Field("discretisation", &s->discretisation,
                  ChoiceRule<Discretisation>{kDiscretisationChoices}, "",
                  "discretisation of the analytic model"));
   a->Visit(Field("relative_degree_tolerance", &s->relative_degree_tolerance,
                  kOpenUnitInterval, "",
                  "Markov parameters below this count as zero"));
+  a->Visit(OptionalField("file", &s->file, TextRule{}, "",
+                         "identified: the file `hbird identify` wrote, "
+                         "relative to the scenario file"));
+  a->Visit(OptionalField("file_sha256", &s->file_sha256, TextRule{}, "",
+                         "identified: SHA-256 of the file, checked when "
+                         "given"));
 }
 
 template <typename Archive>
@@ -480,6 +491,7 @@ void Serialize(Archive* a, Scenario* s) {
   a->Visit(Section("feedback", &s->feedback, "optional PD stabiliser"));
   a->Visit(Section("controller_model", &s->controller_model,
                    "what the controller believes the plant is"));
+  a->Check(s, &ReadIdentifiedControllerModel);
   a->Visit(Section("law", &s->law, "the learning law"));
   a->Visit(Section("perturbation", &s->perturbation,
                    "the true plant relative to the nominal `plant`"));

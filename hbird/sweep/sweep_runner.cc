@@ -24,6 +24,7 @@
 #include "hbird/base/sha256.h"
 #include "hbird/base/text_file.h"
 #include "hbird/ilc/lifted_model.h"
+#include "hbird/ilc/markov_identification.h"
 #include "hbird/ilc/robust_monotone.h"
 #include "hbird/laws/law_registry.h"
 #include "hbird/laws/predicted_convergence.h"
@@ -32,6 +33,7 @@
 #include "hbird/plant/plant.h"
 #include "hbird/plant/plant_linearisation.h"
 #include "hbird/plots/robustness_plot.h"
+#include "hbird/scenario/identified_model_file.h"
 #include "hbird/scenario/scenario_file.h"
 #include "hbird/sweep/case_files.h"
 #include "hbird/trial/campaign.h"
@@ -63,8 +65,19 @@ Json Predict(const LawRegistry& registry, const Scenario& scenario,
              int num_samples, int max_dense_size) {
   const double ts = scenario.timing.sample_period_s;
   const Plant nominal = Plant::Load(scenario.plant);
-  const StateSpaceLiftedModel g(BuildControllerModel(scenario, nominal),
-                                num_samples, degrees);
+  // The controller's G as the campaign builds it: an identified model's
+  // Markov blocks, or the nominal plant's state space.
+  std::unique_ptr<LiftedModel> controller;
+  if (scenario.controller_model.source == ModelSource::kIdentified) {
+    controller = std::make_unique<DenseLiftedModel>(
+        ToeplitzFromBlocks(scenario.controller_model.identified->blocks,
+                           num_samples),
+        3, 3, degrees);
+  } else {
+    controller = std::make_unique<StateSpaceLiftedModel>(
+        BuildControllerModel(scenario, nominal), num_samples, degrees);
+  }
+  const LiftedModel& g = *controller;
   // The true G: the perturbed plant linearised, lifted with the nominal
   // relative degrees (that is how the campaign lifts its errors).
   const Plant truth = Plant::Perturbed(nominal, scenario.perturbation);

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hbird/ilc/markov_identification.h"
 #include "hbird/plant/controller_model.h"
 #include "hbird/reference/reference.h"
+#include "hbird/scenario/identified_model_file.h"
 #include "hbird/scenario/key_location.h"
 #include "hbird/trial/lift_rows.h"
 #include "hbird/trial/preparation_checks.h"
@@ -17,6 +19,20 @@ namespace hbird {
 Eigen::VectorXd CampaignSetup::Lift(const Eigen::MatrixXd& rows_3) const {
   return LiftRows(rows_3, relative_degrees, num_samples);
 }
+
+namespace {
+
+// The reference on the ILC grid, lifted with the model's degrees.
+void FinishSetup(const Scenario& scenario, CampaignSetup* setup) {
+  const double ts = scenario.timing.sample_period_s;
+  setup->reference = SampleReference(scenario.reference, ts, setup->rows);
+  CheckSampledReference(scenario, setup->reference);
+  setup->lifted_reference = setup->Lift(setup->reference);
+  ApplyTrackingTargets(scenario.tracking, ts, setup->relative_degrees,
+                       setup->num_samples, &setup->lifted_reference);
+}
+
+}  // namespace
 
 CampaignSetup PrepareCampaign(const Scenario& scenario,
                               bool model_from_true_plant) {
@@ -30,6 +46,21 @@ CampaignSetup PrepareCampaign(const Scenario& scenario,
   const double ts = scenario.timing.sample_period_s;
   setup.num_samples =
       static_cast<int>(std::lround(scenario.timing.trial_length_s / ts));
+  if (scenario.controller_model.source == ModelSource::kIdentified) {
+    // Read and checked against timing with the scenario
+    // (identified_model_check.cc); the true plant never enters it.
+    const IdentifiedModel& identified = *scenario.controller_model.identified;
+    setup.relative_degrees = identified.relative_degrees;
+    const int max_degree = *std::max_element(setup.relative_degrees.begin(),
+                                             setup.relative_degrees.end());
+    setup.rows = setup.num_samples + std::max(0, max_degree);
+    setup.lifted = std::make_unique<DenseLiftedModel>(
+        ToeplitzFromBlocks(identified.blocks, setup.num_samples), 3, 3,
+        setup.relative_degrees);
+    CheckLiftedModel(scenario, *setup.lifted);
+    FinishSetup(scenario, &setup);
+    return setup;
+  }
   setup.model = BuildControllerModel(
       scenario, model_from_true_plant ? setup.plant() : setup.nominal);
   try {
@@ -52,11 +83,7 @@ CampaignSetup PrepareCampaign(const Scenario& scenario,
   setup.lifted = std::make_unique<StateSpaceLiftedModel>(
       setup.model, setup.num_samples, setup.relative_degrees);
   CheckLiftedModel(scenario, *setup.lifted);
-  setup.reference = SampleReference(scenario.reference, ts, setup.rows);
-  CheckSampledReference(scenario, setup.reference);
-  setup.lifted_reference = setup.Lift(setup.reference);
-  ApplyTrackingTargets(scenario.tracking, ts, setup.relative_degrees,
-                       setup.num_samples, &setup.lifted_reference);
+  FinishSetup(scenario, &setup);
   return setup;
 }
 

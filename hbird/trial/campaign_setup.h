@@ -22,11 +22,15 @@ struct CampaignSetup {
   Plant nominal;
   std::optional<Plant>
       perturbed;              // set when scenario.perturbation is not identity
-  DiscreteLinearModel model;  // the controller's, from the nominal plant
+  // The controller's, from the nominal plant; empty (no state) for a model
+  // identified from records, which has its lifted form only.
+  DiscreteLinearModel model;
   std::vector<int> relative_degrees;
   int num_samples = 0;  // N, ILC samples per trial
   int rows = 0;         // recorded rows per trial: N + the largest degree
-  std::unique_ptr<StateSpaceLiftedModel> lifted;
+  // A StateSpaceLiftedModel of `model`, or the identified Markov blocks'
+  // DenseLiftedModel (controller_model.source identified).
+  std::unique_ptr<LiftedModel> lifted;
   Eigen::MatrixXd reference;         // rows x 3, r(n Ts)
   // 3N, shifted by the relative degrees; tracking instants' targets in
   // place (trial/tracking_task.h).

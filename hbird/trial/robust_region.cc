@@ -115,6 +115,17 @@ RobustRegion ComputeRobustRegion(const Scenario& scenario,
                     "inertia_scale_roll_pitch: [0.5, 2]), got none",
                     Where(scenario)));
   }
+  if (scenario.controller_model.source == ModelSource::kIdentified) {
+    // The certificate needs the controller's state space (the frequency
+    // condition) and the true plants linearised beside a nominal one the
+    // identified model is not; not certified rather than half certified.
+    throw ScenarioError(fmt::format(
+        "{}: controller_model.source: hbird robust does not certify an "
+        "identified model yet (the uncertainty set perturbs the nominal "
+        "plant, which an identified model does not come from); use "
+        "source: linearised for the certificate",
+        Where(scenario)));
+  }
   const CampaignSetup setup = PrepareCampaign(scenario);
   const LiftedModel& g = *setup.lifted;
   region.num_samples = setup.num_samples;
