@@ -48,6 +48,7 @@ nav:
       - Disturbances: explanation/disturbances.md
       - Controller models: explanation/controller-models.md
       - Robustness (certified region): robustness.md
+      - A controller model from data: identify.md
   - Developers:
       - Architecture: architecture.md
       - Tests and CI: developer/testing.md

@@ -363,7 +363,37 @@ def fit_parallel():
             "when it ended.\n")
 
 
+def identify_errors():
+    """`hbird identify`'s errors and the learning with its model, printed by
+    its tests (the records are the linearised stand's, so the truth is
+    known exactly)."""
+    binary = ROOT / "build" / "tests" / "hbird_cli_tests"
+    command = [str(binary), "--gtest_filter=IdentifyCommandTest.*"]
+    text = run(command)
+    noise_free = re.search(r"identify-noise-free: error (\S+)", text)
+    noisy = re.findall(r"identify-noise: trials (\d+) error (\S+)", text)
+    learning = re.search(r"identify-learning: \|\|e_10\|\| / \|\|e_1\|\| = "
+                         r"(\S+) with the identified model, (\S+) with", text)
+    if not (noise_free and noisy and learning):
+        sys.exit("measured: identify tests printed no figures:\n" + text)
+    lines = ["| records (N = 200 at 4 ms, white torque 0.01 N m) | trials | "
+             "relative error of the Markov blocks |", "|---|---|---|",
+             f"| noise-free | 4 | {float(noise_free.group(1)):.2g} |"]
+    for trials, error in noisy:
+        lines.append(f"| realistic noise (8.7e-4 rad per sample, bias) | "
+                     f"{trials} | {100 * float(error):.2g}% |")
+    return (stamp("build/tests/hbird_cli_tests "
+                  "--gtest_filter='IdentifyCommandTest.*'") +
+            "\n".join(lines) + "\n\n"
+            "Norm-optimal learning (q = 1, r = 1e-4) on the plant with +15% "
+            "inertia and a 4 ms input delay: ||e_10|| / ||e_1|| = "
+            f"{float(learning.group(1)):.2g} with the identified model, "
+            f"{float(learning.group(2)):.2g} with the nominal plant "
+            "linearised.\n")
+
+
 GENERATORS = {
+    "identify-errors": identify_errors,
     "fit-parallel": fit_parallel,
     "bench-python": bench_python,
     "bench-plugin": bench_plugin,

@@ -106,7 +106,9 @@ TEST(IdentifyCommandTest, NoiseFreeLinearisedRecordsGiveItsMarkovParameters) {
     largest = std::max(largest, truth.norm());
   }
   EXPECT_LT(worst, 0.01 * largest);
-  EXPECT_LT(testing::MarkovBlocksError(model, stand.g), 0.01);
+  const double error = testing::MarkovBlocksError(model, stand.g);
+  std::printf("identify-noise-free: error %.3g\n", error);
+  EXPECT_LT(error, 0.01);
   // The file says what it came from: each log's own SHA-256, in order.
   const nlohmann::json file =
       nlohmann::json::parse(IdentifyReadBack(model_file.string()));

@@ -37,10 +37,10 @@ inline std::string IdentifyStandYaml(const std::string& extra) {
          "}\n"
          "timing: {sample_period_s: 0.004, trial_length_s: 0.8}\n"
          "reference:\n"
-         "  roll: {type: sine, amplitude_rad: 0.05, start_s: 0.1, "
-         "period_s: 0.7}\n"
-         "  pitch: {type: sine, amplitude_rad: 0.05, start_s: 0.1, "
-         "period_s: 0.7}\n"
+         "  roll: {type: minimum_jerk, from_rad: 0, to_rad: 0.05, start_s: "
+         "0.1, duration_s: 0.5}\n"
+         "  pitch: {type: minimum_jerk, from_rad: 0, to_rad: -0.05, "
+         "start_s: 0.1, duration_s: 0.5}\n"
          "feedback: {enabled: true, kp_nm_per_rad: [0.2, 0.2, 0.2], "
          "kd_nms_per_rad: [0.065, 0.065, 0.085]}\n" +
          extra;
