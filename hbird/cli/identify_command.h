@@ -23,9 +23,10 @@ namespace hbird {
 class CommandSet;  // command_set.h
 
 // Relative to the mean diagonal of Phi^T Phi (markov_identification.h):
-// small enough to leave a well-excited estimate within 1e-4 of the least-
-// squares one, large enough to keep unexcited directions bounded.
-inline constexpr double kDefaultIdentificationRidge = 1e-6;
+// a direction whose singular value is 1e-4 of the mean one is shrunk by
+// half, a better-excited one hardly at all (by 1e-8 / (s / s_mean)^2), so
+// only directions the records barely excite are pulled to zero.
+inline constexpr double kDefaultIdentificationRidge = 1e-8;
 
 struct IdentifyOptions {
   std::vector<std::string> sources;  // a run directory, or rig logs

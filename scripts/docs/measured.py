@@ -364,29 +364,34 @@ def fit_parallel():
 
 
 def identify_errors():
-    """`hbird identify`'s errors and the learning with its model, printed by
-    its tests (the records are the linearised stand's, so the truth is
-    known exactly)."""
+    """`hbird identify`'s errors against the truth, and learning with its
+    model, as its tests print them: the records of the error rows are the
+    linearised stand's (so the true blocks are known exactly), those of the
+    learning row are flown on the MuJoCo stand."""
     binary = ROOT / "build" / "tests" / "hbird_cli_tests"
     command = [str(binary), "--gtest_filter=IdentifyCommandTest.*"]
     text = run(command)
     noise_free = re.search(r"identify-noise-free: error (\S+)", text)
-    noisy = re.findall(r"identify-noise: trials (\d+) error (\S+)", text)
+    noisy = re.findall(
+        r"identify-noise: trials (\d+) error (\S+) operator (\S+)", text)
     learning = re.search(r"identify-learning: \|\|e_10\|\| / \|\|e_1\|\| = "
                          r"(\S+) with the identified model, (\S+) with", text)
     if not (noise_free and noisy and learning):
         sys.exit("measured: identify tests printed no figures:\n" + text)
-    lines = ["| records (N = 200 at 4 ms, white torque 0.01 N m) | trials | "
-             "relative error of the Markov blocks |", "|---|---|---|",
-             f"| noise-free | 4 | {float(noise_free.group(1)):.2g} |"]
-    for trials, error in noisy:
-        lines.append(f"| realistic noise (8.7e-4 rad per sample, bias) | "
-                     f"{trials} | {100 * float(error):.2g}% |")
+    lines = ["| records | trials | error of the Markov blocks | "
+             "||G_id - G||_2 / ||G||_2 |", "|---|---|---|---|",
+             "| noise-free, PD stand at 4 ms (N = 200), white torque "
+             f"0.01 N m | 7 | {float(noise_free.group(1)):.2g} | |"]
+    for trials, error, operator in noisy:
+        lines.append("| realistic stand at 10 ms (N = 100), its noise, white "
+                     f"torque 0.03 N m | {trials} | {100 * float(error):.2g}% "
+                     f"| {100 * float(operator):.2g}% |")
     return (stamp("build/tests/hbird_cli_tests "
                   "--gtest_filter='IdentifyCommandTest.*'") +
             "\n".join(lines) + "\n\n"
-            "Norm-optimal learning (q = 1, r = 1e-4) on the plant with +15% "
-            "inertia and a 4 ms input delay: ||e_10|| / ||e_1|| = "
+            "Norm-optimal learning (q = 1, r = 1e-4) on the MuJoCo stand with "
+            "+15% inertia and a 4 ms input delay, the model identified from 8 "
+            "trials flown on it: ||e_10|| / ||e_1|| = "
             f"{float(learning.group(1)):.2g} with the identified model, "
             f"{float(learning.group(2)):.2g} with the nominal plant "
             "linearised.\n")

@@ -49,12 +49,10 @@ struct LinearisedStand {
   Eigen::MatrixXd g;
 };
 
-LinearisedStand LineariseIdentifyStand(const std::filesystem::path& dir) {
+LinearisedStand LineariseIdentifyStand(const std::filesystem::path& dir,
+                                       const std::string& yaml) {
   const std::string file = (dir / "stand.yaml").string();
-  testing::WriteIdentifyText(
-      file, testing::IdentifyStandYaml("controller_model: {source: "
-                                       "linearised}\nlaw: {name: "
-                                       "norm-optimal}\n"));
+  testing::WriteIdentifyText(file, yaml);
   const CampaignSetup setup =
       PrepareCampaign(LoadScenarioFile(file, testing::BuiltinLaws()));
   LinearisedStand stand{setup.model, setup.relative_degrees, {}};
@@ -73,27 +71,35 @@ int RunIdentify(IdentifyOptions options, std::string* out_text = nullptr,
 }
 
 IdentifyOptions LogOptions(const std::vector<std::string>& logs,
-                           const std::filesystem::path& output) {
+                           const std::filesystem::path& output,
+                           const testing::IdentifyRecordSpec& spec = {}) {
   IdentifyOptions options;
   options.sources = logs;
   options.output_file = output.string();
-  options.sample_period_s = kIdentifySamplePeriodS;
-  options.samples = kIdentifySamples;
+  options.sample_period_s = spec.sample_period_s;
+  options.samples = spec.samples;
   return options;
+}
+
+std::string LinearisedStandYaml() {
+  return testing::IdentifyStandYaml(
+      "controller_model: {source: linearised}\nlaw: {name: norm-optimal}\n");
 }
 
 TEST(IdentifyCommandTest, NoiseFreeLinearisedRecordsGiveItsMarkovParameters) {
   testing::TemporaryDirectory dir;
-  const LinearisedStand stand = LineariseIdentifyStand(dir.path());
+  const LinearisedStand stand =
+      LineariseIdentifyStand(dir.path(), LinearisedStandYaml());
   ASSERT_EQ(stand.degrees, (std::vector<int>{1, 1, 1}));
-  // Four trials: 3 N difference equations for the 3 N unknowns per output.
+  // Seven trials: 6 N difference equations for the 3 N unknowns per output
+  // (with 3 N, the square Toeplitz system is near singular).
   const std::vector<std::string> logs = testing::WriteLinearRecords(
-      dir.path(), stand.g, stand.degrees, 4, 0.0, 11);
+      dir.path(), stand.g, stand.degrees, 7, 0.0, 11);
   const auto model_file = dir.path() / "model.json";
   std::string out, err;
   ASSERT_EQ(RunIdentify(LogOptions(logs, model_file), &out, &err), kExitOk)
       << err;
-  EXPECT_THAT(out, HasSubstr("from 4 trials (rig logs)"));
+  EXPECT_THAT(out, HasSubstr("from 7 trials (rig logs)"));
   const IdentifiedModel model = ReadIdentifiedModel(model_file.string());
   EXPECT_EQ(model.num_samples, kIdentifySamples);
   EXPECT_EQ(model.sample_period_s, kIdentifySamplePeriodS);
@@ -112,8 +118,8 @@ TEST(IdentifyCommandTest, NoiseFreeLinearisedRecordsGiveItsMarkovParameters) {
   // The file says what it came from: each log's own SHA-256, in order.
   const nlohmann::json file =
       nlohmann::json::parse(IdentifyReadBack(model_file.string()));
-  ASSERT_EQ(file["data"]["files"].size(), 4u);
-  for (int k = 0; k < 4; ++k) {
+  ASSERT_EQ(file["data"]["files"].size(), 7u);
+  for (int k = 0; k < 7; ++k) {
     EXPECT_EQ(file["data"]["files"][k]["sha256"],
               Sha256Hex(IdentifyReadBack(logs[k])));
     EXPECT_EQ(file["data"]["trials_used"][k], k + 1);
@@ -138,29 +144,40 @@ TEST(IdentifyCommandTest, NoiseFreeLinearisedRecordsGiveItsMarkovParameters) {
 }
 
 // The error under the realistic stand's measurement noise (stand.preset
-// realistic: 8.7e-4 rad per sample, a constant bias) against the number of
+// realistic: 8.7e-4 rad per sample, a constant bias) on its own linearised
+// model (10 ms, N = 100), white torque of 0.03 N m, against the number of
 // trials: docs/identify.md's table is printed by this test
 // (scripts/docs/measured.py identify-errors).
 TEST(IdentifyCommandTest, RealisticNoiseIsWithinTenPercentAtTheStatedLength) {
   testing::TemporaryDirectory dir;
-  const LinearisedStand stand = LineariseIdentifyStand(dir.path());
+  const LinearisedStand stand =
+      LineariseIdentifyStand(dir.path(), testing::IdentifyRealisticStandYaml());
+  const testing::IdentifyRecordSpec spec{0.01, 100, 0.03};
   double previous = 1e300;
   double at_stated = 1e300;
-  for (int trials : {4, 7, 13}) {
+  for (int trials : {5, 9, 13, 17}) {
     const auto sub = dir.path() / std::to_string(trials);
     std::filesystem::create_directory(sub);
     const std::vector<std::string> logs = testing::WriteLinearRecords(
-        sub, stand.g, stand.degrees, trials, 8.7e-4, 29);
+        sub, stand.g, stand.degrees, trials, 8.7e-4, 29, spec);
     const auto model_file = sub / "model.json";
     std::string err;
-    ASSERT_EQ(RunIdentify(LogOptions(logs, model_file), nullptr, &err), kExitOk)
+    ASSERT_EQ(RunIdentify(LogOptions(logs, model_file, spec), nullptr, &err),
+              kExitOk)
         << err;
-    const double error = testing::MarkovBlocksError(
-        ReadIdentifiedModel(model_file.string()), stand.g);
-    std::printf("identify-noise: trials %d error %.4g\n", trials, error);
+    const IdentifiedModel model = ReadIdentifiedModel(model_file.string());
+    const double error = testing::MarkovBlocksError(model, stand.g);
+    // The operator the law uses: ||G_id - G||_2 / ||G||_2.
+    const Eigen::MatrixXd g_id =
+        ToeplitzFromBlocks(model.blocks, model.num_samples);
+    const double operator_error =
+        Eigen::JacobiSVD<Eigen::MatrixXd>(g_id - stand.g).singularValues()[0] /
+        Eigen::JacobiSVD<Eigen::MatrixXd>(stand.g).singularValues()[0];
+    std::printf("identify-noise: trials %d error %.4g operator %.4g\n", trials,
+                error, operator_error);
     EXPECT_LT(error, previous) << trials;
     previous = error;
-    if (trials == 13) at_stated = error;
+    if (trials == 17) at_stated = error;
   }
   EXPECT_LT(at_stated, 0.10);
 }
@@ -183,18 +200,17 @@ TEST(IdentifyCommandTest, NormOptimalWithTheIdentifiedModelLearnsTheTruePlant) {
   testing::WriteIdentifyText(
       truth, testing::IdentifyStandYaml(std::string(kUnknownPlant) +
                                         "law: {name: norm-optimal}\n"));
-  // Five trials of white torque flown on the MuJoCo stand (`hbird replay`
+  // Eight trials of white torque flown on the MuJoCo stand (`hbird replay`
   // as the rig), logged as a rig logs them.
   std::mt19937 random(5);
   std::normal_distribution<double> normal;
   std::vector<std::string> logs;
-  for (int k = 1; k <= 5; ++k) {
+  for (int k = 1; k <= 8; ++k) {
     std::string input = "t_s,tau_roll_nm,tau_pitch_nm,tau_yaw_nm\n";
     for (int n = 0; n <= kIdentifySamples; ++n) {
       input += fmt::format("{:.9g},{},{},{}\n", n * kIdentifySamplePeriodS,
-                           testing::kIdentifyTorqueStdNm * normal(random),
-                           testing::kIdentifyTorqueStdNm * normal(random),
-                           testing::kIdentifyTorqueStdNm * normal(random));
+                           0.01 * normal(random), 0.01 * normal(random),
+                           0.01 * normal(random));
     }
     const auto input_file = dir.path() / fmt::format("in_{}.csv", k);
     testing::WriteIdentifyText(input_file, input);

@@ -24,10 +24,14 @@ namespace hbird::testing {
 inline constexpr double kIdentifySamplePeriodS = 0.004;
 inline constexpr double kIdentifyTrialLengthS = 0.8;  // N = 200
 inline constexpr int kIdentifySamples = 200;
-// Excitation: white torque of this standard deviation per sample and
-// channel, about a tenth of the stand's authority about hover and small
-// enough to keep the angles within a few degrees.
-inline constexpr double kIdentifyTorqueStdNm = 0.01;
+
+// How records are made: N samples at Ts of white torque of `torque_std_nm`
+// per sample and channel.
+struct IdentifyRecordSpec {
+  double sample_period_s = kIdentifySamplePeriodS;
+  int samples = kIdentifySamples;
+  double torque_std_nm = 0.01;
+};
 
 // The stand of these tests; `extra` is appended (perturbation:,
 // controller_model:, law:).
@@ -51,14 +55,28 @@ inline void WriteIdentifyText(const std::filesystem::path& path,
   std::ofstream(path) << text;
 }
 
+// The realistic stand (stand.preset realistic: CoM above the pivot,
+// damping, friction, IMU noise and bias) at the paper's 10 ms, N = 100.
+inline std::string IdentifyRealisticStandYaml() {
+  return "name: identify_realistic\nseed: 0\nstand: {preset: realistic}\n"
+         "plant: {model_file: " +
+         ShippedModelPath() +
+         "}\n"
+         "timing: {sample_period_s: 0.01, trial_length_s: 1.0}\n"
+         "feedback: {enabled: true, kp_nm_per_rad: [0.2, 0.2, 0.2], "
+         "kd_nms_per_rad: [0.065, 0.065, 0.085]}\n"
+         "controller_model: {source: linearised}\nlaw: {name: "
+         "norm-optimal}\n";
+}
+
 // K trials of white torque through the lifted G (y = G u + d, d a free
 // response the same every trial), the outputs measured with white noise of
 // `noise_std_rad` and a constant bias; written as rig logs dir/log_k.csv.
 inline std::vector<std::string> WriteLinearRecords(
     const std::filesystem::path& dir, const Eigen::MatrixXd& g,
     const std::vector<int>& degrees, int trials, double noise_std_rad,
-    unsigned seed) {
-  const int n = kIdentifySamples;
+    unsigned seed, const IdentifyRecordSpec& spec = {}) {
+  const int n = spec.samples;
   const int rows = n + 1;
   std::mt19937 random(seed);
   std::normal_distribution<double> normal;
@@ -67,8 +85,7 @@ inline std::vector<std::string> WriteLinearRecords(
   std::vector<std::string> files;
   for (int k = 1; k <= trials; ++k) {
     Eigen::VectorXd u(3 * n);
-    for (int i = 0; i < 3 * n; ++i)
-      u[i] = kIdentifyTorqueStdNm * normal(random);
+    for (int i = 0; i < 3 * n; ++i) u[i] = spec.torque_std_nm * normal(random);
     const Eigen::VectorXd y = g * u + free;
     Eigen::MatrixXd torque = Eigen::MatrixXd::Zero(rows, 3);
     Eigen::MatrixXd angles = Eigen::MatrixXd::Zero(rows, 3);
@@ -84,8 +101,7 @@ inline std::vector<std::string> WriteLinearRecords(
       }
     }
     const std::string path = (dir / ("log_" + std::to_string(k) + ".csv"));
-    WriteIdentifyText(path,
-                      FormatRigLog(kIdentifySamplePeriodS, angles, torque));
+    WriteIdentifyText(path, FormatRigLog(spec.sample_period_s, angles, torque));
     files.push_back(path);
   }
   return files;

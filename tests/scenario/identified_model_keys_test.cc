@@ -86,7 +86,8 @@ TEST_F(IdentifiedModelKeysTest, TheFileIsReadAndItsHashRecordedAndChecked) {
   // The resolved scenario names the file and its hash; read again it is the
   // same scenario, until the file changes.
   const std::string resolved = EmitResolved(s, false);
-  EXPECT_THAT(resolved, HasSubstr("file_sha256: \"" + Sha256Hex(model_text_) + "\""));
+  EXPECT_THAT(resolved,
+              HasSubstr("file_sha256: \"" + Sha256Hex(model_text_) + "\""));
   const std::string again = Write(resolved);
   EXPECT_EQ(LoadScenarioFile(again, testing::BuiltinLaws()).controller_model,
             s.controller_model);
