@@ -19,8 +19,9 @@ void ReadIdentifiedControllerModel(Scenario* scenario, const Checker& checker) {
   const NodeRef file = checker.Ref("controller_model.file");
   const NodeRef sha = checker.Ref("controller_model.file_sha256");
   if (model.source != ModelSource::kIdentified) {
-    if (file.present || sha.present) {
-      checker.Fail(file.present ? file : sha,
+    // An empty value is the default, written out (--set KEY="").
+    if (!model.file.empty() || !model.file_sha256.empty()) {
+      checker.Fail(!model.file.empty() ? file : sha,
                    "expected only with controller_model.source: identified "
                    "(the file of `hbird identify`)");
     }

@@ -13,6 +13,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -24,10 +25,12 @@
 #include "hbird/cli/rig_commands.h"
 #include "hbird/ilc/linear_model.h"
 #include "hbird/output/run_directory.h"
+#include "hbird/scenario/scenario_error.h"
 #include "hbird/scenario/scenario_file.h"
 #include "hbird/trial/campaign.h"
 #include "hbird/trial/campaign_setup.h"
 #include "hbird/trial/lift_rows.h"
+#include "hbird/trial/robust_region.h"
 #include "tests/cli/identify_support.h"
 #include "tests/support/temp_dir.h"
 
@@ -104,10 +107,12 @@ TEST(IdentifyCommandTest, NoiseFreeLinearisedRecordsGiveItsMarkovParameters) {
   EXPECT_EQ(model.num_samples, kIdentifySamples);
   EXPECT_EQ(model.sample_period_s, kIdentifySamplePeriodS);
   ASSERT_EQ(model.blocks.size(), static_cast<std::size_t>(kIdentifySamples));
-  // Block by block against C A^(i + r_j - 1) B, an independent construction.
+  // Block by block against C A^(i + r_j - 1) B, an independent
+  // construction.
   double worst = 0.0, largest = 0.0;
   for (int i = 0; i < kIdentifySamples; ++i) {
-    const Eigen::MatrixXd truth = MarkovParameter(stand.model, i + 1);
+    // MarkovParameter(model, k) = C A^k B; relative degree 1 here.
+    const Eigen::MatrixXd truth = MarkovParameter(stand.model, i);
     worst = std::max(worst, (model.blocks[i] - truth).norm());
     largest = std::max(largest, truth.norm());
   }
@@ -307,6 +312,83 @@ TEST(IdentifyCommandTest, ARunDirectoryIsIdentifiedFromItsTrialFiles) {
   }
   EXPECT_NEAR(file["fit"]["relative_residual"].get<double>(),
               std::sqrt(residual / scale), 1e-9);
+}
+
+// Each refusal is one line naming the file or option and what was
+// expected, exit 1, and nothing is written (an existing -o stays as it was).
+TEST(IdentifyCommandTest, BadRecordsAndOptionsAreOneLineAndWriteNothing) {
+  testing::TemporaryDirectory dir;
+  const LinearisedStand stand =
+      LineariseIdentifyStand(dir.path(), LinearisedStandYaml());
+  const std::vector<std::string> logs = testing::WriteLinearRecords(
+      dir.path(), stand.g, stand.degrees, 3, 0.0, 3);
+  const auto model_file = dir.path() / "model.json";
+  const auto refused = [&](IdentifyOptions options) {
+    std::string err;
+    EXPECT_EQ(RunIdentify(options, nullptr, &err), kExitBadInput);
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_FALSE(std::filesystem::exists(model_file));
+    return err;
+  };
+  IdentifyOptions missing = LogOptions(logs, model_file);
+  missing.sources.push_back((dir.path() / "log_9.csv").string());
+  EXPECT_THAT(refused(missing), HasSubstr("log_9.csv"));
+  EXPECT_THAT(refused(LogOptions({logs[0]}, model_file)),
+              HasSubstr("expected at least 2 trials"));
+  IdentifyOptions no_timing = LogOptions(logs, model_file);
+  no_timing.sample_period_s = 0;
+  EXPECT_THAT(refused(no_timing), HasSubstr("--sample-period-s"));
+  IdentifyOptions too_long = LogOptions(logs, model_file);
+  too_long.samples = kIdentifySamples + 5;
+  EXPECT_THAT(refused(too_long), HasSubstr("log_1.csv"));
+  testing::WriteIdentifyText(dir.path() / "cut.csv",
+                             IdentifyReadBack(logs[1]).substr(0, 300));
+  EXPECT_THAT(refused(LogOptions({logs[0], (dir.path() / "cut.csv").string()},
+                                 model_file)),
+              HasSubstr("cut.csv"));
+  IdentifyOptions same = LogOptions({logs[0], logs[0]}, model_file);
+  EXPECT_THAT(refused(same), HasSubstr("every trial's input equals"));
+  // An existing -o is kept without --overwrite, replaced with it.
+  testing::WriteIdentifyText(model_file, "mine\n");
+  std::string err;
+  EXPECT_EQ(RunIdentify(LogOptions(logs, model_file), nullptr, &err),
+            kExitBadInput);
+  EXPECT_THAT(err, HasSubstr("--overwrite"));
+  EXPECT_EQ(IdentifyReadBack(model_file.string()), "mine\n");
+  IdentifyOptions overwrite = LogOptions(logs, model_file);
+  overwrite.overwrite = true;
+  EXPECT_EQ(RunIdentify(overwrite, nullptr, &err), kExitOk) << err;
+  EXPECT_NO_THROW(ReadIdentifiedModel(model_file.string()));
+}
+
+// Where an identified model is not certified, validate says so and robust
+// refuses in one line.
+TEST(IdentifyCommandTest, RobustRefusesAnIdentifiedModelAndValidateSaysSo) {
+  testing::TemporaryDirectory dir;
+  const LinearisedStand stand =
+      LineariseIdentifyStand(dir.path(), LinearisedStandYaml());
+  const std::vector<std::string> logs = testing::WriteLinearRecords(
+      dir.path(), stand.g, stand.degrees, 7, 0.0, 13);
+  ASSERT_EQ(RunIdentify(LogOptions(logs, dir.path() / "model.json")), kExitOk);
+  const std::string file = (dir.path() / "identified.yaml").string();
+  testing::WriteIdentifyText(
+      file, testing::IdentifyStandYaml(
+                "controller_model: {source: identified, file: model.json}\n"
+                "law: {name: norm-optimal}\n"
+                "uncertainty: {inertia_scale_roll_pitch: [0.8, 1.2], points: "
+                "2}\n"));
+  EXPECT_THROW(
+      ComputeRobustRegion(LoadScenarioFile(file, testing::BuiltinLaws()),
+                          testing::BuiltinLaws()),
+      ScenarioError);
+  ValidateOptions validate;
+  validate.files = {file};
+  std::ostringstream out, err;
+  EXPECT_EQ(ValidateCommand(validate, testing::BuiltinLaws(), out, err),
+            kExitOk)
+      << err.str();
+  EXPECT_THAT(out.str(), HasSubstr("robust: not certified: the controller "
+                                   "model is identified"));
 }
 
 }  // namespace
