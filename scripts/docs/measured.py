@@ -379,13 +379,13 @@ def identify_errors():
     if not (noise_free and noisy and learning):
         sys.exit("measured: identify tests printed no figures:\n" + text)
     lines = ["| records | trials | error of the Markov blocks | "
-             "||G_id - G||_2 / ||G||_2 |", "|---|---|---|---|",
+             "error of the lifted G (2-norm) |", "|---|---|---|---|",
              "| noise-free, PD stand at 4 ms (N = 200), white torque "
-             f"0.01 N m | 7 | {float(noise_free.group(1)):.2g} | |"]
+             f"0.01 N m | 7 | {float(noise_free.group(1)):.2g} | - |"]
     for trials, error, operator in noisy:
         lines.append("| realistic stand at 10 ms (N = 100), its noise, white "
-                     f"torque 0.03 N m | {trials} | {100 * float(error):.2g}% "
-                     f"| {100 * float(operator):.2g}% |")
+                     f"torque 0.03 N m | {trials} | {100 * float(error):.3g}% "
+                     f"| {100 * float(operator):.3g}% |")
     return (stamp("build/tests/hbird_cli_tests "
                   "--gtest_filter='IdentifyCommandTest.*'") +
             "\n".join(lines) + "\n\n"
