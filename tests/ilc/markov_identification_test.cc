@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "hbird/ilc/lifted_model.h"
@@ -99,6 +100,38 @@ TEST(MarkovIdentificationTest, BadRecordsAreRefusedNamingWhy) {
                std::invalid_argument);
   EXPECT_THROW(EstimateMarkovBlocks(two, two, 2, 2, 2, -1.0),
                std::invalid_argument);
+}
+
+// The rank counts the directions the records excite: one difference trial
+// of N samples gives N equations for the 2N unknowns per output, so at most
+// N; three give all 2N. A relative ridge is the absolute one scaled by the
+// mean diagonal of Phi^T Phi, so both give the same estimate.
+TEST(MarkovIdentificationTest, RankConditionAndRelativeRidgeSayWhatWasExcited) {
+  const int n = 40;
+  const Eigen::MatrixXd g =
+      DenseLiftedModel(IdentificationModel(), n, {1, 1}).matrix();
+  const Records two = Record(g, 2, 0.0, 3);
+  const MarkovEstimate under =
+      EstimateMarkovBlocks(two.inputs, two.outputs, 2, 2, n, 1e-9);
+  EXPECT_LE(under.numerical_rank, n);
+  EXPECT_GT(under.numerical_rank, n / 2);
+  EXPECT_GT(under.condition_number, 1e6);
+  const Records four = Record(g, 4, 0.0, 3);
+  const MarkovEstimate full =
+      EstimateMarkovBlocks(four.inputs, four.outputs, 2, 2, n, 0.0);
+  EXPECT_EQ(full.numerical_rank, 2 * n);
+  EXPECT_TRUE(std::isfinite(full.condition_number));
+  ASSERT_EQ(full.relative_residual_per_output.size(), 2u);
+  const MarkovEstimate relative = EstimateMarkovBlocksRelativeRidge(
+      four.inputs, four.outputs, 2, 2, n, 1e-3);
+  const MarkovEstimate absolute = EstimateMarkovBlocks(
+      four.inputs, four.outputs, 2, 2, n, 1e-3 * full.normal_mean_diagonal);
+  EXPECT_DOUBLE_EQ(relative.ridge, absolute.ridge);
+  for (int i = 0; i < n; ++i) {
+    EXPECT_LT((relative.blocks[i] - absolute.blocks[i]).norm(),
+              1e-12 * (1 + absolute.blocks[i].norm()))
+        << i;
+  }
 }
 
 }  // namespace
