@@ -153,6 +153,7 @@ hbird_part_tests(matfile SOURCES
   LIBS hbird_matfile)
 hbird_part_tests(sweep SOURCES
   sweep/sweep_test.cc
+  sweep/sweep_identified_test.cc
   LIBS hbird_sweep)
 
 hbird_part_tests(fit SOURCES
