@@ -43,6 +43,7 @@ hbird_part_tests(laws SOURCES
   laws/plugin_test.cc
   laws/point_to_point_test.cc
   laws/predicted_convergence_test.cc
+  laws/rate_limit_test.cc
   LIBS hbird_laws)
 hbird_part_tests(reference SOURCES
   reference/reference_csv_test.cc
@@ -99,6 +100,7 @@ hbird_part_tests(scenario SOURCES
   scenario/shipped_files_test.cc
   scenario/scenario_file_test.cc
   scenario/uncertainty_keys_test.cc
+  scenario/rate_limit_keys_test.cc
   scenario/scenario_limits_test.cc
   scenario/scenario_schema_test.cc
   scenario/yaml_document_test.cc

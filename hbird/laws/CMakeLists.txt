@@ -6,6 +6,7 @@ add_library(hbird_laws STATIC
   box_constrained_riccati.cc
   constrained_norm_optimal_law.cc
   d_type_law.cc
+  difference_penalty_riccati.cc
   error_feedback_law.cc
   gradient_law.cc
   gradient_optimal_law.cc
@@ -18,6 +19,7 @@ add_library(hbird_laws STATIC
   plugin_law.cc
   plugin_loader.cc
   predicted_convergence.cc
+  rate_limited_admm.cc
   simulated_prediction.cc
   shared_library.cc
 )
@@ -29,6 +31,7 @@ hbird_install_part(laws HEADERS
   box_constrained_riccati.h
   constrained_norm_optimal_law.h
   d_type_law.h
+  difference_penalty_riccati.h
   error_feedback_law.h
   gradient_law.h
   gradient_optimal_law.h
@@ -46,6 +49,7 @@ hbird_install_part(laws HEADERS
   plugin_law.h
   plugin_loader.h
   predicted_convergence.h
+  rate_limited_admm.h
   simulated_prediction.h
   shared_library.h
 )

@@ -58,6 +58,9 @@ class BoxConstrainedRiccatiSolver {
   // f(du) (without the constant e^T Q e): du^T R du + ||G du||_Q^2 -
   // 2 du^T G^T Q e.
   double Cost(const Eigen::VectorXd& error, const Eigen::VectorXd& du) const;
+  // G^T Q (G du) + R du - G^T Q e, half the gradient of f (O(N n^2)).
+  Eigen::VectorXd Gradient(const Eigen::VectorXd& error,
+                           const Eigen::VectorXd& du) const;
 
  private:
   // Primal-dual active-set method (Hintermueller, Ito & Kunisch, SIAM J.
@@ -77,9 +80,6 @@ class BoxConstrainedRiccatiSolver {
   // The minimiser with the held elements of `values` fixed.
   Eigen::VectorXd SolveHeld(const Eigen::VectorXd& error,
                             const Eigen::VectorXd& values) const;
-  // G^T Q (G du) + R du - G^T Q e, half the gradient of f.
-  Eigen::VectorXd Gradient(const Eigen::VectorXd& error,
-                           const Eigen::VectorXd& du) const;
   Eigen::VectorXd ApplyModel(const Eigen::VectorXd& du) const;      // S G du
   Eigen::VectorXd AdjointQ(const Eigen::VectorXd& weighted) const;  // G^T S Q
   double Scale(int sample, int channel) const;
