@@ -153,6 +153,7 @@ hbird_part_tests(matfile SOURCES
   matfile/mat_write_failure_test.cc
   LIBS hbird_matfile)
 hbird_part_tests(sweep SOURCES
+  sweep/sweep_limits_test.cc
   sweep/sweep_test.cc
   LIBS hbird_sweep)
 

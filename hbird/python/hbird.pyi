@@ -53,6 +53,12 @@ class LiftedModel:
     def output_size(self) -> int: ...
     @property
     def relative_degrees(self) -> list[int]: ...
+    # Per input channel, N m: the torque authority about hover for a law
+    # with `uses_input_limits = True`, else -inf / +inf.
+    @property
+    def input_lower(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def input_upper(self) -> npt.NDArray[np.float64]: ...
     # u flat (N m,) or by sample (N, m); the result in the same layout.
     def apply(self, u: npt.ArrayLike) -> npt.NDArray[np.float64]: ...
     def adjoint(self, e: npt.ArrayLike) -> npt.NDArray[np.float64]: ...
@@ -61,7 +67,9 @@ class LiftedModel:
 class Law(Protocol):
     """What run_campaign(law=...) calls: a Python learning law. With a class
     attribute `by_sample = True`, update gets u and e as (N, 3) arrays (one
-    row per sample) and may return either layout."""
+    row per sample) and may return either layout. With `uses_input_limits =
+    True`, reset's model carries the torque authority about hover as
+    input_lower / input_upper."""
     def reset(self, model: LiftedModel) -> Any: ...
     def update(self, u: npt.NDArray[np.float64],
                e: npt.NDArray[np.float64]) -> npt.ArrayLike: ...
@@ -79,6 +87,7 @@ class TrialSeries(TypedDict):
 class CampaignResult(TypedDict):
     law: str
     error_2norm: npt.NDArray[np.float64]     # (K, 3), rad
+    full_error_2norm: npt.NDArray[np.float64]  # (K, 3), rad, unweighted
     error_rms_rad: npt.NDArray[np.float64]   # (K, 3)
     input_2norm: npt.NDArray[np.float64]     # (K,), N m
     law_gain: npt.NDArray[np.float64]        # (K,)

@@ -105,7 +105,7 @@ py::dict ResultDict(const std::string& law_name,
                     const std::vector<TrialRecord>& records,
                     const CampaignResult& result, bool complete) {
   const Eigen::Index k = static_cast<Eigen::Index>(trials.size());
-  Eigen::MatrixXd error_2norm(k, 3), error_rms(k, 3);
+  Eigen::MatrixXd error_2norm(k, 3), error_rms(k, 3), full_error_2norm(k, 3);
   Eigen::VectorXd input_2norm(k), law_gain(k), elapsed(k);
   Eigen::VectorXi saturated(k);
   for (Eigen::Index i = 0; i < k; ++i) {
@@ -113,6 +113,7 @@ py::dict ResultDict(const std::string& law_name,
     for (int c = 0; c < 3; ++c) {
       error_2norm(i, c) = m.error_2norm[c];
       error_rms(i, c) = m.error_rms_rad[c];
+      full_error_2norm(i, c) = m.full_error_2norm[c];
     }
     input_2norm[i] = m.input_2norm;
     law_gain[i] = m.law_gain;
@@ -124,6 +125,9 @@ py::dict ResultDict(const std::string& law_name,
   out["complete"] = complete;        // false: stopped early (see the exception)
   out["error_2norm"] = error_2norm;  // rad, K x 3 (roll, pitch, yaw)
   out["error_rms_rad"] = error_rms;
+  // The unweighted norm over the whole trial (= error_2norm without
+  // `tracking:`; with it, error_2norm is the weighted norm the law learns).
+  out["full_error_2norm"] = full_error_2norm;
   out["input_2norm"] = input_2norm;
   out["law_gain"] = law_gain;
   out["saturated_samples"] = saturated;
@@ -188,6 +192,11 @@ py::dict RunCampaignPy(const PyScenario& s, py::object law, bool time_series) {
     info.name = name;
     info.summary = "a learning law written in Python";
     info.origin = "python";
+    // `uses_input_limits = True`: handed the torque authority about hover as
+    // its model's input_lower / input_upper, as a built-in law that honours
+    // limits is.
+    info.uses_input_limits = py::hasattr(law, "uses_input_limits") &&
+                             py::bool_(law.attr("uses_input_limits"));
     PyObject* object = law.ptr();  // kept alive by the caller's reference
     info.create = [object, pending](const LawConfig&) {
       return std::unique_ptr<LearningLaw>(
@@ -311,6 +320,12 @@ PYBIND11_MODULE(hbird, m) {
       .def_property_readonly("output_size", &LiftedModelHandle::output_size)
       .def_property_readonly("relative_degrees",
                              &LiftedModelHandle::relative_degrees)
+      .def_property_readonly(
+          "input_lower", &LiftedModelHandle::InputLower,
+          "per input channel, N m: the torque limit a law with "
+          "uses_input_limits = True is given (-inf otherwise)")
+      .def_property_readonly("input_upper", &LiftedModelHandle::InputUpper,
+                             "per input channel, N m (+inf without limits)")
       .def("apply", &LiftedModelHandle::ApplyArray, py::arg("u"),
            "G u; u flat (N m,) or by sample (N, m), the result alike")
       .def("adjoint", &LiftedModelHandle::AdjointArray, py::arg("e"),

@@ -10,6 +10,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "hbird/ilc/task_lifted_model.h"
 #include "hbird/laws/plugin_law.h"
 
 namespace py = pybind11;
@@ -92,6 +93,24 @@ py::array LiftedTo(const Eigen::VectorXd& v, int samples, int channels,
 }
 
 }  // namespace
+
+Eigen::VectorXd LiftedModelHandle::InputLower() const {
+  const TaskLiftedModel* task = TaskOf(Get());
+  if (task != nullptr && task->input_lower().size() == num_inputs()) {
+    return task->input_lower();
+  }
+  return Eigen::VectorXd::Constant(num_inputs(),
+                                   -std::numeric_limits<double>::infinity());
+}
+
+Eigen::VectorXd LiftedModelHandle::InputUpper() const {
+  const TaskLiftedModel* task = TaskOf(Get());
+  if (task != nullptr && task->input_upper().size() == num_inputs()) {
+    return task->input_upper();
+  }
+  return Eigen::VectorXd::Constant(num_inputs(),
+                                   std::numeric_limits<double>::infinity());
+}
 
 Eigen::MatrixXd LiftedModelHandle::Dense(double max_bytes) const {
   const LiftedModel& g = Get();

@@ -35,6 +35,11 @@ class LiftedModelHandle {
   int input_size() const { return Get().input_size(); }
   int output_size() const { return Get().output_size(); }
   std::vector<int> relative_degrees() const { return Get().relative_degrees(); }
+  // The task's box per input channel, N m (ilc/task_lifted_model.h): the
+  // torque authority about hover for a law with `uses_input_limits = True`;
+  // -inf / +inf where the law is given none.
+  Eigen::VectorXd InputLower() const;
+  Eigen::VectorXd InputUpper() const;
   // Raise hbird.Error on a size mismatch.
   Eigen::VectorXd Apply(const Eigen::VectorXd& u) const;
   Eigen::VectorXd Adjoint(const Eigen::VectorXd& e) const;

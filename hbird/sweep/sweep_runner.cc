@@ -25,6 +25,7 @@
 #include "hbird/base/text_file.h"
 #include "hbird/ilc/lifted_model.h"
 #include "hbird/ilc/robust_monotone.h"
+#include "hbird/ilc/task_lifted_model.h"
 #include "hbird/laws/law_registry.h"
 #include "hbird/laws/predicted_convergence.h"
 #include "hbird/output/previous_results.h"
@@ -36,6 +37,7 @@
 #include "hbird/sweep/case_files.h"
 #include "hbird/trial/campaign.h"
 #include "hbird/trial/lift_rows.h"
+#include "hbird/trial/tracking_task.h"
 
 namespace hbird {
 namespace {
@@ -56,6 +58,18 @@ LinearPrediction PredictionLaw(const LawRegistry& registry,
   law->Reset(nominal);
   return PlanLinearPrediction(std::move(law), scenario.law.name, nominal,
                               first_error);
+}
+
+// What the prediction's law is reset with: G, or for a law that honours
+// input limits G with the box +-authority, the torque authority about hover
+// of the nominal plant (as the campaign's task, trial/tracking_task.h).
+std::unique_ptr<TaskLiftedModel> LimitsTask(const LawRegistry& registry,
+                                            const Scenario& scenario,
+                                            const Plant& nominal,
+                                            const LiftedModel& g) {
+  if (!LawUsesInputLimits(registry, scenario.law.name)) return nullptr;
+  const Eigen::Vector3d upper = nominal.TorqueAuthority();
+  return std::make_unique<TaskLiftedModel>(g, Eigen::VectorXd(), -upper, upper);
 }
 
 Json Predict(const LawRegistry& registry, const Scenario& scenario,
@@ -87,7 +101,11 @@ Json Predict(const LawRegistry& registry, const Scenario& scenario,
   } else {
     return Json{{"error", "no first trial"}};
   }
-  const LinearPrediction plan = PredictionLaw(registry, scenario, g, e1);
+  const std::unique_ptr<TaskLiftedModel> limits =
+      LimitsTask(registry, scenario, nominal, g);
+  const LinearPrediction plan =
+      PredictionLaw(registry, scenario,
+                    limits ? *limits : static_cast<const LiftedModel&>(g), e1);
   if (plan.law == nullptr) {
     return Json{{"skipped", plan.skipped}, {"e1_measured", from_measurement}};
   }
@@ -185,6 +203,25 @@ Json RunSweepCase(const SweepSpec& spec, const SweepCase& sweep_case,
         static_cast<int>(result.trials.size()) == scenario.trials;
     const double final_ratio = complete ? m.final_ratio : std::nan("");
     out["error_2norm"] = norms_json;
+    // With `tracking:`, error_2norm is the weighted norm the law learns;
+    // the unweighted one over the whole trial is kept beside it.
+    double full_final_ratio = std::nan("");
+    if (scenario.tracking.Active()) {
+      Json full_json = Json::array();
+      for (const TrialMetrics& trial : result.trials) {
+        const auto& f = trial.full_error_2norm;
+        full_json.push_back(JsonNumber<Json>(
+            trial.diverged
+                ? std::nan("")
+                : std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2])));
+      }
+      if (complete && full_json.size() > 0 && full_json.front().is_number() &&
+          full_json.back().is_number()) {
+        full_final_ratio =
+            full_json.back().get<double>() / full_json.front().get<double>();
+      }
+      out["full_error_2norm"] = full_json;
+    }
     out["measured"] = {
         {"diverged", result.diverged},
         {"divergence", result.divergence_message},
@@ -195,6 +232,9 @@ Json RunSweepCase(const SweepSpec& spec, const SweepCase& sweep_case,
         {"monotone", m.monotone && !result.diverged},
         {"trials_to_10_percent", TrialsTo(m.trials_to_10_percent)},
         {"trials_to_1_percent", TrialsTo(m.trials_to_1_percent)}};
+    if (scenario.tracking.Active()) {
+      out["measured"]["full_final_ratio"] = JsonNumber<Json>(full_final_ratio);
+    }
     const int num_samples = static_cast<int>(std::lround(
         scenario.timing.trial_length_s / scenario.timing.sample_period_s));
     out["predicted"] =
@@ -222,8 +262,17 @@ std::string SweepTableCsv(const Json& table) {
   std::string csv = "case";
   for (const std::string& key : keys) csv += "," + CsvText(key);
   if (law_column) csv += ",law_name";
+  // full_final_ratio only for a sweep with `tracking:` (there final_ratio is
+  // of the weighted error and the two differ).
+  bool full_column = false;
+  for (const Json& c : table["cases"]) {
+    full_column = full_column || (c.contains("measured") &&
+                                  c["measured"].contains("full_final_ratio"));
+  }
+  csv += ",diverged,monotone,final_ratio,";
+  if (full_column) csv += "full_final_ratio,";
   csv +=
-      ",diverged,monotone,final_ratio,rate,last_ratio,"
+      "rate,last_ratio,"
       "trials_to_10_percent,trials_to_1_percent,"
       "predicted_final_ratio,predicted_rate,predicted_spectral_radius,"
       "predicted_norm_2,predicted_monotone,certified_monotone,agree,error\n";
@@ -243,13 +292,15 @@ std::string SweepTableCsv(const Json& table) {
     };
     if (law_column) csv += "," + Csv(c["law"]);
     csv += "," + field(m, "diverged") + "," + field(m, "monotone") + "," +
-           field(m, "final_ratio") + "," + field(m, "rate") + "," +
-           field(m, "last_ratio") + "," + trials_to("trials_to_10_percent") +
-           "," + trials_to("trials_to_1_percent") + "," +
-           field(p, "final_ratio") + "," + field(p, "rate") + "," +
-           field(p, "spectral_radius") + "," + field(p, "norm_2") + "," +
-           field(p, "monotone") + "," + field(p, "certified_monotone") + "," +
-           field(c, "agree") + "," + Csv(c["error"]) + "\n";
+           field(m, "final_ratio") + "," +
+           (full_column ? field(m, "full_final_ratio") + "," : "") +
+           field(m, "rate") + "," + field(m, "last_ratio") + "," +
+           trials_to("trials_to_10_percent") + "," +
+           trials_to("trials_to_1_percent") + "," + field(p, "final_ratio") +
+           "," + field(p, "rate") + "," + field(p, "spectral_radius") + "," +
+           field(p, "norm_2") + "," + field(p, "monotone") + "," +
+           field(p, "certified_monotone") + "," + field(c, "agree") + "," +
+           Csv(c["error"]) + "\n";
   }
   return csv;
 }
