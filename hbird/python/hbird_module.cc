@@ -113,7 +113,8 @@ py::dict ResultDict(const std::string& law_name,
     for (int c = 0; c < 3; ++c) {
       error_2norm(i, c) = m.error_2norm[c];
       error_rms(i, c) = m.error_rms_rad[c];
-      full_error_2norm(i, c) = m.full_error_2norm[c];
+      full_error_2norm(i, c) =
+          m.weighted ? m.full_error_2norm[c] : m.error_2norm[c];
     }
     input_2norm[i] = m.input_2norm;
     law_gain[i] = m.law_gain;
