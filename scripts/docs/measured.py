@@ -363,7 +363,36 @@ def fit_parallel():
             "when it ended.\n")
 
 
+def bench_constrained():
+    """The constrained norm-optimal update against the unconstrained Riccati
+    update at N = 1000 x 3, warm and cold, and one Riccati factorisation."""
+    names = ["BM_LawUpdate/norm_optimal_riccati$", "BM_ConstrainedUpdate$",
+             "BM_ConstrainedUpdateCold$", "BM_NormOptimalReset/riccati$"]
+    command, t = bench_medians(names, repetitions=3)
+    base = t["BM_LawUpdate/norm_optimal_riccati"]
+    rows = [("norm-optimal, Riccati (unconstrained)",
+             "BM_LawUpdate/norm_optimal_riccati"),
+            ("constrained, warm (last trial's sides kept)",
+             "BM_ConstrainedUpdate"),
+            ("constrained, cold (the law reset before each call)",
+             "BM_ConstrainedUpdateCold"),
+            ("one Riccati factorisation (norm-optimal Reset)",
+             "BM_NormOptimalReset/riccati")]
+    lines = ["| medians of CPU time | time | ratio to the unconstrained "
+             "update |", "|---|---|---|"]
+    for label, name in rows:
+        lines.append(f"| {label} | {1e3 * t[name]:.0f} us | "
+                     f"{t[name] / base:.1f}x |")
+    load = os.getloadavg()[0]
+    return (stamp("build/hbird_bench --benchmark_filter='" +
+                  "|".join(names) + "' --benchmark_repetitions=3 "
+                  "--benchmark_enable_random_interleaving=true") +
+            "\n".join(lines) + f"\n\nLoad average {load:.1f} when it "
+            "ended (2 cores, shared).\n")
+
+
 GENERATORS = {
+    "bench-constrained": bench_constrained,
     "fit-parallel": fit_parallel,
     "bench-python": bench_python,
     "bench-plugin": bench_plugin,
