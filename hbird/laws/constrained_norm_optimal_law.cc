@@ -196,7 +196,14 @@ Eigen::VectorXd ConstrainedNormOptimalLaw::Update(
     const double curvature = du.dot(constrained_->Gradient(error, du) + linear);
     const double descent = du.dot(linear);
     const double best = curvature > 0.0 ? descent / curvature : 0.0;
-    const double alpha = std::clamp(std::min(best, feasible), 0.0, 1.0);
+    // A u_k outside the limits (an event tightened them; round-off of the
+    // last update aside) has no feasible segment to pull back along:
+    // ADMM's answer stands, within its tolerance.
+    const Eigen::VectorXd slack = rate_upper * (1.0 + 1e-9);
+    const bool start_feasible =
+        Within(input, lower, upper) && Within(input_rate, -slack, slack);
+    const double alpha =
+        start_feasible ? std::clamp(std::min(best, feasible), 0.0, 1.0) : 1.0;
     next = (input + alpha * du).cwiseMax(lower).cwiseMin(upper);
   }
   for (int i = 0; i < next.size(); ++i) {

@@ -208,6 +208,35 @@ TEST_F(RateLimit, NeverLeavesTheLimitsAndTheCostNeverGrows) {
   EXPECT_LT(last_cost, 0.5 * reference_.squaredNorm());
 }
 
+TEST_F(RateLimit, FromAnInputOutsideTheRateItSolvesTheQpBackInside) {
+  // u_k jumps by 3x the rate limit every sample (as after an event that
+  // tightened it): no feasible segment from u_k, ADMM's answer stands.
+  const double limit = Limit();
+  const double rate = RatePerSample();
+  auto law = RateLaw(limit, rate / kRatePeriodS);
+  law->Reset(plant_);
+  const int size = plant_.input_size();
+  Eigen::VectorXd u(size);
+  for (int i = 0; i < size; ++i) u(i) = ((i / 3) % 2 == 0 ? 1.5 : -1.5) * rate;
+  ASSERT_LT(u.cwiseAbs().maxCoeff(), limit);
+  const Eigen::VectorXd e = reference_ - plant_.Apply(u);
+  const Eigen::VectorXd next = law->Update(u, e);
+  EXPECT_LE(next.cwiseAbs().maxCoeff(), limit);
+  EXPECT_LE((d_ * next).cwiseAbs().maxCoeff(), rate * (1 + 1e-6));
+  Eigen::MatrixXd h = g_.transpose() * g_;
+  h.diagonal().array() += kRateR;
+  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(size, size);
+  Eigen::MatrixXd a(4 * size, size);
+  a << identity, -identity, d_, -d_;
+  Eigen::VectorXd c(4 * size);
+  c << Eigen::VectorXd::Constant(size, limit) - u,
+      Eigen::VectorXd::Constant(size, limit) + u,
+      Eigen::VectorXd::Constant(size, rate) - d_ * u,
+      Eigen::VectorXd::Constant(size, rate) + d_ * u;
+  const Eigen::VectorXd du = DenseInequalityQp(h, g_.transpose() * e, a, c);
+  EXPECT_LT((next - (u + du)).norm(), 1e-6 * (u + du).norm());
+}
+
 TEST_F(RateLimit, WideOpenRateGivesTheBoxLawBitForBit) {
   const double limit = Limit();
   auto open = RateLaw(limit, 1e9);
