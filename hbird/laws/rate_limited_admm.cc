@@ -14,6 +14,11 @@ constexpr double kRelaxation = 1.6;  // over-relaxation (OSQP's default)
 // Adapt sigma when the primal and dual residuals are this far apart.
 constexpr double kAdaptRatio = 5.0;
 constexpr int kAdaptEvery = 25;  // each adaptation refactorises
+// The first penalty's scale: a tenth took 690 iterations on the cold first
+// update of tests/laws/rate_limit_test.cc where 1 took 6065 (and the rate-
+// limited authority_120 campaign 2.6 s of CPU against 6.1 s); 0.03 was no
+// better there.
+constexpr double kFirstPenaltyScale = 0.1;
 
 double InfNorm(const Eigen::VectorXd& v) {
   return v.size() == 0 ? 0.0 : v.cwiseAbs().maxCoeff();
@@ -78,16 +83,17 @@ Eigen::VectorXd RateLimitedAdmm::Solve(const Eigen::VectorXd& error,
   last_iterations_ = 0;
   last_factorisations_ = 0;
   last_converged_ = false;
-  // First penalty: the geometric mean of the smallest and largest curvature
-  // of f along a unit input (r, and r + ||G||^2 q estimated by one
-  // gradient), adapted below.
+  // First penalty: a tenth of the geometric mean of the smallest and the
+  // mean curvature of f (r, and the Rayleigh quotient of a ones input by
+  // one gradient), adapted below.
   if (inner_ == nullptr) {
     const Eigen::VectorXd probe = Eigen::VectorXd::Ones(size);
     const double curvature =
         (cost_->Gradient(Eigen::VectorXd::Zero(error.size()), probe))
             .dot(probe) /
         size;
-    Factorise(std::sqrt(r_.minCoeff() * std::max(curvature, r_.minCoeff())));
+    Factorise(kFirstPenaltyScale *
+              std::sqrt(r_.minCoeff() * std::max(curvature, r_.minCoeff())));
   }
   if (box_multiplier_.size() != size) {
     box_multiplier_ = Eigen::VectorXd::Zero(size);
