@@ -43,6 +43,7 @@ hbird_part_tests(laws SOURCES
   laws/plugin_test.cc
   laws/point_to_point_test.cc
   laws/predicted_convergence_test.cc
+  laws/rate_limit_test.cc
   LIBS hbird_laws)
 hbird_part_tests(reference SOURCES
   reference/reference_csv_test.cc
@@ -100,6 +101,7 @@ hbird_part_tests(scenario SOURCES
   scenario/scenario_file_test.cc
   scenario/uncertainty_keys_test.cc
   scenario/identified_model_keys_test.cc
+  scenario/rate_limit_keys_test.cc
   scenario/scenario_limits_test.cc
   scenario/scenario_schema_test.cc
   scenario/yaml_document_test.cc
@@ -152,6 +154,7 @@ hbird_part_tests(matfile SOURCES
   matfile/mat_write_failure_test.cc
   LIBS hbird_matfile)
 hbird_part_tests(sweep SOURCES
+  sweep/sweep_limits_test.cc
   sweep/sweep_test.cc
   sweep/sweep_identified_test.cc
   LIBS hbird_sweep)
