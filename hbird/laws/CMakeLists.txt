@@ -18,6 +18,7 @@ add_library(hbird_laws STATIC
   plugin_law.cc
   plugin_loader.cc
   predicted_convergence.cc
+  riccati_recursion.cc
   simulated_prediction.cc
   shared_library.cc
 )
@@ -46,6 +47,7 @@ hbird_install_part(laws HEADERS
   plugin_law.h
   plugin_loader.h
   predicted_convergence.h
+  riccati_recursion.h
   simulated_prediction.h
   shared_library.h
 )

@@ -32,68 +32,34 @@ BoxConstrainedRiccatiSolver::BoxConstrainedRiccatiSolver(
     const Eigen::VectorXd& r, Eigen::VectorXd output_scale)
     : model_(model),
       num_samples_(num_samples),
-      relative_degrees_(std::move(relative_degrees)),
-      q_(q),
-      r_(r),
-      output_scale_(std::move(output_scale)) {
+      outputs_(model.c, num_samples, std::move(relative_degrees), q,
+               std::move(output_scale)),
+      r_(r) {
   CheckDimensions(model_);
   const int m = model_.num_inputs();
   const int p = model_.num_outputs();
-  if (num_samples_ < 1 || static_cast<int>(relative_degrees_.size()) != p ||
-      q_.size() != p || r_.size() != m) {
+  if (num_samples_ < 1 ||
+      static_cast<int>(outputs_.relative_degrees().size()) != p ||
+      q.size() != p || r_.size() != m) {
     throw std::invalid_argument(
         "constrained norm-optimal: need N >= 1 and one relative degree and q "
         "per output, one r per input");
   }
-  if (!(q_.minCoeff() > 0.0) || !(r_.minCoeff() > 0.0)) {
+  if (!(q.minCoeff() > 0.0) || !(r_.minCoeff() > 0.0)) {
     throw std::invalid_argument(
         "constrained norm-optimal: q and r must be > 0");
   }
-  if (output_scale_.size() != 0 && output_scale_.size() != num_samples_ * p) {
+  const Eigen::VectorXd& scale = outputs_.output_scale();
+  if (scale.size() != 0 && scale.size() != num_samples_ * p) {
     throw std::invalid_argument(
         "constrained norm-optimal: output scale needs N p elements");
   }
-  last_time_ =
-      num_samples_ - 1 +
-      *std::max_element(relative_degrees_.begin(), relative_degrees_.end());
   cost_next_.resize(num_samples_);
-  feedback_.resize(num_samples_);
-  feedforward_.resize(num_samples_);
-  closed_loop_transposed_.resize(num_samples_);
-}
-
-double BoxConstrainedRiccatiSolver::Scale(int sample, int channel) const {
-  return output_scale_.size() == 0
-             ? 1.0
-             : output_scale_(sample * model_.num_outputs() + channel);
-}
-
-void BoxConstrainedRiccatiSolver::AddMeasuredWeight(
-    int time, Eigen::MatrixXd* weight) const {
-  for (int c = 0; c < model_.num_outputs(); ++c) {
-    const int sample = time - relative_degrees_[c];
-    if (sample < 0 || sample >= num_samples_) continue;
-    const double s = Scale(sample, c);
-    if (s == 0.0) continue;
-    *weight += (q_(c) * s * s) * model_.c.row(c).transpose() * model_.c.row(c);
-  }
-}
-
-void BoxConstrainedRiccatiSolver::AddMeasuredTerm(
-    int time, const Eigen::VectorXd& error, Eigen::VectorXd* costate) const {
-  const int p = model_.num_outputs();
-  for (int c = 0; c < p; ++c) {
-    const int sample = time - relative_degrees_[c];
-    if (sample < 0 || sample >= num_samples_) continue;
-    *costate += (q_(c) * Scale(sample, c) * error(sample * p + c)) *
-                model_.c.row(c).transpose();
-  }
+  gains_.resize(num_samples_);
 }
 
 void BoxConstrainedRiccatiSolver::Factorise(const std::vector<char>& held) {
   const int m = model_.num_inputs();
-  const Eigen::MatrixXd& a = model_.a;
-  const Eigen::MatrixXd& b = model_.b;
   // Times after the latest changed input keep their recursion: P(t) depends
   // only on what comes later.
   int start = num_samples_ - 1;
@@ -110,34 +76,22 @@ void BoxConstrainedRiccatiSolver::Factorise(const std::vector<char>& held) {
     cost = cost_next_[start];
   } else {
     cost = Eigen::MatrixXd::Zero(model_.num_states(), model_.num_states());
-    AddMeasuredWeight(last_time_, &cost);
-    for (int t = last_time_ - 1; t >= num_samples_; --t) {
-      const Eigen::MatrixXd propagated = a.transpose() * cost * a;
-      cost = 0.5 * (propagated + propagated.transpose());
-      AddMeasuredWeight(t, &cost);
+    outputs_.AddWeight(outputs_.last_time(), &cost);
+    for (int t = outputs_.last_time() - 1; t >= num_samples_; --t) {
+      cost = RiccatiStepWithoutInput(model_.a, cost);
+      outputs_.AddWeight(t, &cost);
     }
   }
   ++last_factorisations_;
   for (int t = start; t >= 0; --t) {
     cost_next_[t] = cost;
-    Eigen::MatrixXd free_b = b;
+    Eigen::MatrixXd free_b = model_.b;
     for (int i = 0; i < m; ++i) {
       if (held[t * m + i]) free_b.col(i).setZero();
     }
-    Eigen::MatrixXd s = free_b.transpose() * cost * free_b;
-    s.diagonal() += r_;
-    const Eigen::LLT<Eigen::MatrixXd> s_factor(s);
-    if (s_factor.info() != Eigen::Success) {
-      throw std::runtime_error(
-          "constrained norm-optimal: R + B^T P B is not positive definite");
-    }
-    feedback_[t] = s_factor.solve(free_b.transpose() * cost * a);
-    feedforward_[t] = s_factor.solve(free_b.transpose());
-    const Eigen::MatrixXd closed_loop = a - free_b * feedback_[t];
-    closed_loop_transposed_[t] = closed_loop.transpose();
-    const Eigen::MatrixXd propagated = a.transpose() * cost * closed_loop;
-    cost = 0.5 * (propagated + propagated.transpose());
-    AddMeasuredWeight(t, &cost);
+    cost = RiccatiInputStep(model_.a, free_b, r_, cost,
+                            "constrained norm-optimal", &gains_[t]);
+    outputs_.AddWeight(t, &cost);
   }
   held_ = held;
   factorised_ = true;
@@ -149,26 +103,26 @@ Eigen::VectorXd BoxConstrainedRiccatiSolver::SolveHeld(
   // Backward costate; a held input is a known forcing B_H c(t) of the state.
   Eigen::MatrixXd feedforward_terms(m, num_samples_);
   Eigen::VectorXd costate = Eigen::VectorXd::Zero(model_.num_states());
-  AddMeasuredTerm(last_time_, error, &costate);
+  outputs_.AddTerm(outputs_.last_time(), error, &costate);
   Eigen::VectorXd forcing_input(m);
-  for (int t = last_time_ - 1; t >= 0; --t) {
+  for (int t = outputs_.last_time() - 1; t >= 0; --t) {
     if (t < num_samples_) {
       for (int i = 0; i < m; ++i) {
         forcing_input(i) = held_[t * m + i] ? values(t * m + i) : 0.0;
       }
       const Eigen::VectorXd shifted =
           costate - cost_next_[t] * (model_.b * forcing_input);
-      feedforward_terms.col(t) = feedforward_[t] * shifted;
-      costate = closed_loop_transposed_[t] * shifted;
+      feedforward_terms.col(t) = gains_[t].feedforward * shifted;
+      costate = gains_[t].closed_loop_transposed * shifted;
     } else {
       costate = model_.a.transpose() * costate;
     }
-    AddMeasuredTerm(t, error, &costate);
+    outputs_.AddTerm(t, error, &costate);
   }
   Eigen::VectorXd step(num_samples_ * m);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(model_.num_states());
   for (int t = 0; t < num_samples_; ++t) {
-    Eigen::VectorXd du = feedforward_terms.col(t) - feedback_[t] * x;
+    Eigen::VectorXd du = feedforward_terms.col(t) - gains_[t].feedback * x;
     for (int i = 0; i < m; ++i) {
       if (held_[t * m + i]) du(i) = values(t * m + i);
     }
@@ -184,11 +138,11 @@ Eigen::VectorXd BoxConstrainedRiccatiSolver::ApplyModel(
   const int p = model_.num_outputs();
   Eigen::VectorXd y = Eigen::VectorXd::Zero(num_samples_ * p);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(model_.num_states());
-  for (int t = 0; t <= last_time_; ++t) {
+  for (int t = 0; t <= outputs_.last_time(); ++t) {
     for (int c = 0; c < p; ++c) {
-      const int sample = t - relative_degrees_[c];
+      const int sample = t - outputs_.relative_degrees()[c];
       if (sample >= 0 && sample < num_samples_) {
-        y(sample * p + c) = Scale(sample, c) * model_.c.row(c).dot(x);
+        y(sample * p + c) = outputs_.Scale(sample, c) * model_.c.row(c).dot(x);
       }
     }
     x = t < num_samples_
@@ -204,12 +158,12 @@ Eigen::VectorXd BoxConstrainedRiccatiSolver::AdjointQ(
   Eigen::VectorXd out(num_samples_ * m);
   Eigen::VectorXd costate = Eigen::VectorXd::Zero(model_.num_states());
   // lambda(t) = A^T lambda(t+1) + measured term; input t sees lambda(t+1).
-  AddMeasuredTerm(last_time_, weighted, &costate);
-  for (int t = last_time_ - 1; t >= 0; --t) {
+  outputs_.AddTerm(outputs_.last_time(), weighted, &costate);
+  for (int t = outputs_.last_time() - 1; t >= 0; --t) {
     if (t < num_samples_)
       out.segment(t * m, m) = model_.b.transpose() * costate;
     costate = model_.a.transpose() * costate;
-    AddMeasuredTerm(t, weighted, &costate);
+    outputs_.AddTerm(t, weighted, &costate);
   }
   return out;
 }
@@ -226,7 +180,7 @@ double BoxConstrainedRiccatiSolver::Cost(const Eigen::VectorXd& error,
   const Eigen::VectorXd residual = error - ApplyModel(du);
   double cost = 0.0;
   for (int i = 0; i < residual.size(); ++i) {
-    cost += q_(i % p) * residual(i) * residual(i);
+    cost += outputs_.q()(i % p) * residual(i) * residual(i);
   }
   const Eigen::VectorXd r_lifted = r_.replicate(num_samples_, 1);
   return cost + du.dot(r_lifted.cwiseProduct(du));

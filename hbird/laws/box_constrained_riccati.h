@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "hbird/ilc/linear_model.h"
+#include "hbird/laws/riccati_recursion.h"
 
 namespace hbird {
 
@@ -82,28 +83,18 @@ class BoxConstrainedRiccatiSolver {
                            const Eigen::VectorXd& du) const;
   Eigen::VectorXd ApplyModel(const Eigen::VectorXd& du) const;      // S G du
   Eigen::VectorXd AdjointQ(const Eigen::VectorXd& weighted) const;  // G^T S Q
-  double Scale(int sample, int channel) const;
-  void AddMeasuredWeight(int time, Eigen::MatrixXd* weight) const;
-  void AddMeasuredTerm(int time, const Eigen::VectorXd& error,
-                       Eigen::VectorXd* costate) const;
 
   DiscreteLinearModel model_;
   int num_samples_;
-  int last_time_;
-  std::vector<int> relative_degrees_;
-  Eigen::VectorXd q_;
+  MeasuredOutputWeights outputs_;
   Eigen::VectorXd r_;
-  Eigen::VectorXd output_scale_;
-  // Per input time t: the held pattern, P(t+1), K_t, S_t^{-1} B_F^T and
-  // (A - B_F K_t)^T of the last factorisation.
+  // Of the last factorisation: the held pattern and, per input time t,
+  // P(t+1) and the gains (of B_F: B with the held inputs' columns zero).
   std::vector<char> held_;
   bool factorised_ = false;
   std::vector<signed char> side_;  // the last active-set solve's sides
   std::vector<Eigen::MatrixXd> cost_next_;
-  std::vector<Eigen::MatrixXd> feedback_;
-  std::vector<Eigen::MatrixXd> feedforward_;
-  std::vector<Eigen::MatrixXd> closed_loop_transposed_;
-  std::vector<Eigen::MatrixXd> cost_at_;  // P(t) for t = 0..N (N: after inputs)
+  std::vector<RiccatiGains> gains_;
   int last_iterations_ = 0;
   int last_factorisations_ = 0;
 };

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "hbird/ilc/linear_model.h"
+#include "hbird/laws/riccati_recursion.h"
 
 namespace hbird {
 
@@ -35,21 +36,10 @@ class NormOptimalRiccatiSolver {
   Eigen::VectorXd Solve(const Eigen::VectorXd& error) const;
 
  private:
-  // Adds sum_c q_c C_c^T e_c(time - r_c) over the channels measured at `time`.
-  void AddMeasuredTerm(int time, const Eigen::VectorXd& error,
-                       Eigen::VectorXd* costate) const;
-
   DiscreteLinearModel model_;
   int num_samples_;
-  int last_time_;  // N - 1 + max r: the last time any output is measured
-  std::vector<int> relative_degrees_;
-  Eigen::VectorXd q_;
-  Eigen::VectorXd output_scale_;  // empty: all ones
-  // Per input time t < N: du(t) = -feedback[t] x(t) + feedforward[t] g(t+1).
-  std::vector<Eigen::MatrixXd> feedback_;
-  std::vector<Eigen::MatrixXd> feedforward_;
-  // (A - B K_t)^T, the costate transition while inputs act.
-  std::vector<Eigen::MatrixXd> closed_loop_transposed_;
+  MeasuredOutputWeights outputs_;
+  std::vector<RiccatiGains> gains_;  // per input time t < N
 };
 
 }  // namespace hbird

@@ -16,6 +16,7 @@
 #include "hbird/laws/gradient_law.h"
 #include "hbird/laws/law_registry.h"
 #include "hbird/laws/norm_optimal_riccati.h"
+#include "tests/support/mixed_degree_model.h"
 
 namespace hbird {
 namespace {
@@ -405,25 +406,6 @@ TEST(NormOptimalVaryingWeightTest, RejectsAFractionalTrialCount) {
   }
 }
 
-// x0 <- x1 <- x2 chain plus a direct input: outputs of degrees 1, 2, 3.
-DiscreteLinearModel MixedDegreeModel() {
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(4, 4);
-  a(0, 1) = 1;
-  a(1, 2) = 1;
-  a.diagonal() << 0.9, 0.8, 0.95, 0.7;
-  a(3, 0) = 0.3;
-  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(4, 3);
-  b(2, 0) = 1;
-  b(2, 1) = -0.6;
-  b(3, 2) = 1;
-  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(3, 4);
-  c(0, 2) = 1;
-  c(0, 3) = 0.5;
-  c(1, 1) = 1;
-  c(2, 0) = 1;
-  return DiscreteLinearModel{a, b, c, 0.01};
-}
-
 // Riccati solver and the law's dense path against the normal equations
 // solved independently, for the true degrees and for over-estimated ones
 // (which put non-zero blocks above the block diagonal of G).
@@ -431,7 +413,7 @@ class NormOptimalMimoTest : public ::testing::TestWithParam<std::vector<int>> {
 };
 
 TEST_P(NormOptimalMimoTest, RiccatiAndDenseMatchNormalEquations) {
-  const DiscreteLinearModel model = MixedDegreeModel();
+  const DiscreteLinearModel model = testing::MixedDegreeModel();
   ASSERT_EQ(RelativeDegrees(model), (std::vector<int>{1, 2, 3}));
   const std::vector<int> degrees = GetParam();
   const int samples = 60;

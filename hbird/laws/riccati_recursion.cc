@@ -1,0 +1,74 @@
+#include "hbird/laws/riccati_recursion.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace hbird {
+
+MeasuredOutputWeights::MeasuredOutputWeights(const Eigen::MatrixXd& c,
+                                             int num_samples,
+                                             std::vector<int> relative_degrees,
+                                             Eigen::VectorXd q,
+                                             Eigen::VectorXd output_scale)
+    : c_(c),
+      num_samples_(num_samples),
+      relative_degrees_(std::move(relative_degrees)),
+      q_(std::move(q)),
+      output_scale_(std::move(output_scale)) {
+  last_time_ =
+      num_samples_ - 1 +
+      (relative_degrees_.empty() ? 0
+                                 : *std::max_element(relative_degrees_.begin(),
+                                                     relative_degrees_.end()));
+}
+
+void MeasuredOutputWeights::AddWeight(int time, Eigen::MatrixXd* weight) const {
+  for (int c = 0; c < static_cast<int>(relative_degrees_.size()); ++c) {
+    const int sample = time - relative_degrees_[c];
+    if (sample < 0 || sample >= num_samples_) continue;
+    const double s = Scale(sample, c);
+    if (s == 0.0) continue;  // a free sample adds nothing
+    *weight += (q_(c) * s * s) * c_.row(c).transpose() * c_.row(c);
+  }
+}
+
+void MeasuredOutputWeights::AddTerm(int time, const Eigen::VectorXd& error,
+                                    Eigen::VectorXd* costate) const {
+  const int p = static_cast<int>(relative_degrees_.size());
+  for (int c = 0; c < p; ++c) {
+    const int sample = time - relative_degrees_[c];
+    if (sample < 0 || sample >= num_samples_) continue;
+    *costate += (q_(c) * Scale(sample, c) * error(sample * p + c)) *
+                c_.row(c).transpose();
+  }
+}
+
+Eigen::MatrixXd RiccatiInputStep(const Eigen::MatrixXd& a,
+                                 const Eigen::MatrixXd& b,
+                                 const Eigen::VectorXd& r,
+                                 const Eigen::MatrixXd& cost_next,
+                                 std::string_view who, RiccatiGains* gains) {
+  Eigen::MatrixXd s = b.transpose() * cost_next * b;
+  s.diagonal() += r;
+  const Eigen::LLT<Eigen::MatrixXd> s_factor(s);
+  if (s_factor.info() != Eigen::Success) {
+    throw std::runtime_error(std::string(who) +
+                             ": R + B^T P B is not positive definite");
+  }
+  gains->feedback = s_factor.solve(b.transpose() * cost_next * a);
+  gains->feedforward = s_factor.solve(b.transpose());
+  const Eigen::MatrixXd closed_loop = a - b * gains->feedback;
+  gains->closed_loop_transposed = closed_loop.transpose();
+  const Eigen::MatrixXd propagated = a.transpose() * cost_next * closed_loop;
+  return 0.5 * (propagated + propagated.transpose());
+}
+
+Eigen::MatrixXd RiccatiStepWithoutInput(const Eigen::MatrixXd& a,
+                                        const Eigen::MatrixXd& cost_next) {
+  const Eigen::MatrixXd propagated = a.transpose() * cost_next * a;
+  return 0.5 * (propagated + propagated.transpose());
+}
+
+}  // namespace hbird
