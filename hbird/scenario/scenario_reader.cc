@@ -301,29 +301,23 @@ class ReadArchive {
     const NodeRef ref = Lookup(list.name);
     list.value->clear();
     if (!ref.present || ref.node.IsNull()) return;
-    if (!ref.node.IsSequence()) {
-      checker_->Fail(
-          ref, "expected a list of disturbances, got " + Describe(ref.node));
-    }
-    for (std::size_t i = 0; i < ref.node.size(); ++i) {
-      const NodeRef element{true, ref.node[i], ref.node,
-                            fmt::format("{}[{}]", ref.path, i)};
-      if (!element.node.IsMap()) {
-        checker_->Fail(element, "expected a map with a 'type', got " +
-                                    Describe(element.node));
-      }
-      const YAML::Node type = element.node["type"];
-      if (!type.IsDefined()) {
-        checker_->Fail(element, fmt::format("missing key 'type' (one of {})",
-                                            JoinNames(DisturbanceTypeNames())));
-      }
-      DisturbanceSettings settings;
-      Read(*checker_,
-           NodeRef{true, type, element.node, JoinPath(element.path, "type")},
-           NameChoiceRule{&DisturbanceTypeNames}, &settings.type);
-      ReadSection(element, &settings, DisturbanceKeys(settings.type));
-      list.value->push_back(std::move(settings));
-    }
+    ForEachMap(
+        ref, "a list of disturbances", "a map with a 'type'",
+        [&](const NodeRef& element, std::size_t) {
+          const YAML::Node type = element.node["type"];
+          if (!type.IsDefined()) {
+            checker_->Fail(element,
+                           fmt::format("missing key 'type' (one of {})",
+                                       JoinNames(DisturbanceTypeNames())));
+          }
+          DisturbanceSettings settings;
+          Read(
+              *checker_,
+              NodeRef{true, type, element.node, JoinPath(element.path, "type")},
+              NameChoiceRule{&DisturbanceTypeNames}, &settings.type);
+          ReadSection(element, &settings, DisturbanceKeys(settings.type));
+          list.value->push_back(std::move(settings));
+        });
   }
 
   // A map (one term) or a list of maps (their sum).
@@ -336,21 +330,11 @@ class ReadArchive {
       DropZeroTerms(channel.value);
       return;
     }
-    if (!ref.node.IsSequence()) {
-      checker_->Fail(ref,
-                     "expected a reference term (a map with a 'type') "
-                     "or a list of them, got " +
-                         Describe(ref.node));
-    }
-    for (std::size_t i = 0; i < ref.node.size(); ++i) {
-      const NodeRef element{true, ref.node[i], ref.node,
-                            fmt::format("{}[{}]", ref.path, i)};
-      if (!element.node.IsMap()) {
-        checker_->Fail(element, "expected a map with a 'type', got " +
-                                    Describe(element.node));
-      }
-      channel.value->terms.push_back(ReadTerm(element, channel.name));
-    }
+    ForEachMap(
+        ref, "a reference term (a map with a 'type') or a list of them",
+        "a map with a 'type'", [&](const NodeRef& element, std::size_t) {
+          channel.value->terms.push_back(ReadTerm(element, channel.name));
+        });
     DropZeroTerms(channel.value);
   }
 
@@ -370,27 +354,20 @@ class ReadArchive {
     list.value->clear();
     if (!ref.present || ref.node.IsNull()) return;
     const std::vector<std::string> keys = KeyNames<T>();
-    if (!ref.node.IsSequence()) {
-      checker_->Fail(ref, fmt::format("expected a list of maps with {}, got {}",
-                                      JoinNames(keys), Describe(ref.node)));
-    }
-    for (std::size_t i = 0; i < ref.node.size(); ++i) {
-      const NodeRef element{true, ref.node[i], ref.node,
-                            fmt::format("{}[{}]", ref.path, i)};
-      if (!element.node.IsMap()) {
-        checker_->Fail(element,
-                       fmt::format("expected a map with {}, got {}",
-                                   JoinNames(keys), Describe(element.node)));
-      }
-      for (const char* required : RequiredKeys(static_cast<T*>(nullptr))) {
-        if (!element.node[required].IsDefined()) {
-          checker_->Fail(element, fmt::format("missing key '{}'", required));
-        }
-      }
-      T value;
-      ReadSection(element, &value, keys);
-      list.value->push_back(std::move(value));
-    }
+    ForEachMap(
+        ref, "a list of maps with " + JoinNames(keys),
+        "a map with " + JoinNames(keys),
+        [&](const NodeRef& element, std::size_t) {
+          for (const char* required : RequiredKeys(static_cast<T*>(nullptr))) {
+            if (!element.node[required].IsDefined()) {
+              checker_->Fail(element,
+                             fmt::format("missing key '{}'", required));
+            }
+          }
+          T value;
+          ReadSection(element, &value, keys);
+          list.value->push_back(std::move(value));
+        });
   }
   static std::vector<const char*> RequiredKeys(TrackingPoint*) {
     return {"t_s"};
@@ -403,44 +380,36 @@ class ReadArchive {
     const NodeRef ref = Lookup(list.name);
     list.value->clear();
     if (!ref.present || ref.node.IsNull()) return;
-    if (!ref.node.IsSequence()) {
-      checker_->Fail(ref,
-                     "expected a list of events (maps with from_trial "
-                     "and set), got " +
-                         Describe(ref.node));
-    }
-    for (std::size_t i = 0; i < ref.node.size(); ++i) {
-      const NodeRef element{true, ref.node[i], ref.node,
-                            fmt::format("{}[{}]", ref.path, i)};
-      if (!element.node.IsMap()) {
-        checker_->Fail(element, "expected a map with from_trial and set, got " +
-                                    Describe(element.node));
-      }
-      EventSettings event;
-      ReadSection(element, &event, KeyNames<EventSettings>());
-      if (event.name.empty()) event.name = fmt::format("event {}", i + 1);
-      const int trials = scenario_->trials;
-      if (event.from_trial > trials) {
-        checker_->Fail(
-            checker_->Ref(JoinPath(element.path, "from_trial")),
-            fmt::format("expected a trial in [1, trials = {}], got {}", trials,
-                        event.from_trial));
-      }
-      if (event.to_trial != 0 &&
-          (event.to_trial < event.from_trial || event.to_trial > trials)) {
-        checker_->Fail(
-            checker_->Ref(JoinPath(element.path, "to_trial")),
-            fmt::format("expected 0 (to the end) or a trial in [from_trial = "
-                        "{}, trials = {}], got {}",
-                        event.from_trial, trials, event.to_trial));
-      }
-      if (event.set.empty() && !event.reset_law) {
-        checker_->Fail(element,
-                       "an event must set a key or reset the law "
-                       "(it has neither set nor reset_law: true)");
-      }
-      list.value->push_back(std::move(event));
-    }
+    ForEachMap(
+        ref, "a list of events (maps with from_trial and set)",
+        "a map with from_trial and set",
+        [&](const NodeRef& element, std::size_t i) {
+          EventSettings event;
+          ReadSection(element, &event, KeyNames<EventSettings>());
+          if (event.name.empty()) event.name = fmt::format("event {}", i + 1);
+          const int trials = scenario_->trials;
+          if (event.from_trial > trials) {
+            checker_->Fail(
+                checker_->Ref(JoinPath(element.path, "from_trial")),
+                fmt::format("expected a trial in [1, trials = {}], got {}",
+                            trials, event.from_trial));
+          }
+          if (event.to_trial != 0 &&
+              (event.to_trial < event.from_trial || event.to_trial > trials)) {
+            checker_->Fail(
+                checker_->Ref(JoinPath(element.path, "to_trial")),
+                fmt::format(
+                    "expected 0 (to the end) or a trial in [from_trial = "
+                    "{}, trials = {}], got {}",
+                    event.from_trial, trials, event.to_trial));
+          }
+          if (event.set.empty() && !event.reset_law) {
+            checker_->Fail(element,
+                           "an event must set a key or reset the law "
+                           "(it has neither set nor reset_law: true)");
+          }
+          list.value->push_back(std::move(event));
+        });
   }
 
   void Visit(const IgnoredSpec& ignored) { Lookup(ignored.name); }
@@ -451,6 +420,26 @@ class ReadArchive {
   }
 
  private:
+  // Calls `read(element, i)` for each element of the list `ref`, each
+  // checked to be a map; `list` and `map` say what was expected.
+  template <typename ReadElement>
+  void ForEachMap(const NodeRef& ref, const std::string& list,
+                  const std::string& map, ReadElement read) {
+    if (!ref.node.IsSequence()) {
+      checker_->Fail(
+          ref, fmt::format("expected {}, got {}", list, Describe(ref.node)));
+    }
+    for (std::size_t i = 0; i < ref.node.size(); ++i) {
+      const NodeRef element{true, ref.node[i], ref.node,
+                            fmt::format("{}[{}]", ref.path, i)};
+      if (!element.node.IsMap()) {
+        checker_->Fail(element, fmt::format("expected {}, got {}", map,
+                                            Describe(element.node)));
+      }
+      read(element, i);
+    }
+  }
+
   NodeRef Lookup(std::string_view name) {
     NodeRef ref = map_->Get(std::string(name));
     checker_->Record(ref);
