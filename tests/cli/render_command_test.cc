@@ -21,6 +21,7 @@
 #include "hbird/plots/png_check.h"
 #include "hbird/scenario/scenario_file.h"
 #include "tests/support/render_test_support.h"
+#include "tests/support/synthetic_run.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/test_support.h"
 
@@ -34,27 +35,14 @@ namespace fs = std::filesystem;
 class RenderCommandTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    unsetenv("DISPLAY");
-    const std::string yaml = fmt::format(
-        "name: paper_gilc_test\ntrials: 3\n"
-        "plant: {{model_file: {}}}\n"
-        "timing: {{trial_length_s: 0.5}}\n"
-        "render: {{width_px: 96, height_px: 64}}\n",
-        testing::ShippedModelPath());
-    scenario_ = ParseScenario(yaml, (root_ / "s.yaml").string(),
-                              testing::BuiltinLaws());
     run_ = (root_ / "run").string();
-    RunWriter writer(scenario_, run_);
-    for (int k = 1; k <= 3; ++k) {
-      const TrialRecord record =
-          testing::SyntheticTrial(0.5, 0.01, 0.1 / k, 0.2, k);
-      TrialMetrics metrics;
-      metrics.trial = k;
-      metrics.error_2norm = {1.0 / k, 0.5 / k, 0.0};
-      metrics.input_2norm = 0.01 * k;
-      writer.AddTrial(record, metrics);
-    }
-    writer.Finish(CampaignResult{}, 1.0);
+    scenario_ = testing::WriteSyntheticRun(
+        root_, run_,
+        {.name = "paper_gilc_test",
+         .trials = 3,
+         .trial_length_s = 0.5,
+         .render = "{width_px: 96, height_px: 64}",
+         .offset_rad = [](int k) { return 0.1 / k; }});
   }
 
   int Render(RenderOptions options) {

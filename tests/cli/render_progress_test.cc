@@ -17,7 +17,7 @@
 
 #include "hbird/output/run_writer.h"
 #include "hbird/scenario/scenario_file.h"
-#include "tests/support/render_test_support.h"
+#include "tests/support/synthetic_run.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/test_support.h"
 
@@ -100,23 +100,12 @@ Captured RunHbird(std::vector<std::string> arguments, bool terminal) {
 class RenderProgressTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    unsetenv("DISPLAY");
-    const std::string yaml = fmt::format(
-        "name: progress_test\ntrials: 2\n"
-        "plant: {{model_file: {}}}\n"
-        "timing: {{trial_length_s: 0.2}}\n"
-        "render: {{width_px: 64, height_px: 48, fps: 30}}\n",
-        testing::ShippedModelPath());
-    const Scenario scenario = ParseScenario(yaml, (root_ / "s.yaml").string(),
-                                            testing::BuiltinLaws());
-    RunWriter writer(scenario, run_);
-    for (int k = 1; k <= 2; ++k) {
-      TrialMetrics metrics;
-      metrics.trial = k;
-      writer.AddTrial(testing::SyntheticTrial(0.2, 0.01, 0.05, 0.2, k),
-                      metrics);
-    }
-    writer.Finish(CampaignResult{}, 1.0);
+    testing::WriteSyntheticRun(
+        root_, run_,
+        {.name = "progress_test",
+         .trials = 2,
+         .trial_length_s = 0.2,
+         .render = "{width_px: 64, height_px: 48, fps: 30}"});
   }
 
   testing::TemporaryDirectory temp_dir_{"hbird_render_progress_"};

@@ -182,30 +182,48 @@ std::vector<bool> Changed(const std::vector<std::uint8_t>& a,
   return mask;
 }
 
-// Intersection over union of the body's and the ghost's pixels.
-double GhostBodyOverlap(const mjModel* model, RenderSettings settings,
-                        const VideoLabels& labels, double offset_rad) {
+// What the ghost tests draw: the scene without body and ghost, with the
+// body only, and with `third` (the ghost alone, or body and ghost).
+struct GhostFrames {
+  std::vector<std::uint8_t> empty, body, third;
+};
+
+// The frames at the reference's peak (0.3 rad roll and pitch) of a
+// synthetic trial `offset_rad` off it, at 320x240 without shadows or
+// reflections (a shadow or mirror image is not the body).
+GhostFrames RenderGhostFrames(const mjModel* model, RenderSettings settings,
+                              const VideoLabels& labels, double offset_rad,
+                              bool third_has_body) {
   settings.width_px = 320;
   settings.height_px = 240;
-  settings.shadows = false;  // a shadow or mirror image is not the body
+  settings.shadows = false;
   settings.reflections = false;
   const TrialRecord record =
       testing::SyntheticTrial(1.0, 0.01, offset_rad, 0.3);
   const TrialReplay replay(record);
   const TrialReplay* panes[] = {&replay};
   TrialRenderer renderer(model, settings, labels);
-  FrameContent nothing{false, false, false, false, false};
+  const FrameContent nothing{false, false, false, false, false};
   FrameContent body_only = nothing;
   body_only.body = true;
-  FrameContent ghost_only = nothing;
-  ghost_only.ghost = true;
-  std::vector<std::uint8_t> empty, body, ghost;
-  const double t = 0.25;  // reference at its peak: 0.3 rad roll and pitch
-  renderer.RenderFrame(panes, t, nothing, &empty);
-  renderer.RenderFrame(panes, t, body_only, &body);
-  renderer.RenderFrame(panes, t, ghost_only, &ghost);
-  const std::vector<bool> body_mask = Changed(empty, body);
-  const std::vector<bool> ghost_mask = Changed(empty, ghost);
+  FrameContent third = nothing;
+  third.body = third_has_body;
+  third.ghost = true;
+  GhostFrames frames;
+  const double t = 0.25;
+  renderer.RenderFrame(panes, t, nothing, &frames.empty);
+  renderer.RenderFrame(panes, t, body_only, &frames.body);
+  renderer.RenderFrame(panes, t, third, &frames.third);
+  return frames;
+}
+
+// Intersection over union of the body's and the ghost's pixels.
+double GhostBodyOverlap(const mjModel* model, const RenderSettings& settings,
+                        const VideoLabels& labels, double offset_rad) {
+  const GhostFrames frames = RenderGhostFrames(
+      model, settings, labels, offset_rad, /*third_has_body=*/false);
+  const std::vector<bool> body_mask = Changed(frames.empty, frames.body);
+  const std::vector<bool> ghost_mask = Changed(frames.empty, frames.third);
   int both = 0, either = 0, body_pixels = 0;
   for (std::size_t p = 0; p < body_mask.size(); ++p) {
     both += body_mask[p] && ghost_mask[p];
@@ -234,29 +252,13 @@ TEST_F(RenderTest, GhostLeavesTheBodyUnderAnAttitudeOffset) {
 
 // Pixels the ghost adds outside the body: its silhouette where the body is
 // not, the part of the ghost a viewer can tell from the body.
-int GhostPixelsOutsideTheBody(const mjModel* model, RenderSettings settings,
+int GhostPixelsOutsideTheBody(const mjModel* model,
+                              const RenderSettings& settings,
                               const VideoLabels& labels, double offset_rad) {
-  settings.width_px = 320;
-  settings.height_px = 240;
-  settings.shadows = false;
-  settings.reflections = false;
-  const TrialRecord record =
-      testing::SyntheticTrial(1.0, 0.01, offset_rad, 0.3);
-  const TrialReplay replay(record);
-  const TrialReplay* panes[] = {&replay};
-  TrialRenderer renderer(model, settings, labels);
-  const FrameContent nothing{false, false, false, false, false};
-  FrameContent body_only = nothing;
-  body_only.body = true;
-  FrameContent body_and_ghost = body_only;
-  body_and_ghost.ghost = true;
-  std::vector<std::uint8_t> empty, body, both;
-  const double t = 0.25;
-  renderer.RenderFrame(panes, t, nothing, &empty);
-  renderer.RenderFrame(panes, t, body_only, &body);
-  renderer.RenderFrame(panes, t, body_and_ghost, &both);
-  const std::vector<bool> body_mask = Changed(empty, body);
-  const std::vector<bool> ghost_mask = Changed(body, both);
+  const GhostFrames frames = RenderGhostFrames(
+      model, settings, labels, offset_rad, /*third_has_body=*/true);
+  const std::vector<bool> body_mask = Changed(frames.empty, frames.body);
+  const std::vector<bool> ghost_mask = Changed(frames.body, frames.third);
   int outside = 0;
   for (std::size_t p = 0; p < body_mask.size(); ++p) {
     outside += ghost_mask[p] && !body_mask[p];
