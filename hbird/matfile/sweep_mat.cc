@@ -9,6 +9,7 @@
 #include "hbird/matfile/mat_json.h"
 #include "hbird/matfile/mat_variable.h"
 #include "hbird/report/report_directory.h"
+#include "hbird/report/sweep_columns.h"
 #include "hbird/report/sweep_table_file.h"
 
 namespace hbird {
@@ -16,11 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
-
-const Json& Section(const Json& c, const char* key) {
-  static const Json kEmpty = Json::object();
-  return c.contains(key) && c[key].is_object() ? c[key] : kEmpty;
-}
 
 std::string Text(const Json& value) {
   return value.is_string() ? value.get<std::string>() : value.dump();
@@ -44,10 +40,8 @@ std::string WriteSweepMat(const std::string& directory) {
   std::vector<double> index, values(n * p, std::nan("")),
       norms(n * max_trials, std::nan(""));
   std::vector<std::string> labels(n * p), laws, errors, overrides;
-  std::vector<bool> diverged, monotone, agree;
   for (std::size_t i = 0; i < n; ++i) {
     const Json& c = cases[i];
-    const Json& m = Section(c, "measured");
     index.push_back(JsonFieldNumber(c, "case"));
     const Json parameters = c.value("parameters", Json::array());
     for (std::size_t j = 0; j < p && j < parameters.size(); ++j) {
@@ -69,42 +63,46 @@ std::string WriteSweepMat(const std::string& directory) {
       joined += Text(o);
     }
     overrides.push_back(joined);
-    diverged.push_back(m.value("diverged", false));
-    monotone.push_back(m.value("monotone", false));
-    agree.push_back(c.value("agree", false));
   }
-  const auto column = [&](const char* section, const char* key) {
-    std::vector<double> out;
-    for (const Json& c : cases)
-      out.push_back(JsonFieldNumber(Section(c, section), key));
-    return out;
-  };
 
   std::vector<MatVariable> case_fields;
   case_fields.push_back(MatColumn("case", index));
   case_fields.push_back(MatMatrix("parameter_value", n, p, values));
   case_fields.push_back(MatStringCell("parameter_label", n, p, labels));
   case_fields.push_back(MatStringCell("law", n, 1, laws));
-  case_fields.push_back(MatLogicalColumn("diverged", diverged));
-  case_fields.push_back(MatLogicalColumn("monotone", monotone));
-  for (const char* key : {"final_ratio", "rate", "last_ratio",
-                          "trials_to_10_percent", "trials_to_1_percent"}) {
-    case_fields.push_back(MatColumn(key, column("measured", key)));
+  // The table's columns (sweep_columns.h): a flag false where the case has
+  // none, a number NaN.
+  for (const SweepColumn& column : kSweepColumns) {
+    if (!column.in_mat) continue;
+    const std::string name(column.name);
+    if (column.value == SweepValue::kFlag) {
+      std::vector<bool> flags;
+      for (const Json& c : cases) {
+        const Json& value = SweepCellValue(c, column);
+        flags.push_back(value.is_boolean() && value.get<bool>());
+      }
+      case_fields.push_back(MatLogicalColumn(name, flags));
+    } else {
+      std::vector<double> numbers;
+      for (const Json& c : cases) {
+        const Json& value = SweepCellValue(c, column);
+        numbers.push_back(value.is_number() ? value.get<double>()
+                                            : std::nan(""));  // null: none
+      }
+      case_fields.push_back(MatColumn(name, numbers));
+    }
   }
-  for (const char* key : {"final_ratio", "rate", "spectral_radius", "norm_2"}) {
-    case_fields.push_back(
-        MatColumn(fmt::format("predicted_{}", key), column("predicted", key)));
-  }
-  case_fields.push_back(MatLogicalColumn("agree", agree));
   case_fields.push_back(MatMatrix("error_2norm_rad", n, max_trials, norms));
   case_fields.push_back(MatStringCell("error", n, 1, errors));
   case_fields.push_back(MatStringCell("overrides", n, 1, overrides));
 
+  static_assert(kSweepColumns[2].name == "final_ratio" &&
+                kSweepColumns[3].name == "rate");
   std::vector<MatVariable> unit_fields;
   for (const auto& [field, unit] :
-       std::vector<std::pair<const char*, const char*>>{
-           {"final_ratio", "||e_K|| / ||e_1|| (all channels)"},
-           {"rate", "per trial"},
+       std::vector<std::pair<const char*, std::string_view>>{
+           {"final_ratio", kSweepColumns[2].unit},
+           {"rate", kSweepColumns[3].unit},
            {"error_2norm_rad", "rad (2-norm over samples and channels)"},
            {"parameter_value", "the unit of each key in sweep.keys"}}) {
     unit_fields.push_back(MatString(field, unit));

@@ -8,6 +8,7 @@ add_library(hbird_report STATIC
   report_directory.cc
   report_page.cc
   run_report.cc
+  sweep_columns.cc
   sweep_report.cc
   sweep_table_file.cc
   ${HBIRD_GENERATED_DIR}/hbird/report/replay_assets.inc
@@ -52,6 +53,7 @@ hbird_install_part(report HEADERS
   report_directory.h
   report_page.h
   run_report.h
+  sweep_columns.h
   sweep_report.h
   sweep_table_file.h
 )

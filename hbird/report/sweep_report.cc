@@ -14,6 +14,7 @@
 #include "hbird/report/ratio_chart.h"
 #include "hbird/report/report_directory.h"
 #include "hbird/report/report_page.h"
+#include "hbird/report/sweep_columns.h"
 #include "hbird/report/sweep_table_file.h"
 
 namespace hbird {
@@ -41,11 +42,6 @@ std::string TextOf(const Json& object, const char* key) {
 const Json& Section(const Json& c, const char* key) {
   static const Json kEmpty = Json::object();
   return c.contains(key) && c[key].is_object() ? c[key] : kEmpty;
-}
-
-std::string YesNo(const Json& object, const char* key) {
-  if (!object.contains(key) || !object[key].is_boolean()) return "";
-  return object[key].get<bool>() ? "yes" : "no";
 }
 
 // A swept value's label as the table shows it: a number, or a [list] of
@@ -265,20 +261,15 @@ std::string SweepReportHtml(const std::string& directory,
   std::vector<std::string> headings = {"case"};
   headings.insert(headings.end(), keys.begin(), keys.end());
   // A swept law already has its column (as in sweep.csv).
-  const bool law_column =
-      std::find(keys.begin(), keys.end(), "law") == keys.end() &&
-      std::find(keys.begin(), keys.end(), "law.name") == keys.end();
+  const bool law_column = !SweepLawIsSwept(keys);
   if (law_column) headings.push_back("law");
-  headings.insert(
-      headings.end(),
-      {"diverged", "monotone", "final ratio", "rate", "last ratio",
-       "trials to 10%", "trials to 1%", "predicted final ratio",
-       "predicted rate", "predicted rho(E)", "predicted ||E||",
-       "certified monotone", "agree", "error", "re-run and render"});
+  for (const SweepColumn& column : kSweepColumns) {
+    if (!column.heading.empty()) headings.emplace_back(column.heading);
+  }
+  headings.push_back("re-run and render");
   std::vector<std::vector<TableCell>> rows;
   for (const Json& c : cases) {
     const Json& m = Section(c, "measured");
-    const Json& p = Section(c, "predicted");
     std::vector<TableCell> row = {NumberCell(c["case"].get<int>())};
     const Json parameters = c.value("parameters", Json::array());
     for (std::size_t i = 0; i < keys.size(); ++i) {
@@ -292,32 +283,46 @@ std::string SweepReportHtml(const std::string& directory,
       row.push_back(cell);
     }
     if (law_column) row.push_back(TextCell(TextOf(c, "law")));
-    TableCell diverged = TextCell(YesNo(m, "diverged"));
-    if (m.value("diverged", false)) diverged.css_class = "text bad";
-    row.push_back(diverged);
-    row.push_back(TextCell(YesNo(m, "monotone")));
-    TableCell ratio = NumberCell(NumberOrFlag(m, "final_ratio"));
-    if (!(ratio.sort_value.value_or(NAN) < 1.0)) ratio.css_class = "bad";
-    row.push_back(ratio);
-    for (const char* key : {"rate", "last_ratio", "trials_to_10_percent",
-                            "trials_to_1_percent"}) {
-      row.push_back(NumberCell(NumberOrFlag(m, key)));
+    for (const SweepColumn& column : kSweepColumns) {
+      if (column.heading.empty()) continue;
+      const Json& value = SweepCellValue(c, column);
+      TableCell cell;
+      switch (column.value) {
+        case SweepValue::kFlag:
+          cell = TextCell(
+              value.is_boolean() ? (value.get<bool>() ? "yes" : "no") : "");
+          break;
+        case SweepValue::kNumber:
+        case SweepValue::kTrials:
+          cell = NumberCell(value.is_boolean() ? (value.get<bool>() ? 1.0 : 0.0)
+                            : value.is_number() ? value.get<double>()
+                                                : std::nan(""));
+          break;
+        case SweepValue::kText:
+          cell = TextCell(value.is_null()     ? ""
+                          : value.is_string() ? value.get<std::string>()
+                                              : value.dump());
+          break;
+      }
+      // What a reader should see at once: a diverged case, a ratio that
+      // did not fall, a certificate the case broke, a disagreement, an
+      // error.
+      const std::string_view name = column.name;
+      if (name == "diverged" && m.value("diverged", false)) {
+        cell.css_class = "text bad";
+      } else if (name == "final_ratio" &&
+                 !(cell.sort_value.value_or(NAN) < 1.0)) {
+        cell.css_class = "bad";
+      } else if (name == "certified_monotone" && cell.html == "yes" &&
+                 !m.value("monotone", false)) {
+        cell.css_class = "text bad";
+      } else if (name == "agree" && cell.html == "no") {
+        cell.css_class = "text warn";
+      } else if (name == "error" && !cell.html.empty()) {
+        cell.css_class = "text bad";
+      }
+      row.push_back(cell);
     }
-    for (const char* key :
-         {"final_ratio", "rate", "spectral_radius", "norm_2"}) {
-      row.push_back(NumberCell(NumberOrFlag(p, key)));
-    }
-    TableCell certified = TextCell(YesNo(p, "certified_monotone"));
-    if (certified.html == "yes" && !m.value("monotone", false)) {
-      certified.css_class = "text bad";  // a certificate the case broke
-    }
-    row.push_back(certified);
-    TableCell agree = TextCell(YesNo(c, "agree"));
-    if (agree.html == "no") agree.css_class = "text warn";
-    row.push_back(agree);
-    TableCell error = TextCell(TextOf(c, "error"));
-    if (!error.html.empty()) error.css_class = "text bad";
-    row.push_back(error);
     // A case re-run with its command has its own page (with the replay).
     const std::string case_page =
         fmt::format("case_{:05}_run/report.html", c.value("case", -1));

@@ -7,7 +7,8 @@ add_library(hbird_sweep STATIC
   sweep_runner.cc
   sweep_spec.cc
 )
-target_link_libraries(hbird_sweep PUBLIC hbird_trial hbird_plots Threads::Threads)
+target_link_libraries(hbird_sweep PUBLIC hbird_trial hbird_plots hbird_report
+                      Threads::Threads)
 target_compile_options(hbird_sweep PRIVATE ${HBIRD_WARNINGS})
 
 # Installed as hbird::sweep (hbirdConfig.cmake), headers under include/hbird/sweep.

@@ -32,6 +32,7 @@
 #include "hbird/plant/plant.h"
 #include "hbird/plant/plant_linearisation.h"
 #include "hbird/plots/robustness_plot.h"
+#include "hbird/report/sweep_columns.h"
 #include "hbird/scenario/scenario_file.h"
 #include "hbird/sweep/case_files.h"
 #include "hbird/trial/campaign.h"
@@ -117,27 +118,13 @@ std::string ScenarioKey(const Scenario& scenario) {
   return Sha256Hex(EmitResolved(scenario, /*include_output_directory=*/false));
 }
 
-// null (no value: a diverged case's ratios, a prediction that failed) is an
-// empty cell (base/csv_cell.h).
+// The case number and the swept labels as cells (sweep_columns.h).
 std::string Csv(const Json& value) {
-  if (value.is_null()) return "";
-  if (value.is_boolean()) return value.get<bool>() ? "1" : "0";
-  if (value.is_number_integer())
-    return fmt::format("{}", value.get<long long>());
-  if (value.is_number()) return CsvNumber(value.get<double>());
-  return CsvText(value.is_string() ? value.get<std::string>() : value.dump());
+  return SweepCsvCell(value, SweepValue::kNumber);
 }
 
 // "Never reached": null in the case files (-1 in those written before).
 Json TrialsTo(int trials) { return trials < 0 ? Json() : Json(trials); }
-
-// Whether a swept key already names the law (`law`, `law.name`), so the
-// law column would repeat it.
-bool LawIsSwept(const std::vector<std::string>& keys) {
-  return std::any_of(keys.begin(), keys.end(), [](const std::string& key) {
-    return key == "law" || key == "law.name";
-  });
-}
 
 }  // namespace
 
@@ -218,38 +205,23 @@ Json RunSweepCase(const SweepSpec& spec, const SweepCase& sweep_case,
 std::string SweepTableCsv(const Json& table) {
   const std::vector<std::string> keys =
       table["keys"].get<std::vector<std::string>>();
-  const bool law_column = !LawIsSwept(keys);
+  const bool law_column = !SweepLawIsSwept(keys);
   std::string csv = "case";
   for (const std::string& key : keys) csv += "," + CsvText(key);
   if (law_column) csv += ",law_name";
-  csv +=
-      ",diverged,monotone,final_ratio,rate,last_ratio,"
-      "trials_to_10_percent,trials_to_1_percent,"
-      "predicted_final_ratio,predicted_rate,predicted_spectral_radius,"
-      "predicted_norm_2,predicted_monotone,certified_monotone,agree,error\n";
+  for (const SweepColumn& column : kSweepColumns) {
+    csv += ",";
+    csv += column.name;
+  }
+  csv += "\n";
   for (const Json& c : table["cases"]) {
     csv += Csv(c["case"]);
     for (const Json& p : c["parameters"]) csv += "," + Csv(p["label"]);
-    const Json empty = Json::object();
-    const Json& m = c.contains("measured") ? c["measured"] : empty;
-    const Json& p = c.contains("predicted") ? c["predicted"] : empty;
-    const auto field = [](const Json& object, const char* key) {
-      return object.contains(key) ? Csv(object[key]) : std::string();
-    };
-    const auto trials_to = [&](const char* key) {
-      const bool never = m.contains(key) && m[key].is_number_integer() &&
-                         m[key].get<long long>() < 0;
-      return never ? std::string() : field(m, key);
-    };
     if (law_column) csv += "," + Csv(c["law"]);
-    csv += "," + field(m, "diverged") + "," + field(m, "monotone") + "," +
-           field(m, "final_ratio") + "," + field(m, "rate") + "," +
-           field(m, "last_ratio") + "," + trials_to("trials_to_10_percent") +
-           "," + trials_to("trials_to_1_percent") + "," +
-           field(p, "final_ratio") + "," + field(p, "rate") + "," +
-           field(p, "spectral_radius") + "," + field(p, "norm_2") + "," +
-           field(p, "monotone") + "," + field(p, "certified_monotone") + "," +
-           field(c, "agree") + "," + Csv(c["error"]) + "\n";
+    for (const SweepColumn& column : kSweepColumns) {
+      csv += "," + SweepCsvCell(SweepCellValue(c, column), column.value);
+    }
+    csv += "\n";
   }
   return csv;
 }
