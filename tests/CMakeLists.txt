@@ -43,6 +43,7 @@ hbird_part_tests(laws SOURCES
   laws/plugin_test.cc
   laws/point_to_point_test.cc
   laws/predicted_convergence_test.cc
+  laws/riccati_recursion_test.cc
   LIBS hbird_laws)
 hbird_part_tests(reference SOURCES
   reference/reference_csv_test.cc
@@ -167,6 +168,7 @@ hbird_part_tests(cli SOURCES
   cli/command_errors_test.cc
   cli/commands_test.cc
   cli/file_bounds_test.cc
+  cli/fit_tasks_test.cc
   cli/hbird_cli_test.cc
   cli/new_command_test.cc
   cli/output_safety_test.cc
@@ -274,3 +276,12 @@ add_test(NAME slurm_sweep_array
 set_tests_properties(slurm_sweep_array PROPERTIES
                      LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 600
                      PROCESSORS 2)
+
+# The scripts `hbird fit --emit-slurm` writes, run by hand as the array's
+# tasks (no cluster): merged, fit.json byte-identical to `hbird fit -j 1`.
+# Label slurm: about job scripts, left out of the sanitizer run like the one
+# above.
+add_test(NAME fit_tasks_by_hand
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/fit_tasks_by_hand_test.sh
+                 $<TARGET_FILE:hbird_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(fit_tasks_by_hand PROPERTIES LABELS slurm TIMEOUT 120)

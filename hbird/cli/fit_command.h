@@ -23,6 +23,12 @@ struct FitOptions {
   int workers = 1;                     // -j: starts and replicas in parallel
   std::vector<int> holdout_trials;     // --holdout-trials
   bool allow_underdetermined = false;  // --allow-underdetermined
+  // As separate processes (fit_tasks.h): run one task ("start:I",
+  // "replica:I"), merge every task's outcome, or write the Slurm scripts
+  // that do both (fit_slurm_script.h). At most one of the three.
+  std::string task;          // --task
+  bool merge_tasks = false;  // --merge-tasks
+  bool emit_slurm = false;   // --emit-slurm
 };
 
 int FitCommand(const FitOptions& options, LawRegistry& registry,

@@ -5,7 +5,9 @@ add_library(hbird_fit STATIC
   fit_objective.cc
   fit_report.cc
   fit_runner.cc
+  fit_slurm_script.cc
   fit_spec.cc
+  fit_tasks.cc
   fit_target.cc
 )
 target_link_libraries(hbird_fit PUBLIC hbird_trial hbird_output Eigen3::Eigen
@@ -17,6 +19,8 @@ hbird_install_part(fit HEADERS
   fit_identifiability.h
   fit_objective.h
   fit_runner.h
+  fit_slurm_script.h
   fit_spec.h
+  fit_tasks.h
   fit_target.h
 )

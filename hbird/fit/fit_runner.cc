@@ -10,6 +10,7 @@
 #include <mutex>
 #include <nlopt.hpp>
 #include <ostream>
+#include <stdexcept>
 #include <thread>
 
 #include "hbird/base/progress_bar.h"
@@ -272,26 +273,9 @@ void FillJacobian(const FitSpec& spec, Campaigns& campaigns, int workers,
   }
 }
 
-}  // namespace
-
-FitResult RunFit(const FitSpec& spec, LawRegistry& registry, std::ostream& err,
-                 bool quiet, int workers) {
-  CheckFitIsPosed(spec);
-  const int n = static_cast<int>(spec.parameters.size());
-  const int replicas = spec.bootstrap_replicas;
-  ProgressBar progress(err,
-                       spec.starts * spec.max_evaluations + 4 * n +
-                           replicas * spec.bootstrap_max_evaluations,
-                       "campaigns", StderrIsTerminal(),
-                       ProgressBar::OffTerminal::kLinePerStep, quiet);
-  Campaigns campaigns(spec, registry, progress);
-  FitResult result;
-  result.workers = std::max(1, workers);
-  result.algorithm = nlopt::algorithm_name(AlgorithmOf(spec.algorithm, n));
-  nlopt::srand(spec.seed);  // for NLopt's own draws, if any
-
-  // Start 1 at `start` (mid-range by default); the others seeded draws,
-  // all drawn before any runs (the same starts for any worker count).
+// Start 1 at `start` (mid-range by default); the others seeded draws, all
+// drawn at once (the same starts for any worker count or task split).
+std::vector<std::vector<double>> StartPoints(const FitSpec& spec) {
   SplitMix64 draws(spec.seed);
   std::vector<std::vector<double>> starts;
   std::vector<double> first;
@@ -300,34 +284,74 @@ FitResult RunFit(const FitSpec& spec, LawRegistry& registry, std::ostream& err,
   }
   starts.push_back(first);
   for (int s = 1; s < spec.starts; ++s) {
-    std::vector<double> t(n);
+    std::vector<double> t(spec.parameters.size());
     for (double& coordinate : t) coordinate = draws.Uniform();
     starts.push_back(t);
   }
-  result.starts.resize(starts.size());
-  ForEachInParallel(
-      static_cast<int>(starts.size()), result.workers, [&](int s) {
-        Optimisation optimisation(campaigns, spec.target);
-        result.starts[s] =
-            optimisation.Run(spec, starts[s], spec.max_evaluations);
-      });
-  for (std::size_t s = 0; s < result.starts.size(); ++s) {
-    result.evaluations += result.starts[s].evaluations;
-    if (result.starts[s].best.objective <
-        result.starts[result.best_start].best.objective) {
-      result.best_start = static_cast<int>(s);
+  return starts;
+}
+
+// The first start with the least objective.
+int BestStart(const std::vector<OptimisationOutcome>& starts) {
+  int best = 0;
+  for (std::size_t s = 0; s < starts.size(); ++s) {
+    if (starts[s].best.objective < starts[best].best.objective) {
+      best = static_cast<int>(s);
     }
+  }
+  return best;
+}
+
+// The optimum in search coordinates: where the replicas start.
+std::vector<double> BestCoordinates(
+    const FitSpec& spec, const std::vector<OptimisationOutcome>& starts) {
+  const std::vector<double>& values = starts[BestStart(starts)].values;
+  std::vector<double> t;
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+    t.push_back(spec.parameters[i].CoordinateOf(values[i]));
+  }
+  return t;
+}
+
+OptimisationOutcome RunStart(const FitSpec& spec, Campaigns& campaigns,
+                             const std::vector<double>& start) {
+  Optimisation optimisation(campaigns, spec.target);
+  return optimisation.Run(spec, start, spec.max_evaluations);
+}
+
+OptimisationOutcome RunReplica(const FitSpec& spec, Campaigns& campaigns,
+                               const std::vector<double>& optimum, int b) {
+  const FitTarget target = BootstrapTarget(spec.target, spec.seed, b);
+  Optimisation optimisation(campaigns, target);
+  return optimisation.Run(spec, optimum, spec.bootstrap_max_evaluations);
+}
+
+ProgressBar FitProgress(std::ostream& err, int campaigns, bool quiet) {
+  return ProgressBar(err, campaigns, "campaigns", StderrIsTerminal(),
+                     ProgressBar::OffTerminal::kLinePerStep, quiet);
+}
+
+// Everything after the starts and replicas: each parameter at its range
+// ends, the Jacobian and the intervals, the fitted scenario.
+FitResult Finish(const FitSpec& spec, LawRegistry& registry,
+                 Campaigns& campaigns, std::vector<OptimisationOutcome> starts,
+                 std::vector<OptimisationOutcome> replicas, int workers) {
+  const int n = static_cast<int>(spec.parameters.size());
+  FitResult result;
+  result.workers = std::max(1, workers);
+  result.algorithm = nlopt::algorithm_name(AlgorithmOf(spec.algorithm, n));
+  result.starts = std::move(starts);
+  result.replicas = std::move(replicas);
+  result.best_start = BestStart(result.starts);
+  for (const OptimisationOutcome& s : result.starts) {
+    result.evaluations += s.evaluations;
   }
   const OptimisationOutcome& best = result.starts[result.best_start];
   result.start_objective = result.starts[0].first_objective;
   result.best = best.best;
   result.stop_reason = best.stop_reason;
   const std::vector<double>& best_values = best.values;
-  std::vector<double> best_t;
-  for (int i = 0; i < n; ++i) {
-    best_t.push_back(spec.parameters[i].CoordinateOf(best_values[i]));
-  }
-
+  const std::vector<double> best_t = BestCoordinates(spec, result.starts);
   // Each parameter alone at both ends of its range.
   std::vector<CurveFit> ends(2 * n);
   ForEachInParallel(2 * n, result.workers, [&](int i) {
@@ -393,18 +417,11 @@ FitResult RunFit(const FitSpec& spec, LawRegistry& registry, std::ostream& err,
     p.linear_high = log ? p.value * std::exp(half) : p.value + half;
   }
 
-  // Bootstrap: the fit against replicas of the target, from the optimum.
-  result.replicas.resize(replicas);
-  ForEachInParallel(replicas, result.workers, [&](int b) {
-    const FitTarget target = BootstrapTarget(spec.target, spec.seed, b);
-    Optimisation optimisation(campaigns, target);
-    result.replicas[b] =
-        optimisation.Run(spec, best_t, spec.bootstrap_max_evaluations);
-  });
+  // Bootstrap: percentiles of the replicas' values.
   for (int i = 0; i < n; ++i) {
     FittedParameter& p = result.parameters[i];
     p.bootstrap_low = p.bootstrap_high = std::nan("");
-    if (replicas == 0) continue;
+    if (result.replicas.empty()) continue;
     std::vector<double> values;
     for (const OptimisationOutcome& r : result.replicas) {
       values.push_back(r.values[i]);
@@ -425,6 +442,84 @@ FitResult RunFit(const FitSpec& spec, LawRegistry& registry, std::ostream& err,
   fitted.output.directory += "_fitted";
   result.fitted_yaml = EmitResolved(fitted);
   return result;
+}
+
+}  // namespace
+
+FitResult RunFit(const FitSpec& spec, LawRegistry& registry, std::ostream& err,
+                 bool quiet, int workers) {
+  CheckFitIsPosed(spec);
+  const int n = static_cast<int>(spec.parameters.size());
+  const int replicas = spec.bootstrap_replicas;
+  ProgressBar progress =
+      FitProgress(err,
+                  spec.starts * spec.max_evaluations + 4 * n +
+                      replicas * spec.bootstrap_max_evaluations,
+                  quiet);
+  Campaigns campaigns(spec, registry, progress);
+  workers = std::max(1, workers);
+  nlopt::srand(spec.seed);  // for NLopt's own draws, if any
+  const std::vector<std::vector<double>> points = StartPoints(spec);
+  std::vector<OptimisationOutcome> starts(points.size());
+  ForEachInParallel(static_cast<int>(points.size()), workers, [&](int s) {
+    starts[s] = RunStart(spec, campaigns, points[s]);
+  });
+  const std::vector<double> optimum = BestCoordinates(spec, starts);
+  std::vector<OptimisationOutcome> outcomes(replicas);
+  ForEachInParallel(replicas, workers, [&](int b) {
+    outcomes[b] = RunReplica(spec, campaigns, optimum, b);
+  });
+  return Finish(spec, registry, campaigns, std::move(starts),
+                std::move(outcomes), workers);
+}
+
+OptimisationOutcome RunFitStart(const FitSpec& spec, LawRegistry& registry,
+                                int start, std::ostream& err, bool quiet) {
+  CheckFitIsPosed(spec);
+  if (start < 0 || start >= spec.starts) {
+    throw std::invalid_argument(fmt::format(
+        "fit: start {} of {} does not exist", start + 1, spec.starts));
+  }
+  ProgressBar progress = FitProgress(err, spec.max_evaluations, quiet);
+  Campaigns campaigns(spec, registry, progress);
+  nlopt::srand(spec.seed);
+  return RunStart(spec, campaigns, StartPoints(spec)[start]);
+}
+
+OptimisationOutcome RunFitReplica(
+    const FitSpec& spec, LawRegistry& registry,
+    const std::vector<OptimisationOutcome>& starts, int replica,
+    std::ostream& err, bool quiet) {
+  CheckFitIsPosed(spec);
+  if (replica < 0 || replica >= spec.bootstrap_replicas ||
+      static_cast<int>(starts.size()) != spec.starts) {
+    throw std::invalid_argument(fmt::format(
+        "fit: replica {} of {} after {} of {} starts does not exist",
+        replica + 1, spec.bootstrap_replicas, starts.size(), spec.starts));
+  }
+  ProgressBar progress =
+      FitProgress(err, spec.bootstrap_max_evaluations, quiet);
+  Campaigns campaigns(spec, registry, progress);
+  nlopt::srand(spec.seed);
+  return RunReplica(spec, campaigns, BestCoordinates(spec, starts), replica);
+}
+
+FitResult FinishFit(const FitSpec& spec, LawRegistry& registry,
+                    std::vector<OptimisationOutcome> starts,
+                    std::vector<OptimisationOutcome> replicas,
+                    std::ostream& err, bool quiet, int workers) {
+  CheckFitIsPosed(spec);
+  if (static_cast<int>(starts.size()) != spec.starts ||
+      static_cast<int>(replicas.size()) != spec.bootstrap_replicas) {
+    throw std::invalid_argument(fmt::format(
+        "fit: {} starts and {} replicas given, the fit has {} and {}",
+        starts.size(), replicas.size(), spec.starts, spec.bootstrap_replicas));
+  }
+  ProgressBar progress =
+      FitProgress(err, 4 * static_cast<int>(spec.parameters.size()), quiet);
+  Campaigns campaigns(spec, registry, progress);
+  return Finish(spec, registry, campaigns, std::move(starts),
+                std::move(replicas), workers);
 }
 
 }  // namespace hbird

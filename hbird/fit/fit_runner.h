@@ -91,6 +91,23 @@ struct FitResult {
 FitResult RunFit(const FitSpec& spec, LawRegistry& registry, std::ostream& err,
                  bool quiet, int workers = 1);
 
+// The same fit as independent processes (fit_tasks.h: a Slurm array): start
+// `start` (0-based) from its seeded point; bootstrap replica `replica` from
+// the optimum of `starts` (every start's outcome); then FinishFit, the rest
+// (range ends, Jacobian, intervals) from every outcome, gives the FitResult
+// RunFit gives. Throw as RunFit; std::invalid_argument for an index or a
+// count the spec does not have.
+OptimisationOutcome RunFitStart(const FitSpec& spec, LawRegistry& registry,
+                                int start, std::ostream& err, bool quiet);
+OptimisationOutcome RunFitReplica(
+    const FitSpec& spec, LawRegistry& registry,
+    const std::vector<OptimisationOutcome>& starts, int replica,
+    std::ostream& err, bool quiet);
+FitResult FinishFit(const FitSpec& spec, LawRegistry& registry,
+                    std::vector<OptimisationOutcome> starts,
+                    std::vector<OptimisationOutcome> replicas,
+                    std::ostream& err, bool quiet, int workers = 1);
+
 // Writes fitted.yaml, fit.json and residuals.csv into `directory` (locked;
 // an earlier fit's files moved aside).
 void WriteFitResults(const FitSpec& spec, const FitResult& result,

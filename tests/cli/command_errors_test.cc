@@ -13,6 +13,7 @@
 #include "hbird/base/exit_code.h"
 #include "hbird/base/numeric_csv.h"
 #include "hbird/base/text_file.h"
+#include "hbird/fit/fit_tasks.h"
 #include "hbird/laws/law_config.h"
 #include "hbird/laws/plugin_law.h"
 #include "hbird/output/run_directory.h"
@@ -74,7 +75,8 @@ constexpr bool kIsRun =
 static_assert(kIsInput<ScenarioError> && kIsInput<ConfigError> &&
               kIsInput<ModelError> && kIsInput<RunDirectoryError> &&
               kIsInput<ReportInputError> && kIsInput<TextFileError> &&
-              kIsInput<CsvError> && kIsInput<LearningStateError>);
+              kIsInput<CsvError> && kIsInput<LearningStateError> &&
+              kIsInput<FitTaskError>);
 static_assert(kIsRun<OutputError> && kIsRun<PluginError> && kIsRun<PlotError> &&
               kIsRun<PlotToolMissing> && kIsRun<RenderError> &&
               kIsRun<MujocoError>);
