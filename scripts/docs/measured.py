@@ -363,8 +363,41 @@ def fit_parallel():
             "when it ended.\n")
 
 
+def fit_bootstrap():
+    """Bootstrap intervals on one shipped paper fit (Table 4 NO-ILC's R)."""
+    fit_file = "scenarios/fit_table4_noilc.yaml"
+    sets = ["fit.bootstrap.replicas=10", "fit.bootstrap.max_evaluations=10"]
+    options = [word for s in sets for word in ("--set", s)]
+    with tempfile.TemporaryDirectory() as out:
+        start = datetime.datetime.now()
+        run([str(HBIRD), "fit", fit_file, "-q", "-j", "2", "--out", out] +
+            options)
+        wall = (datetime.datetime.now() - start).total_seconds()
+        fit = json.loads((pathlib.Path(out) / "fit.json").read_text())
+    rows = ""
+    replicas = fit["bootstrap_replicas"]
+    for i, p in enumerate(fit["parameters"]):
+        low, high = p["interval_95_linearised"]
+        b_low, b_high = p["interval_95_bootstrap"]
+        moved = sum(1 for r in replicas if r["values"][i] != p["value"])
+        rows += (f"| `{p['key']}` | {p['value']:.6g} | [{low:.4g}, {high:.4g}] "
+                 f"| [{b_low:.6g}, {b_high:.6g}] | {moved} of {len(replicas)} "
+                 f"| {p['bootstrap_replicas_at_bound']} |\n")
+    stops = sorted({r["stop_reason"] for r in replicas})
+    return (stamp(f"build/hbird fit {fit_file} -q -j 2 " + " ".join(
+                f"--set {s}" for s in sets)) +
+            "| key | fitted | 95% linearised (widened by the misfit) "
+            "| 95% bootstrap | replicas that left the optimum "
+            "| replicas at a range end |\n"
+            "|---|---|---|---|---|---|\n" + rows +
+            f"\n{fit['bootstrap_evaluations']} bootstrap campaigns, "
+            f"{fit['evaluations']} for the fit itself; {wall:.1f} s wall on 2 "
+            f"workers. The replicas stopped by: {'; '.join(stops)}.\n")
+
+
 GENERATORS = {
     "fit-parallel": fit_parallel,
+    "fit-bootstrap": fit_bootstrap,
     "bench-python": bench_python,
     "bench-plugin": bench_plugin,
     "bench-disturbance": bench_disturbance,
