@@ -9,6 +9,10 @@
 #     is resubmitted (--tasks 2, --resume): the table is still identical, the
 #     case files written before the cancel are untouched (same inode and
 #     mtime: not run again), and the resumed task ran only the rest.
+#  3. A fit's scripts from `hbird fit --emit-slurm` (tests/slurm/slurm_fit.yaml)
+#     submitted as written: the starts' array, the replicas' array after it,
+#     the merge; fit.json, residuals.csv and fitted.yaml byte-identical to one
+#     `hbird fit -j 1` process.
 #
 # Needs root and the Debian packages slurm-wlm and munge. Without them it
 # fails under CI=true and is skipped (exit 77) elsewhere. Everything lives in
@@ -95,7 +99,8 @@ cleanup() {
   trap - EXIT INT TERM
   stop_cluster
   if ((status != 0 && status != 77)); then
-    for f in "$tmp"/slurmctld.log "$tmp"/slurmd.log "$tmp"/*/logs/*.log; do
+    for f in "$tmp"/slurmctld.log "$tmp"/slurmd.log "$tmp"/*/logs/*.log \
+      "$tmp"/fit/slurm/logs/*.log; do
       [[ -f $f ]] && { log "--- $f (last lines)"; tail -n 15 "$f" >&2; }
     done
   fi
@@ -265,6 +270,26 @@ grep -q "\"cases_skipped\": $written" "$tmp/b/s2/timing.json" &&
   grep -q "\"cases_run\": $((per_shard - written))" "$tmp/b/s2/timing.json" ||
   fail "the resumed task did not skip exactly the $written finished cases: $(tr -d '\n' <"$tmp/b/s2/timing.json")"
 log "resubmitted task 2 ran $((per_shard - written)) case(s), skipped $written; sweep.csv identical"
+
+# --- 3. a fit: its starts' array, its replicas' array, its merge ---------
+# The scripts `hbird fit --emit-slurm` writes, submitted as they are: the
+# merged fit.json byte-identical to one `hbird fit -j 1` process.
+fit_file=$source_dir/tests/slurm/slurm_fit.yaml
+"$hbird" fit "$fit_file" --out "$tmp/fit_one" -q -j 1 >/dev/null ||
+  fail "the single-process fit failed"
+"$hbird" fit "$fit_file" --out "$tmp/fit" --emit-slurm >/dev/null ||
+  fail "hbird fit --emit-slurm failed"
+ids=$(bash "$tmp/fit/slurm/submit.sh")
+fit_merge=$(awk '$1 == "merge" {print $2}' <<<"$ids")
+[[ $fit_merge =~ ^[0-9]+$ ]] || fail "submit.sh printed no merge job id: $ids"
+wait_for 240 "fit merge job $fit_merge" job_gone_or_done "$fit_merge"
+[[ $(job_state "$fit_merge") == COMPLETED ]] ||
+  fail "fit merge job $fit_merge ended $(job_state "$fit_merge")"
+for file in fit.json residuals.csv fitted.yaml; do
+  cmp "$tmp/fit_one/$file" "$tmp/fit/$file" ||
+    fail "the fit's $file from Slurm differs from the single-process one"
+done
+log "fit: 2 start tasks, 2 replica tasks, merge: fit.json identical to one process"
 
 # --- nothing left behind --------------------------------------------------
 stop_cluster

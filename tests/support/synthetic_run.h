@@ -5,6 +5,7 @@
 #define HBIRD_TESTS_SYNTHETIC_RUN_H_
 
 #include <fmt/format.h>
+#include <stdlib.h>
 
 #include <filesystem>
 #include <functional>
