@@ -99,37 +99,8 @@ void BoxConstrainedRiccatiSolver::Factorise(const std::vector<char>& held) {
 
 Eigen::VectorXd BoxConstrainedRiccatiSolver::SolveHeld(
     const Eigen::VectorXd& error, const Eigen::VectorXd& values) const {
-  const int m = model_.num_inputs();
-  // Backward costate; a held input is a known forcing B_H c(t) of the state.
-  Eigen::MatrixXd feedforward_terms(m, num_samples_);
-  Eigen::VectorXd costate = Eigen::VectorXd::Zero(model_.num_states());
-  outputs_.AddTerm(outputs_.last_time(), error, &costate);
-  Eigen::VectorXd forcing_input(m);
-  for (int t = outputs_.last_time() - 1; t >= 0; --t) {
-    if (t < num_samples_) {
-      for (int i = 0; i < m; ++i) {
-        forcing_input(i) = held_[t * m + i] ? values(t * m + i) : 0.0;
-      }
-      const Eigen::VectorXd shifted =
-          costate - cost_next_[t] * (model_.b * forcing_input);
-      feedforward_terms.col(t) = gains_[t].feedforward * shifted;
-      costate = gains_[t].closed_loop_transposed * shifted;
-    } else {
-      costate = model_.a.transpose() * costate;
-    }
-    outputs_.AddTerm(t, error, &costate);
-  }
-  Eigen::VectorXd step(num_samples_ * m);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(model_.num_states());
-  for (int t = 0; t < num_samples_; ++t) {
-    Eigen::VectorXd du = feedforward_terms.col(t) - gains_[t].feedback * x;
-    for (int i = 0; i < m; ++i) {
-      if (held_[t * m + i]) du(i) = values(t * m + i);
-    }
-    step.segment(t * m, m) = du;
-    x = model_.a * x + model_.b * du;
-  }
-  return step;
+  const HeldInputs held{held_, values, cost_next_};
+  return SolveThroughGains(model_.a, model_.b, outputs_, gains_, error, &held);
 }
 
 Eigen::VectorXd BoxConstrainedRiccatiSolver::ApplyModel(

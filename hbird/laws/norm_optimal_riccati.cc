@@ -49,37 +49,13 @@ NormOptimalRiccatiSolver::NormOptimalRiccatiSolver(
 
 Eigen::VectorXd NormOptimalRiccatiSolver::Solve(
     const Eigen::VectorXd& error) const {
-  const int m = model_.num_inputs();
   const int p = model_.num_outputs();
   if (error.size() != num_samples_ * p) {
     throw std::invalid_argument("norm-optimal riccati: error has size " +
                                 std::to_string(error.size()) + ", expected " +
                                 std::to_string(num_samples_ * p));
   }
-  // Backward: g(t) = (A - B K_t)^T g(t+1) + measured term at t; keep the
-  // feedforward S_t^{-1} B^T g(t+1) of every input time.
-  Eigen::MatrixXd feedforward_terms(m, num_samples_);
-  Eigen::VectorXd costate = Eigen::VectorXd::Zero(model_.num_states());
-  outputs_.AddTerm(outputs_.last_time(), error, &costate);
-  for (int t = outputs_.last_time() - 1; t >= 0; --t) {
-    if (t < num_samples_) {
-      feedforward_terms.col(t) = gains_[t].feedforward * costate;
-      costate = gains_[t].closed_loop_transposed * costate;
-    } else {
-      costate = model_.a.transpose() * costate;
-    }
-    outputs_.AddTerm(t, error, &costate);
-  }
-  // Forward: the optimal input from x(0) = 0.
-  Eigen::VectorXd step(num_samples_ * m);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(model_.num_states());
-  for (int t = 0; t < num_samples_; ++t) {
-    const Eigen::VectorXd du =
-        feedforward_terms.col(t) - gains_[t].feedback * x;
-    step.segment(t * m, m) = du;
-    x = model_.a * x + model_.b * du;
-  }
-  return step;
+  return SolveThroughGains(model_.a, model_.b, outputs_, gains_, error);
 }
 
 }  // namespace hbird

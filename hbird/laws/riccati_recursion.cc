@@ -71,4 +71,54 @@ Eigen::MatrixXd RiccatiStepWithoutInput(const Eigen::MatrixXd& a,
   return 0.5 * (propagated + propagated.transpose());
 }
 
+Eigen::VectorXd SolveThroughGains(const Eigen::MatrixXd& a,
+                                  const Eigen::MatrixXd& b,
+                                  const MeasuredOutputWeights& outputs,
+                                  const std::vector<RiccatiGains>& gains,
+                                  const Eigen::VectorXd& error,
+                                  const HeldInputs* held) {
+  const int m = static_cast<int>(b.cols());
+  const int num_samples = outputs.num_samples();
+  // Backward: g(t) = (A - B K_t)^T g(t+1) + measured term at t; keep the
+  // feedforward S_t^{-1} B^T g(t+1) of every input time.
+  Eigen::MatrixXd feedforward_terms(m, num_samples);
+  Eigen::VectorXd costate = Eigen::VectorXd::Zero(a.rows());
+  outputs.AddTerm(outputs.last_time(), error, &costate);
+  Eigen::VectorXd forcing_input(m);
+  for (int t = outputs.last_time() - 1; t >= 0; --t) {
+    if (t < num_samples) {
+      if (held == nullptr) {
+        feedforward_terms.col(t) = gains[t].feedforward * costate;
+        costate = gains[t].closed_loop_transposed * costate;
+      } else {
+        for (int i = 0; i < m; ++i) {
+          forcing_input(i) =
+              held->held[t * m + i] ? held->values(t * m + i) : 0.0;
+        }
+        const Eigen::VectorXd shifted =
+            costate - held->cost_next[t] * (b * forcing_input);
+        feedforward_terms.col(t) = gains[t].feedforward * shifted;
+        costate = gains[t].closed_loop_transposed * shifted;
+      }
+    } else {
+      costate = a.transpose() * costate;
+    }
+    outputs.AddTerm(t, error, &costate);
+  }
+  // Forward: the optimal input from x(0) = 0.
+  Eigen::VectorXd step(num_samples * m);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(a.rows());
+  for (int t = 0; t < num_samples; ++t) {
+    Eigen::VectorXd du = feedforward_terms.col(t) - gains[t].feedback * x;
+    if (held != nullptr) {
+      for (int i = 0; i < m; ++i) {
+        if (held->held[t * m + i]) du(i) = held->values(t * m + i);
+      }
+    }
+    step.segment(t * m, m) = du;
+    x = a * x + b * du;
+  }
+  return step;
+}
+
 }  // namespace hbird

@@ -1,9 +1,10 @@
 // The backward Riccati recursion the two structured norm-optimal solvers
 // share (norm_optimal_riccati.h, box_constrained_riccati.h): the weight and
-// costate term of the outputs measured at a time, and one step of the
-// recursion at an input time. The box solver holds an input by zeroing its
-// column of B; otherwise the two recursions are the same lines, so they
-// live here once.
+// costate term of the outputs measured at a time, one step of the
+// recursion at an input time, and the costate and input passes of a solve.
+// The box solver holds an input by zeroing its column of B (and forcing the
+// state with its value); otherwise the two are the same lines, so they live
+// here once.
 #ifndef HBIRD_LAWS_RICCATI_RECURSION_H_
 #define HBIRD_LAWS_RICCATI_RECURSION_H_
 
@@ -72,6 +73,26 @@ Eigen::MatrixXd RiccatiInputStep(const Eigen::MatrixXd& a,
 // One step after the last input (A^T P A, kept symmetric).
 Eigen::MatrixXd RiccatiStepWithoutInput(const Eigen::MatrixXd& a,
                                         const Eigen::MatrixXd& cost_next);
+
+// Inputs held at known values in a solve (the box solver's active set):
+// `held` per lifted input element (1: held at `values`), P(t+1) per input
+// time; the gains are those of B with the held columns zero.
+struct HeldInputs {
+  const std::vector<char>& held;
+  const Eigen::VectorXd& values;
+  const std::vector<Eigen::MatrixXd>& cost_next;
+};
+
+// The step du (size N m) for the lifted error `error` through the gains of
+// every input time: the costate backward (a held input is a known forcing
+// B_H c(t) of the state), then the inputs forward from x(0) = 0. `held`
+// null: every input free.
+Eigen::VectorXd SolveThroughGains(const Eigen::MatrixXd& a,
+                                  const Eigen::MatrixXd& b,
+                                  const MeasuredOutputWeights& outputs,
+                                  const std::vector<RiccatiGains>& gains,
+                                  const Eigen::VectorXd& error,
+                                  const HeldInputs* held = nullptr);
 
 }  // namespace hbird
 
