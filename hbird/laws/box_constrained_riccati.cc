@@ -35,25 +35,7 @@ BoxConstrainedRiccatiSolver::BoxConstrainedRiccatiSolver(
       outputs_(model.c, num_samples, std::move(relative_degrees), q,
                std::move(output_scale)),
       r_(r) {
-  CheckDimensions(model_);
-  const int m = model_.num_inputs();
-  const int p = model_.num_outputs();
-  if (num_samples_ < 1 ||
-      static_cast<int>(outputs_.relative_degrees().size()) != p ||
-      q.size() != p || r_.size() != m) {
-    throw std::invalid_argument(
-        "constrained norm-optimal: need N >= 1 and one relative degree and q "
-        "per output, one r per input");
-  }
-  if (!(q.minCoeff() > 0.0) || !(r_.minCoeff() > 0.0)) {
-    throw std::invalid_argument(
-        "constrained norm-optimal: q and r must be > 0");
-  }
-  const Eigen::VectorXd& scale = outputs_.output_scale();
-  if (scale.size() != 0 && scale.size() != num_samples_ * p) {
-    throw std::invalid_argument(
-        "constrained norm-optimal: output scale needs N p elements");
-  }
+  CheckRiccatiProblem("constrained norm-optimal", model_, outputs_, r_);
   cost_next_.resize(num_samples_);
   gains_.resize(num_samples_);
 }

@@ -14,26 +14,8 @@ NormOptimalRiccatiSolver::NormOptimalRiccatiSolver(
       num_samples_(num_samples),
       outputs_(model.c, num_samples, std::move(relative_degrees), q,
                std::move(output_scale)) {
-  CheckDimensions(model_);
+  CheckRiccatiProblem("norm-optimal riccati", model_, outputs_, r);
   const int n = model_.num_states();
-  const int m = model_.num_inputs();
-  const int p = model_.num_outputs();
-  const Eigen::VectorXd& scale = outputs_.output_scale();
-  if (num_samples_ < 1 ||
-      static_cast<int>(outputs_.relative_degrees().size()) != p ||
-      q.size() != p || r.size() != m) {
-    throw std::invalid_argument(
-        "norm-optimal riccati: need N >= 1 and one relative degree and q per "
-        "output, one r per input");
-  }
-  if (!(q.minCoeff() > 0.0) || !(r.minCoeff() > 0.0)) {
-    throw std::invalid_argument("norm-optimal riccati: q and r must be > 0");
-  }
-  if (scale.size() != 0 &&
-      (scale.size() != num_samples_ * p || !(scale.array() >= 0.0).all())) {
-    throw std::invalid_argument(
-        "norm-optimal riccati: output scale needs N p elements >= 0");
-  }
   gains_.resize(num_samples_);
   // Cost-to-go x^T P(t) x - 2 x^T g(t) + const of the outputs at times >= t.
   Eigen::MatrixXd cost = Eigen::MatrixXd::Zero(n, n);

@@ -45,6 +45,32 @@ void MeasuredOutputWeights::AddTerm(int time, const Eigen::VectorXd& error,
   }
 }
 
+void CheckRiccatiProblem(std::string_view who, const DiscreteLinearModel& model,
+                         const MeasuredOutputWeights& outputs,
+                         const Eigen::VectorXd& r) {
+  CheckDimensions(model);
+  const int p = model.num_outputs();
+  const Eigen::VectorXd& q = outputs.q();
+  const Eigen::VectorXd& scale = outputs.output_scale();
+  const std::string name(who);
+  if (outputs.num_samples() < 1 ||
+      static_cast<int>(outputs.relative_degrees().size()) != p ||
+      q.size() != p || r.size() != model.num_inputs()) {
+    throw std::invalid_argument(
+        name +
+        ": need N >= 1 and one relative degree and q per output, one r per "
+        "input");
+  }
+  if (!(q.minCoeff() > 0.0) || !(r.minCoeff() > 0.0)) {
+    throw std::invalid_argument(name + ": q and r must be > 0");
+  }
+  if (scale.size() != 0 && (scale.size() != outputs.num_samples() * p ||
+                            !(scale.array() >= 0.0).all())) {
+    throw std::invalid_argument(name +
+                                ": output scale needs N p elements >= 0");
+  }
+}
+
 Eigen::MatrixXd RiccatiInputStep(const Eigen::MatrixXd& a,
                                  const Eigen::MatrixXd& b,
                                  const Eigen::VectorXd& r,

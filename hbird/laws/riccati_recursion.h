@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "hbird/ilc/linear_model.h"
+
 namespace hbird {
 
 // Output c's sample n is measured at time n + r_c (its relative degree), with
@@ -51,6 +53,13 @@ class MeasuredOutputWeights {
   Eigen::VectorXd q_;
   Eigen::VectorXd output_scale_;
 };
+
+// The checks both solvers make of their problem: N >= 1, one relative
+// degree and q (> 0) per output, one r (> 0) per input, an output scale of
+// N p elements >= 0 (or none). Throws std::invalid_argument "<who>: ...".
+void CheckRiccatiProblem(std::string_view who, const DiscreteLinearModel& model,
+                         const MeasuredOutputWeights& outputs,
+                         const Eigen::VectorXd& r);
 
 // The gains of input time t: du(t) = -feedback x(t) + feedforward g(t+1),
 // and (A - B K_t)^T, the costate transition while the inputs act.
