@@ -20,6 +20,7 @@ add_library(hbird_laws STATIC
   plugin_loader.cc
   predicted_convergence.cc
   rate_limited_admm.cc
+  riccati_recursion.cc
   simulated_prediction.cc
   shared_library.cc
 )
@@ -50,6 +51,7 @@ hbird_install_part(laws HEADERS
   plugin_loader.h
   predicted_convergence.h
   rate_limited_admm.h
+  riccati_recursion.h
   simulated_prediction.h
   shared_library.h
 )
