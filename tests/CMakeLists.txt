@@ -162,6 +162,7 @@ hbird_part_tests(fit SOURCES
   LIBS hbird_fit)
 hbird_part_tests(render SOURCES
   render/render_test.cc
+  render/video_frame_test.cc
   LIBS hbird_render)
 hbird_part_tests(cli SOURCES
   cli/command_errors_test.cc

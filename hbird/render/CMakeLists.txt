@@ -5,7 +5,9 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET
                   libavcodec libavformat libavutil libswscale)
 add_library(hbird_render STATIC
+  inset_plots.cc
   offscreen_context.cc
+  pane_layout.cc
   plot_lines.cc
   png_image.cc
   render_model.cc
@@ -19,7 +21,9 @@ target_compile_options(hbird_render PRIVATE ${HBIRD_WARNINGS})
 
 # Installed as hbird::render (hbirdConfig.cmake), headers under include/hbird/render.
 hbird_install_part(render HEADERS
+  inset_plots.h
   offscreen_context.h
+  pane_layout.h
   png_image.h
   render_model.h
   trial_renderer.h

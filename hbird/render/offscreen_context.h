@@ -38,6 +38,7 @@ class OffscreenContext {
   void MakeCurrent();
 
   mjrContext* context() { return mujoco_context_.get(); }
+  const mjrContext* context() const { return mujoco_context_.get(); }
   int width_px() const { return width_px_; }
   int height_px() const { return height_px_; }
 

@@ -20,14 +20,18 @@ constexpr int kMaxSceneGeoms = 500;
 // green), so the ghost reads as the reference, not as a part of the body.
 constexpr float kGhostRgba[4] = {1.0f, 0.15f, 0.85f, 0.4f};
 constexpr float kArrowRgba[4] = {1.0f, 0.55f, 0.05f, 1.0f};
-constexpr double kArrowMaxLengthM = 0.35;  // at the trial's largest wrench
+// The arrow starts (a torque's axis) or ends (a force) above the hub, where
+// neither the hub nor the props (0.03 m above the pivot) can hide it, and
+// is never shorter than kArrowMinLengthM while a disturbance acts: a weak
+// gust must still show.
+constexpr double kArrowAboveHubM = 0.09;
+constexpr double kArrowMinLengthM = 0.07;
+constexpr double kArrowMaxLengthM = 0.24;  // at the trial's largest wrench
 constexpr double kArrowWidthM = 0.012;
 // The ghost is drawn 0.5 mm larger so it does not z-fight the body when
 // tracking is perfect; no more, or its rim alone would look like an error.
 constexpr double kGhostScale = 1.0;
 constexpr double kGhostMarginM = 0.0005;
-constexpr int kFontCharPx = 8;      // mjFONT_NORMAL at font scale 100, about
-constexpr int kTitleHeightPx = 34;  // a line of mjFONT_BIG and its margin
 
 std::string CameraNames(const mjModel* m) {
   std::string names;
@@ -147,8 +151,7 @@ TrialRenderer::TrialRenderer(const mjModel* model,
       height_px_(settings.height_px),
       data_(MakeData(model)),
       ghost_data_(MakeData(model)),
-      context_(model, settings.width_px, settings.height_px),
-      figure_(std::make_unique<mjvFigure>()) {
+      context_(model, settings.width_px, settings.height_px) {
   body_id_ = mj_name2id(model, mjOBJ_BODY, model_names::kBody);
   const int joint = mj_name2id(model, mjOBJ_JOINT, model_names::kBallJoint);
   if (body_id_ < 0 || joint < 0 || model->jnt_type[joint] != mjJNT_BALL) {
@@ -228,15 +231,18 @@ void TrialRenderer::AddDisturbanceArrow(const TrialReplay& pane,
   const double* vector = sample.wrench.data() + (use_force ? 0 : 3);
   const double magnitude = mju_norm3(vector);
   if (magnitude <= 1e-9 * max_magnitude) return;  // hidden when zero
-  const double length_m = kArrowMaxLengthM * magnitude / max_magnitude;
-  const mjtNum* com = data_->xipos + 3 * body_id_;
+  const double length_m =
+      kArrowMinLengthM +
+      (kArrowMaxLengthM - kArrowMinLengthM) * magnitude / max_magnitude;
+  const mjtNum* origin = data_->xpos + 3 * body_id_;
+  const mjtNum anchor[3] = {origin[0], origin[1], origin[2] + kArrowAboveHubM};
   mjtNum from[3], to[3];
   for (int i = 0; i < 3; ++i) {
     const double step = length_m * vector[i] / magnitude;
-    // A force pushes on the body: the arrow ends there. A torque's axis
+    // A force pushes: the arrow points at the anchor. A torque's axis
     // starts there.
-    from[i] = use_force ? com[i] - step : com[i];
-    to[i] = use_force ? com[i] : com[i] + step;
+    from[i] = use_force ? anchor[i] - step : anchor[i];
+    to[i] = use_force ? anchor[i] : anchor[i] + step;
   }
   mjvGeom* geom = AppendGeom(scene_.get());
   if (geom == nullptr) return;
@@ -246,136 +252,113 @@ void TrialRenderer::AddDisturbanceArrow(const TrialReplay& pane,
   MarkDecoration(geom);
 }
 
-void TrialRenderer::DrawPlot(const TrialReplay& pane, std::size_t last_sample,
-                             const mjrRect& viewport,
-                             const std::vector<int>& channels,
-                             const std::array<double, 2>& range_rad) {
-  mjvFigure& f = *figure_;
-  mjv_defaultFigure(&f);
-  std::snprintf(f.title, sizeof f.title, "attitude (rad)");
-  std::snprintf(f.xlabel, sizeof f.xlabel, "t (s)");
-  std::snprintf(f.xformat, sizeof f.xformat, "%%.0f");
-  std::snprintf(f.yformat, sizeof f.yformat, "%%.2f");
-  // mjr_figure's own legend shows only the rows that fit inside its axes
-  // (one or two in a small plot): the legend is a column of labels beside
-  // the axes instead, one per line.
-  f.flg_legend = 0;
-  f.flg_extend = 0;
-  f.figurergba[3] = 0.6f;
-  f.linewidth = 2.0f;
-  f.gridsize[0] = 6;
-  f.gridsize[1] = viewport.height >= 200 ? 5 : 3;  // labels must not overlap
-  const TrialRecord& r = pane.record();
-  const double margin = 0.1 * std::max(range_rad[1] - range_rad[0], 1e-3);
-  f.range[0][0] = static_cast<float>(r.time_s(0));
-  f.range[0][1] = static_cast<float>(r.time_s(r.time_s.size() - 1));
-  f.range[1][0] = static_cast<float>(range_rad[0] - margin);
-  f.range[1][1] = static_cast<float>(range_rad[1] + margin);
-  const std::vector<PlotLine> lines = PlotLinesFor(channels);
-  const std::size_t samples = static_cast<std::size_t>(r.time_s.size());
-  // mjvFigure has one line width and no dash pattern: references are told
-  // apart from responses by a pale shade of the channel's colour.
-  const std::size_t stride = (samples + mjMAXLINEPNT - 1) / mjMAXLINEPNT;
-  const int count = std::min<int>(static_cast<int>(lines.size()), mjMAXLINE);
-  for (int i = 0; i < count; ++i) {
-    const PlotLine& line = lines[i];
-    const Eigen::MatrixXd& source =
-        line.reference ? r.reference_rad : r.output_rad;
-    std::snprintf(f.linename[i], sizeof f.linename[i], "%s",
-                  line.legend.c_str());
-    std::memcpy(f.linergb[i], line.rgb.data(), sizeof f.linergb[i]);
-    // References are known in advance: drawn whole. Outputs grow with time.
-    const std::size_t end = line.reference ? samples : last_sample + 1;
-    int points = 0;
-    for (std::size_t n = 0; n < end && points < mjMAXLINEPNT; n += stride) {
-      f.linedata[i][2 * points] = static_cast<float>(r.time_s(n));
-      f.linedata[i][2 * points + 1] =
-          static_cast<float>(source(n, line.channel));
-      ++points;
-    }
-    f.linepnt[i] = points;
-  }
-  const int legend_width = viewport.width * 22 / 100;
-  const mjrRect axes{viewport.left, viewport.bottom,
-                     viewport.width - legend_width, viewport.height};
-  mjr_figure(axes, &f, context_.context());
-  if (count == 0) return;
-  const int row_height =
-      std::min(viewport.height / count, viewport.height / 6 * 3 / 2);
-  for (int i = 0; i < count; ++i) {
-    const mjrRect row{axes.left + axes.width,
-                      viewport.bottom + viewport.height - (i + 1) * row_height,
-                      legend_width, row_height};
-    mjr_label(row, mjFONT_NORMAL, lines[i].legend.c_str(), 0.1f, 0.1f, 0.1f,
-              0.6f, lines[i].rgb[0], lines[i].rgb[1], lines[i].rgb[2],
-              context_.context());
-  }
-}
-
 namespace {
 
-// "trial 1 (before learning)", "trial 16 (after learning)".
-std::string PaneTitle(int trial) {
-  return trial == 1 ? std::string("trial 1 (before learning)")
-                    : fmt::format("trial {} (after learning)", trial);
-}
-
-std::string FitText(const std::string& text, std::size_t max_chars) {
-  if (text.size() <= max_chars) return text;
-  std::size_t cut = max_chars > 3 ? max_chars - 3 : 0;
-  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) {
-    --cut;  // not inside a UTF-8 sequence
-  }
-  return text.substr(0, cut) + "...";
+// mjr_overlay's margins around and between its two columns, about (4 of
+// them at each side and between the columns, each about a character wide).
+int OverlayMarginsPx(const mjrContext& context) {
+  return 4 * TextWidthPx(context, mjFONT_NORMAL, "M");
 }
 
 }  // namespace
+
+PaneLayout TrialRenderer::LayoutOfPane(int index, int count,
+                                       bool disturbance) const {
+  const int left = width_px_ * index / count;
+  const int right = width_px_ * (index + 1) / count;
+  return LayOutPane(mjrRect{left, 0, right - left, height_px_},
+                    disturbance ? 2 : 1, *context_.context());
+}
 
 void TrialRenderer::DrawText(const TrialReplay::Sample& sample,
                              const TrialReplay& pane, double time_s,
                              const mjrRect& viewport,
                              const std::vector<int>& channels) {
-  // The running 2-norm is sqrt(sum of e^2 over the samples so far), not the
-  // error now: both are shown, each named for what it is, one per row so
-  // a row fits a half-width pane (320 px of a 640 px side-by-side frame;
-  // MuJoCo's normal font is about 8 px a character): the names column is
-  // at most 20 characters, the values are cut to what is left.
-  const std::size_t value_chars = static_cast<std::size_t>(
-      std::max(8, (viewport.width - 20 * kFontCharPx - 24) / kFontCharPx));
+  const mjrContext& context = *context_.context();
+  // The error now is the error plot at its cursor; the numbers give the
+  // running 2-norm, sqrt(sum of e^2 over the samples so far), each row cut
+  // to what the pane holds (measured in the font's own widths).
   std::string names = "scenario\nlaw\ntrial, t";
-  std::string values = fmt::format(
-      "{}\n{}\n{} of {}, {:.2f} s", FitText(labels_.scenario, value_chars),
-      FitText(labels_.law, value_chars), pane.record().trial,
-      labels_.trials_total, time_s);
   for (int c : channels) {
-    names += fmt::format("\n{} e(t)\n{} ||e||_2 so far", kChannelNames[c],
-                         kChannelNames[c]);
-    values += fmt::format("\n{:+.3f} rad\n{:.3g} rad", sample.error_rad[c],
-                          sample.error_2norm_so_far[c]);
+    names += fmt::format("\n{} ||e||_2 so far", kChannelNames[c]);
   }
-  const double force = mju_norm3(sample.wrench.data());
-  const double torque = mju_norm3(sample.wrench.data() + 3);
-  if (pane.max_force_n() > 0 || pane.max_torque_nm() > 0) {
-    names += "\ndisturbance";
-    values += force > 0 ? fmt::format("\n{:.3g} N", force)
-                        : fmt::format("\n{:.3g} N m", torque);
+  const bool disturbed = pane.max_force_n() > 0 || pane.max_torque_nm() > 0;
+  if (disturbed) names += "\ndisturbance";
+  int names_px = 0;
+  for (std::size_t start = 0; start <= names.size();) {
+    const std::size_t end = std::min(names.find('\n', start), names.size());
+    names_px = std::max(
+        names_px,
+        TextWidthPx(context, mjFONT_NORMAL, names.substr(start, end - start)));
+    start = end + 1;
+  }
+  const int value_px =
+      std::max(0, viewport.width - names_px - OverlayMarginsPx(context));
+  auto fit = [&](const std::string& text) {
+    return FitToWidth(context, mjFONT_NORMAL, text, value_px);
+  };
+  std::string values =
+      fit(labels_.scenario) + "\n" + fit(labels_.law) + "\n" +
+      fit(fmt::format("{} of {}, {:.2f} s", pane.record().trial,
+                      labels_.trials_total, time_s));
+  for (int c : channels) {
+    values +=
+        "\n" + fit(fmt::format("{:.3g} rad", sample.error_2norm_so_far[c]));
+  }
+  if (disturbed) {
+    const double force = mju_norm3(sample.wrench.data());
+    const double torque = mju_norm3(sample.wrench.data() + 3);
+    values +=
+        "\n" + fit(pane.max_force_n() > 0 ? fmt::format("{:.3g} N", force)
+                                          : fmt::format("{:.3g} N m", torque));
   }
   // Which trial the pane is, before or after learning, large at the top;
   // the numbers under it.
+  const int title_px = viewport.width - OverlayMarginsPx(context) / 2;
   mjr_overlay(mjFONT_BIG, mjGRID_TOPLEFT, viewport,
-              PaneTitle(pane.record().trial).c_str(), nullptr,
-              context_.context());
+              PaneTitle(context, pane.record().trial, title_px).c_str(),
+              nullptr, &context);
+  const int title_height = TextRowPx(context, mjFONT_BIG) + 8;
   const mjrRect below_title{viewport.left, viewport.bottom, viewport.width,
-                            std::max(0, viewport.height - kTitleHeightPx)};
+                            std::max(0, viewport.height - title_height)};
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, below_title, names.c_str(),
-              values.c_str(), context_.context());
+              values.c_str(), &context);
 }
 
-void TrialRenderer::DrawLegend(const mjrRect& above_plot) {
-  // What the colours mean: nothing in the model is magenta or orange.
-  mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, above_plot,
-              "magenta ghost\norange arrow",
-              "reference attitude r(t)\ndisturbance force", context_.context());
+void TrialRenderer::DrawLegend(const mjrRect& legend, ArrowKind arrow) {
+  // What the colours mean: nothing in the model is magenta or orange. Each
+  // row is a swatch of the colour with its name, then what it shows.
+  const mjrContext& context = *context_.context();
+  struct Row {
+    const float* rgba;
+    const char* swatch;
+    const char* meaning;
+  };
+  const Row rows[] = {{kGhostRgba, "ghost", "reference attitude r(t)"},
+                      {kArrowRgba, "arrow",
+                       arrow == ArrowKind::kForce ? "disturbance force"
+                                                  : "disturbance torque axis"}};
+  const int count = arrow == ArrowKind::kNone ? 1 : 2;
+  const int row_height = legend.height / count;
+  const int pad = TextWidthPx(context, mjFONT_NORMAL, "M");
+  for (int i = 0; i < count; ++i) {
+    const Row& row = rows[i];
+    const int bottom = legend.bottom + legend.height - (i + 1) * row_height;
+    const int swatch_width =
+        TextWidthPx(context, mjFONT_NORMAL, row.swatch) + 2 * pad;
+    const int meaning_width =
+        std::min(legend.width - swatch_width,
+                 TextWidthPx(context, mjFONT_NORMAL, row.meaning) + 2 * pad);
+    // The swatch at full strength: the ghost's own alpha would mix it with
+    // whatever is behind the legend.
+    mjr_label(mjrRect{legend.left, bottom, swatch_width, row_height - 2},
+              mjFONT_NORMAL, row.swatch, row.rgba[0], row.rgba[1], row.rgba[2],
+              1.0f, 0.05f, 0.05f, 0.05f, &context);
+    mjr_label(mjrRect{legend.left + swatch_width, bottom,
+                      std::max(0, meaning_width), row_height - 2},
+              mjFONT_NORMAL, row.meaning, 0.1f, 0.1f, 0.1f, 0.6f, 1.0f, 1.0f,
+              1.0f, &context);
+  }
 }
 
 void TrialRenderer::RenderPane(const TrialReplay& pane,
@@ -395,27 +378,19 @@ void TrialRenderer::RenderPane(const TrialReplay& pane,
   if (content.disturbance) AddDisturbanceArrow(pane, sample);
   mjr_render(viewport, scene_.get(), context_.context());
 
+  const bool disturbed = pane.max_force_n() > 0 || pane.max_torque_nm() > 0;
+  const PaneLayout layout =
+      LayOutPane(viewport, disturbed ? 2 : 1, *context_.context());
   if (content.plot) {
-    // Wide panes: the plot in the lower right; tall ones: along the bottom.
-    // Small enough to leave the vehicle (framed by the camera above the
-    // plot's corner) in view.
-    const bool wide = 5 * viewport.width >= 6 * viewport.height;
-    const int plot_width =
-        wide ? viewport.width * 36 / 100 : viewport.width * 96 / 100;
-    const int plot_height = viewport.height * (wide ? 32 : 26) / 100;
-    const mjrRect plot{
-        viewport.left + viewport.width - plot_width - viewport.width * 2 / 100,
-        viewport.bottom + viewport.height * 2 / 100, plot_width, plot_height};
-    DrawPlot(pane, sample.sample_index, plot, channels, range_rad);
-    if (content.overlay) {
-      // Beside the plot in a wide pane, above it in a tall one.
-      DrawLegend(wide ? mjrRect{viewport.left, viewport.bottom,
-                                viewport.width - plot_width, viewport.height}
-                      : mjrRect{viewport.left, plot.bottom + plot_height + 4,
-                                viewport.width, viewport.height - plot_height});
-    }
+    plots_.Draw(pane.record(), sample.sample_index, time_s, layout, channels,
+                range_rad, content.cursor, context_.context());
   }
-  if (content.overlay) DrawText(sample, pane, time_s, viewport, channels);
+  if (content.overlay) {
+    DrawLegend(layout.legend, !disturbed               ? ArrowKind::kNone
+                              : pane.max_force_n() > 0 ? ArrowKind::kForce
+                                                       : ArrowKind::kTorque);
+    DrawText(sample, pane, time_s, viewport, channels);
+  }
 }
 
 void TrialRenderer::RenderFrame(std::span<const TrialReplay* const> panes,

@@ -1,8 +1,10 @@
 // Frames of recorded trials, replayed from their qpos (no re-simulation):
 // the stand and the Hummingbird, a translucent ghost at the reference
-// attitude, a text overlay, a live plot (mjr_figure) of every channel with a
-// reference (plot_lines.h) and the disturbance as an arrow. One or two panes
-// (side by side) per frame.
+// attitude, a title saying which trial it is (before or after learning),
+// the numbers, a legend of the colours, two inset plots (attitude, and the
+// error on its own axis, with a time cursor: inset_plots.h) and the
+// disturbance as an arrow above the hub. One or two panes (side by side)
+// per frame; pane_layout.h places the parts.
 #ifndef HBIRD_RENDER_TRIAL_RENDERER_H_
 #define HBIRD_RENDER_TRIAL_RENDERER_H_
 
@@ -16,7 +18,9 @@
 #include <vector>
 
 #include "hbird/plant/mujoco_handles.h"
+#include "hbird/render/inset_plots.h"
 #include "hbird/render/offscreen_context.h"
+#include "hbird/render/pane_layout.h"
 #include "hbird/scenario/scenario.h"
 #include "hbird/trial/trial_record.h"
 
@@ -33,9 +37,10 @@ struct VideoLabels {
 struct FrameContent {
   bool body = true;
   bool ghost = true;
-  bool overlay = true;  // text
+  bool overlay = true;  // title, numbers and colour legend
   bool plot = true;
   bool disturbance = true;
+  bool cursor = true;  // the plots' time cursor
 };
 
 // A recorded trial prepared for replay: interpolation in time, the running
@@ -86,6 +91,9 @@ class TrialRenderer {
 
   int width_px() const { return width_px_; }
   int height_px() const { return height_px_; }
+  // Where pane `index` of `count` puts its parts (for tests and benches).
+  PaneLayout LayoutOfPane(int index, int count, bool disturbance) const;
+  const mjrContext& mujoco_context() const { return *context_.context(); }
 
  private:
   struct SceneDeleter {
@@ -101,13 +109,11 @@ class TrialRenderer {
   void AddDisturbanceArrow(const TrialReplay& pane,
                            const TrialReplay::Sample& sample);
   void RemoveBody();
-  void DrawPlot(const TrialReplay& pane, std::size_t last_sample,
-                const mjrRect& viewport, const std::vector<int>& channels,
-                const std::array<double, 2>& range_rad);
   void DrawText(const TrialReplay::Sample& sample, const TrialReplay& pane,
                 double time_s, const mjrRect& viewport,
                 const std::vector<int>& channels);
-  void DrawLegend(const mjrRect& above_plot);
+  enum class ArrowKind { kNone, kForce, kTorque };
+  void DrawLegend(const mjrRect& legend, ArrowKind arrow);
 
   const mjModel* model_;
   RenderSettings settings_;
@@ -123,7 +129,7 @@ class TrialRenderer {
   std::unique_ptr<mjvScene, SceneDeleter> scene_;
   mjvOption option_;
   mjvCamera camera_;
-  std::unique_ptr<mjvFigure> figure_;  // large (800 kB): on the heap
+  InsetPlots plots_;
 };
 
 // Number of frames of a trial of `duration_s` at `fps`: frame i shows
