@@ -1,12 +1,19 @@
-// Rendering throughput, in one run so the ratios hold on a shared machine:
-//  - bare: mjv_updateScene + mjr_render + mjr_readPixels of the model alone;
-//  - raw: mjr_render + mjr_readPixels of the scene a frame shows (stand,
-//    body, ghost, arrow), no text, plot or encoding;
-//  - full: hbird's frames (that scene plus text and live plot) encoded to
-//    H.264 on the encoder thread; same resolution and quality.
-// Each benchmark measures all three, alternating, and reports their fps and
-// full_vs_raw (the target is >= 0.8) and full_vs_bare. Then a 16-trial
-// paper_gilc run's trials 1 and 16 side by side, as `hbird render` would.
+// Rendering throughput against raw OSMesa, in one run so the ratios hold
+// on a shared machine. Per frame, alternating, so load changes hit both:
+//  - raw: OSMesa and MuJoCo alone: mjv_updateScene + mjr_render of the
+//    model in each pane's viewport (one, or two half-width ones side by
+//    side), same size, camera and flags, and one mjr_readPixels;
+//  - frames: hbird's frames as `hbird render` draws them (ghost, arrow,
+//    titles, numbers, legend, both inset plots with their cursor; one or two
+//    panes), read back, not encoded: frames_vs_raw;
+//  - scene: the same without the 2D parts: the same MuJoCo calls as raw
+//    plus the ghost's and the arrow's geoms, so frames_vs_scene is what
+//    hbird's own drawing (text, legend, plots) costs and scene_vs_raw what
+//    the ghost and arrow cost MuJoCo.
+// Then, in alternating rounds, the frames through the H.264 encoder thread
+// (encoded_vs_raw: what `hbird render` delivers on these 2 cores). Then a
+// 16-trial paper_gilc run's trials 1 and 16 side by side, as `hbird render`
+// would.
 #include <benchmark/benchmark.h>
 #include <stdlib.h>
 
@@ -30,7 +37,7 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-constexpr int kFramesPerRound = 60;  // 2 s of video at 30 fps
+constexpr int kFramesPerRound = 30;  // 1 s of video at 30 fps
 
 UniqueMjModel LoadStand() {
   char error[1000] = "";
@@ -42,105 +49,145 @@ double Seconds(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// The model's own scene (no ghost or arrow), rendered and read back.
-double BareSceneSeconds(const mjModel* model, const TrialRecord& record,
-                        int width, int height, bool shadows) {
-  OffscreenContext context(model, width, height);
-  UniqueMjData data = MakeData(model);
-  mjvScene scene;
-  mjv_defaultScene(&scene);
-  mjv_makeScene(model, &scene, 500);
-  scene.flags[mjRND_SHADOW] = shadows;
-  scene.flags[mjRND_REFLECTION] = shadows;
-  mjvOption option;
-  mjv_defaultOption(&option);
-  mjvCamera camera;
-  mjv_defaultCamera(&camera);
-  camera.type = mjCAMERA_FIXED;
-  camera.fixedcamid = mj_name2id(model, mjOBJ_CAMERA, "stand");
-  std::vector<unsigned char> rgb(static_cast<std::size_t>(width) * height * 3);
-  const auto start = Clock::now();
-  for (int i = 0; i < kFramesPerRound; ++i) {
-    const int n = (i * 3) % static_cast<int>(record.qpos.rows());
-    for (int j = 0; j < 4; ++j) data->qpos[j] = record.qpos(n, j);
-    mj_kinematics(model, data.get());
-    mj_camlight(model, data.get());
-    mjv_updateScene(model, data.get(), &option, nullptr, &camera, mjCAT_ALL,
-                    &scene);
-    mjr_render(mjrRect{0, 0, width, height}, &scene, context.context());
-    context.ReadPixels(rgb.data());
+// The model's own scene, rendered and read back by MuJoCo on OSMesa with
+// nothing of hbird's: the baseline.
+class RawRenderer {
+ public:
+  RawRenderer(const mjModel* model, int width, int height, bool shadows)
+      : model_(model),
+        width_(width),
+        height_(height),
+        context_(model, width, height),
+        data_(MakeData(model)),
+        rgb_(static_cast<std::size_t>(width) * height * 3) {
+    mjv_defaultScene(&scene_);
+    mjv_makeScene(model, &scene_, 500);
+    scene_.flags[mjRND_SHADOW] = shadows;
+    scene_.flags[mjRND_REFLECTION] = shadows;
+    mjv_defaultOption(&option_);
+    mjv_defaultCamera(&camera_);
+    camera_.type = mjCAMERA_FIXED;
+    camera_.fixedcamid = mj_name2id(model, mjOBJ_CAMERA, "stand");
   }
-  const double seconds = Seconds(start);
-  mjv_freeScene(&scene);
-  return seconds;
-}
+  ~RawRenderer() { mjv_freeScene(&scene_); }
 
-// hbird's renderer: with `content`, and encoded on the encoder thread if
-// `path` is not empty. Without text, plot or encoder this is the raw render
-// of the same scene (stand, body, ghost, arrow).
-double RendererSeconds(const mjModel* model, const TrialRecord& record,
-                       int width, int height, bool shadows,
-                       const FrameContent& content, const std::string& path) {
+  // One render per pane (side by side: two half-width viewports, as the
+  // frame has), then one read-back.
+  void Frame(const TrialRecord& record, int i, int panes) {
+    context_.MakeCurrent();
+    const int n = (i * 3) % static_cast<int>(record.qpos.rows());
+    for (int pane = 0; pane < panes; ++pane) {
+      for (int j = 0; j < 4; ++j) data_->qpos[j] = record.qpos(n, j);
+      mj_kinematics(model_, data_.get());
+      mj_camlight(model_, data_.get());
+      mjv_updateScene(model_, data_.get(), &option_, nullptr, &camera_,
+                      mjCAT_ALL, &scene_);
+      const int left = width_ * pane / panes;
+      const int right = width_ * (pane + 1) / panes;
+      mjr_render(mjrRect{left, 0, right - left, height_}, &scene_,
+                 context_.context());
+    }
+    context_.ReadPixels(rgb_.data());
+  }
+
+ private:
+  const mjModel* model_;
+  int width_, height_;
+  OffscreenContext context_;
+  UniqueMjData data_;
+  mjvScene scene_;
+  mjvOption option_;
+  mjvCamera camera_;
+  std::vector<unsigned char> rgb_;
+};
+
+RenderSettings BenchSettings(int width, int height, bool shadows,
+                             bool side_by_side) {
   RenderSettings settings;
   settings.width_px = width;
   settings.height_px = height;
   settings.shadows = shadows;
   settings.reflections = shadows;
-  settings.layout = RenderLayout::kSingle;
-  const TrialReplay replay(record);
-  const TrialReplay* panes[] = {&replay};
-  TrialRenderer renderer(model, settings, {"bench", "norm-optimal", 16});
-  std::unique_ptr<VideoEncoder> encoder;
-  if (!path.empty()) {
-    encoder = std::make_unique<VideoEncoder>(
-        path, VideoFormat{width, height, settings.fps});
-  }
-  std::vector<std::uint8_t> rgb;
-  const auto start = Clock::now();
-  for (int i = 0; i < kFramesPerRound; ++i) {
-    renderer.RenderFrame(panes, i / 30.0, content, &rgb);
-    if (encoder) encoder->AddFrame(rgb);
-  }
-  if (encoder) encoder->Finish();  // the encoder's tail counts too
-  return Seconds(start);
+  settings.layout =
+      side_by_side ? RenderLayout::kSideBySide : RenderLayout::kSingle;
+  return settings;
 }
 
 void BM_RenderThroughput(benchmark::State& state) {
   const int width = static_cast<int>(state.range(0));
   const int height = static_cast<int>(state.range(1));
   const bool shadows = state.range(2) != 0;
+  const bool side_by_side = state.range(3) != 0;
   unsetenv("DISPLAY");
   const UniqueMjModel model = LoadStand();
-  const TrialRecord record = testing::SyntheticTrial(10.0, 0.01, 0.1);
-  const std::string path =
-      (fs::temp_directory_path() / "hbird_render_bench.mp4").string();
+  // Trials 1 and 16 as far as the frame can tell: an error, a gust.
+  const TrialRecord first = testing::SyntheticTrial(10.0, 0.01, 0.1, 0.2, 1);
+  const TrialRecord last = testing::SyntheticTrial(10.0, 0.01, 1e-3, 0.2, 16);
+  const TrialReplay a(first), b(last);
+  std::vector<const TrialReplay*> panes = {&a};
+  if (side_by_side) panes.push_back(&b);
+  const RenderSettings settings =
+      BenchSettings(width, height, shadows, side_by_side);
+  RawRenderer raw(model.get(), width, height, shadows);
+  TrialRenderer renderer(model.get(), settings, {"bench", "norm-optimal", 16});
   FrameContent scene_only;
   scene_only.overlay = false;
   scene_only.plot = false;
-  double bare_s = 0, raw_s = 0, full_s = 0;
+  const std::string path =
+      (fs::temp_directory_path() / "hbird_render_bench.mp4").string();
+  std::vector<std::uint8_t> rgb;
+  double raw_s = 0, frames_s = 0, scene_s = 0, round_raw_s = 0, encoded_s = 0;
+  int frame = 0;
   for (auto _ : state) {
-    bare_s += BareSceneSeconds(model.get(), record, width, height, shadows);
-    raw_s += RendererSeconds(model.get(), record, width, height, shadows,
-                             scene_only, "");
-    full_s += RendererSeconds(model.get(), record, width, height, shadows,
-                              FrameContent{}, path);
+    for (int i = 0; i < kFramesPerRound; ++i, ++frame) {
+      const double t = frame / 30.0;
+      auto start = Clock::now();
+      raw.Frame(first, frame, static_cast<int>(panes.size()));
+      raw_s += Seconds(start);
+      start = Clock::now();
+      renderer.RenderFrame(panes, t, FrameContent{}, &rgb);
+      frames_s += Seconds(start);
+      start = Clock::now();
+      renderer.RenderFrame(panes, t, scene_only, &rgb);
+      scene_s += Seconds(start);
+    }
+    // Encoding runs on its own thread: rounds, not frames, alternate.
+    auto start = Clock::now();
+    for (int i = 0; i < kFramesPerRound; ++i) {
+      raw.Frame(first, i, static_cast<int>(panes.size()));
+    }
+    round_raw_s += Seconds(start);
+    start = Clock::now();
+    {
+      VideoEncoder encoder(path, VideoFormat{width, height, settings.fps});
+      for (int i = 0; i < kFramesPerRound; ++i) {
+        renderer.RenderFrame(panes, i / 30.0, FrameContent{}, &rgb);
+        encoder.AddFrame(rgb);
+      }
+      encoder.Finish();  // the encoder's tail counts too
+    }
+    encoded_s += Seconds(start);
   }
   fs::remove(path);
   const double frames =
       static_cast<double>(state.iterations()) * kFramesPerRound;
-  state.counters["bare_fps"] = frames / bare_s;
   state.counters["raw_fps"] = frames / raw_s;
-  state.counters["full_fps"] = frames / full_s;
-  state.counters["full_vs_raw"] = raw_s / full_s;
-  state.counters["full_vs_bare"] = bare_s / full_s;
+  state.counters["frames_fps"] = frames / frames_s;
+  state.counters["scene_fps"] = frames / scene_s;
+  state.counters["encoded_fps"] = frames / encoded_s;
+  state.counters["frames_vs_raw"] = raw_s / frames_s;
+  state.counters["scene_vs_raw"] = raw_s / scene_s;
+  state.counters["frames_vs_scene"] = scene_s / frames_s;
+  state.counters["encoded_vs_raw"] = round_raw_s / encoded_s;
 }
 BENCHMARK(BM_RenderThroughput)
-    ->ArgNames({"w", "h", "shadows"})
-    ->Args({640, 480, 1})
-    ->Args({640, 480, 0})
-    ->Args({1280, 720, 1})
-    ->Args({1280, 720, 0})
-    ->Iterations(3)
+    ->ArgNames({"w", "h", "shadows", "side_by_side"})
+    ->Args({640, 480, 1, 1})
+    ->Args({640, 480, 1, 0})
+    ->Args({1280, 720, 1, 1})
+    ->Args({1280, 720, 1, 0})
+    ->Args({640, 480, 0, 1})
+    ->Iterations(2)
     ->Unit(benchmark::kSecond);
 
 // A real 16-trial paper_gilc run, then trials 1 and 16 side by side at the
