@@ -32,12 +32,16 @@ void ResetFigure(mjvFigure* f, const char* title, const TrialRecord& r) {
   f->range[0][1] = static_cast<float>(r.time_s(r.time_s.size() - 1));
 }
 
-// Line `i` of `f`: column `channel` of `values` (scaled) up to sample `end`.
+// Line `i` of `f`: column `channel` of `values` (scaled) up to sample `end`,
+// at most about two points per pixel column of a plot `width_px` wide (more
+// cost vertices and show nothing more).
 void SetLine(mjvFigure* f, int i, const TrialRecord& r,
              const Eigen::MatrixXd& values, int channel, double scale,
-             std::size_t end, const std::array<float, 3>& rgb) {
+             std::size_t end, const std::array<float, 3>& rgb, int width_px) {
   const std::size_t samples = static_cast<std::size_t>(r.time_s.size());
-  const std::size_t stride = (samples + mjMAXLINEPNT - 1) / mjMAXLINEPNT;
+  const std::size_t points_max = static_cast<std::size_t>(
+      std::clamp(2 * width_px, 2, static_cast<int>(mjMAXLINEPNT)));
+  const std::size_t stride = (samples + points_max - 1) / points_max;
   int points = 0;
   for (std::size_t n = 0; n < end && points < mjMAXLINEPNT; n += stride) {
     f->linedata[i][2 * points] = static_cast<float>(r.time_s(n));
@@ -108,7 +112,7 @@ void InsetPlots::Draw(const TrialRecord& r, std::size_t last_sample,
     // References are known in advance: drawn whole. Outputs grow with time.
     SetLine(&f, i, r, line.reference ? r.reference_rad : r.output_rad,
             line.channel, 1.0, line.reference ? samples : last_sample + 1,
-            line.rgb);
+            line.rgb, layout.attitude_plot.width);
   }
   if (cursor) SetCursor(&f, count, time_s);
   mjr_figure(layout.attitude_plot, &f, context);
@@ -125,7 +129,7 @@ void InsetPlots::Draw(const TrialRecord& r, std::size_t last_sample,
   for (const PlotLine& line : lines) {
     if (line.reference) continue;
     SetLine(&f, error_lines++, r, error, line.channel, axis.scale,
-            last_sample + 1, line.rgb);
+            last_sample + 1, line.rgb, layout.error_plot.width);
   }
   if (cursor) SetCursor(&f, error_lines, time_s);
   mjr_figure(layout.error_plot, &f, context);

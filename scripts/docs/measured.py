@@ -374,6 +374,11 @@ GENERATORS = {
     "paper-tables": paper_tables,
     "sensitivity-grid": sensitivity_grid,
 }
+# The videos' and the report's figures (docs/reports.md).
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import measured_video  # noqa: E402
+GENERATORS.update(measured_video.generators(ROOT, HBIRD, run, stamp,
+                                            bench_json))
 
 
 def blocks(path):

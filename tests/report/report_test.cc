@@ -259,6 +259,35 @@ TEST_F(ReportTest, SweepPageNamesWorstCasesFirstWithRerunCommands) {
   EXPECT_THAT(html, HasSubstr("<table class=\"sortable\" id=\"cases-table\">"));
 }
 
+// A case re-run with its own command has its own report (and replay): the
+// sweep page links it, and only it.
+TEST_F(ReportTest, SweepPageLinksTheReportOfEveryRerunCase) {
+  const fs::path dir = root_ / "sweep_rerun";
+  fs::create_directories(dir / "case_00002_run");
+  std::ofstream(dir / "case_00002_run" / "report.html") << "<html></html>";
+  fs::create_directories(dir / "case_00000_run");  // a run without a page
+  const Json table = {
+      {"sweep_id", "abc"},
+      {"name", "inertia"},
+      {"mode", "grid"},
+      {"keys", {"perturbation.inertia_scale"}},
+      {"total_cases", 3},
+      {"cases",
+       {SweepCase(0, 0.5, 0.4, false), SweepCase(1, 1.0, 0, true),
+        SweepCase(2, 2.0, 1.3, false)}}};
+  std::ofstream(dir / "sweep.json") << table.dump();
+  const std::string html = SweepReportHtml(dir.string(), {"s.yaml", {}});
+  EXPECT_THAT(html, HasSubstr("<a class=\"case-report\" "
+                              "href=\"./case_00002_run/report.html\">"));
+  std::size_t links = 0;
+  for (std::size_t at = html.find("class=\"case-report\"");
+       at != std::string::npos;
+       at = html.find("class=\"case-report\"", at + 1)) {
+    ++links;
+  }
+  EXPECT_EQ(links, 1u);
+}
+
 // The cells of the table with `id`, row by row (the heading row first, its
 // <th> contents), markup removed.
 std::vector<std::vector<std::string>> TableCells(const std::string& html,
