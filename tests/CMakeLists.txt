@@ -143,6 +143,7 @@ hbird_part_tests(plots SOURCES
   plots/run_plots_test.cc
   LIBS hbird_plots)
 hbird_part_tests(report SOURCES
+  report/ratio_chart_test.cc
   report/report_test.cc
   report/sweep_table_file_test.cc
   LIBS hbird_report)
