@@ -147,6 +147,7 @@ hbird_part_tests(plots SOURCES
   plots/run_plots_test.cc
   LIBS hbird_plots)
 hbird_part_tests(report SOURCES
+  report/ratio_chart_test.cc
   report/report_test.cc
   report/sweep_table_file_test.cc
   LIBS hbird_report)
@@ -168,6 +169,7 @@ hbird_part_tests(fit SOURCES
   LIBS hbird_fit)
 hbird_part_tests(render SOURCES
   render/render_test.cc
+  render/video_frame_test.cc
   LIBS hbird_render)
 hbird_part_tests(cli SOURCES
   cli/command_errors_test.cc

@@ -259,6 +259,35 @@ TEST_F(ReportTest, SweepPageNamesWorstCasesFirstWithRerunCommands) {
   EXPECT_THAT(html, HasSubstr("<table class=\"sortable\" id=\"cases-table\">"));
 }
 
+// A case re-run with its own command has its own report (and replay): the
+// sweep page links it, and only it.
+TEST_F(ReportTest, SweepPageLinksTheReportOfEveryRerunCase) {
+  const fs::path dir = root_ / "sweep_rerun";
+  fs::create_directories(dir / "case_00002_run");
+  std::ofstream(dir / "case_00002_run" / "report.html") << "<html></html>";
+  fs::create_directories(dir / "case_00000_run");  // a run without a page
+  const Json table = {
+      {"sweep_id", "abc"},
+      {"name", "inertia"},
+      {"mode", "grid"},
+      {"keys", {"perturbation.inertia_scale"}},
+      {"total_cases", 3},
+      {"cases",
+       {SweepCase(0, 0.5, 0.4, false), SweepCase(1, 1.0, 0, true),
+        SweepCase(2, 2.0, 1.3, false)}}};
+  std::ofstream(dir / "sweep.json") << table.dump();
+  const std::string html = SweepReportHtml(dir.string(), {"s.yaml", {}});
+  EXPECT_THAT(html, HasSubstr("<a class=\"case-report\" "
+                              "href=\"./case_00002_run/report.html\">"));
+  std::size_t links = 0;
+  for (std::size_t at = html.find("class=\"case-report\"");
+       at != std::string::npos;
+       at = html.find("class=\"case-report\"", at + 1)) {
+    ++links;
+  }
+  EXPECT_EQ(links, 1u);
+}
+
 // The cells of the table with `id`, row by row (the heading row first, its
 // <th> contents), markup removed.
 std::vector<std::vector<std::string>> TableCells(const std::string& html,
@@ -499,75 +528,6 @@ TEST_F(ReportTest, NotARunOrSweepDirectoryIsOneLineInputError) {
     EXPECT_THAT(std::string(error.what()),
                 HasSubstr("key 'scenario': expected a string"));
   }
-}
-
-}  // namespace
-}  // namespace hbird
-
-namespace hbird {
-namespace {
-
-TEST(RatioChartTest, AgreeingPointsLieOnTheDiagonalAndSeriesAreEscaped) {
-  const std::string svg = PredictedVsMeasuredSvg(
-      {{"<law>", 0.1, 0.1}, {"b&c", 0.01, 0.5}, {"<law>", NAN, 0.2}});
-  // The diagonal's end points, then each drawn circle's centre.
-  const std::regex line(
-      "<line x1=\"([-0-9.]+)\" y1=\"([-0-9.]+)\" x2=\"([-0-9.]+)\" "
-      "y2=\"([-0-9.]+)\" stroke=\"#888\"");
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(svg, m, line)) << svg;
-  const double x1 = std::stod(m[1]), y1 = std::stod(m[2]), x2 = std::stod(m[3]),
-               y2 = std::stod(m[4]);
-  const std::regex circle(
-      "<circle cx=\"([-0-9.]+)\" cy=\"([-0-9.]+)\" r=\"4\" "
-      "fill=\"[^\"]*\" fill-opacity");
-  std::vector<std::pair<double, double>> centres;
-  for (auto c = std::sregex_iterator(svg.begin(), svg.end(), circle);
-       c != std::sregex_iterator(); ++c) {
-    centres.emplace_back(std::stod((*c)[1]), std::stod((*c)[2]));
-  }
-  ASSERT_EQ(centres.size(), 2u);  // the NaN prediction is left out
-  // Cross product: zero on the line through the diagonal's ends (to the
-  // 0.1 px rounding of the coordinates).
-  const auto off_line = [&](std::pair<double, double> p) {
-    return std::abs((x2 - x1) * (p.second - y1) - (y2 - y1) * (p.first - x1)) /
-           std::hypot(x2 - x1, y2 - y1);
-  };
-  EXPECT_LT(off_line(centres[0]), 0.2);
-  EXPECT_GT(off_line(centres[1]), 50.0);  // measured 50x the prediction
-  EXPECT_LT(centres[1].second, centres[0].second);  // higher ratio, higher up
-  EXPECT_THAT(svg, HasSubstr("&lt;law&gt;"));
-  EXPECT_THAT(svg, HasSubstr("b&amp;c"));
-  EXPECT_THAT(svg, Not(HasSubstr("<law>")));
-  int left_out = 0;
-  PredictedVsMeasuredSvg(
-      {{"<law>", 0.1, 0.1}, {"b&c", 0.01, 0.5}, {"<law>", NAN, 0.2}},
-      &left_out);
-  EXPECT_EQ(left_out, 1);  // said in the caption, where nothing cuts it
-  EXPECT_EQ(PredictedVsMeasuredSvg({{"x", NAN, 1.0}}), "");
-}
-
-// Series take robustness.png's colours in the order of their sorted names
-// (gnuplot's line types 1, 2, ...), whatever order the cases come in.
-TEST(RatioChartTest, SeriesColoursFollowRobustnessPlotOrder) {
-  const std::string svg =
-      PredictedVsMeasuredSvg({{"zeta", 0.1, 0.1}, {"alpha", 0.2, 0.2}});
-  const std::regex circle(
-      "<circle cx=\"([-0-9.]+)\" cy=\"[-0-9.]+\" r=\"4\" fill=\"([^\"]*)\" "
-      "fill-opacity");
-  std::vector<std::pair<double, std::string>> points;
-  for (auto c = std::sregex_iterator(svg.begin(), svg.end(), circle);
-       c != std::sregex_iterator(); ++c) {
-    points.emplace_back(std::stod((*c)[1]), (*c)[2]);
-  }
-  ASSERT_EQ(points.size(), 2u);
-  EXPECT_EQ(points[0].second, "#009e73");  // zeta: second sorted, line type 2
-  EXPECT_EQ(points[1].second, "#9400d3");  // alpha: first, line type 1
-  // A long series name is cut in the legend and whole in its tooltip.
-  const std::string long_name(40, 'x');
-  const std::string chart = PredictedVsMeasuredSvg({{long_name, 0.1, 0.1}});
-  EXPECT_THAT(chart, HasSubstr("<title>" + long_name + "</title>"));
-  EXPECT_THAT(chart, Not(HasSubstr(">" + long_name + "</text>")));
 }
 
 }  // namespace
