@@ -190,6 +190,65 @@ BENCHMARK(BM_RenderThroughput)
     ->Iterations(2)
     ->Unit(benchmark::kSecond);
 
+// Where a side-by-side frame's time goes: the frame with one part left out
+// at a time, and raw OSMesa, alternating frame by frame in one run. Each
+// part's cost is the full frame's time less the time without it (ms per
+// frame): ghost_ms, arrow_ms, plots_ms, text_ms (titles, numbers, colour
+// legend); bare_ms is hbird's frame with none of them (raw's work).
+void BM_RenderCostBreakdown(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  const int height = static_cast<int>(state.range(1));
+  constexpr int kFrames = 15;
+  unsetenv("DISPLAY");
+  const UniqueMjModel model = LoadStand();
+  const TrialRecord first = testing::SyntheticTrial(10.0, 0.01, 0.1, 0.2, 1);
+  const TrialRecord last = testing::SyntheticTrial(10.0, 0.01, 1e-3, 0.2, 16);
+  const TrialReplay a(first), b(last);
+  const std::vector<const TrialReplay*> panes = {&a, &b};
+  RawRenderer raw(model.get(), width, height, true);
+  TrialRenderer renderer(model.get(), BenchSettings(width, height, true, true),
+                         {"bench", "norm-optimal", 16});
+  FrameContent no_ghost, no_arrow, no_plots, no_text, bare;
+  no_ghost.ghost = false;
+  no_arrow.disturbance = false;
+  no_plots.plot = false;
+  no_text.overlay = false;
+  bare.ghost = bare.disturbance = bare.plot = bare.overlay = false;
+  const std::vector<FrameContent> variants = {FrameContent{}, no_ghost,
+                                              no_arrow, no_plots, no_text,
+                                              bare};
+  std::vector<double> seconds(variants.size(), 0.0);
+  double raw_s = 0;
+  std::vector<std::uint8_t> rgb;
+  int frame = 0;
+  for (auto _ : state) {
+    for (int i = 0; i < kFrames; ++i, ++frame) {
+      auto start = Clock::now();
+      raw.Frame(first, frame, 2);
+      raw_s += Seconds(start);
+      for (std::size_t v = 0; v < variants.size(); ++v) {
+        start = Clock::now();
+        renderer.RenderFrame(panes, frame / 30.0, variants[v], &rgb);
+        seconds[v] += Seconds(start);
+      }
+    }
+  }
+  const double ms = 1e3 / (static_cast<double>(state.iterations()) * kFrames);
+  state.counters["raw_ms"] = raw_s * ms;
+  state.counters["frame_ms"] = seconds[0] * ms;
+  state.counters["ghost_ms"] = (seconds[0] - seconds[1]) * ms;
+  state.counters["arrow_ms"] = (seconds[0] - seconds[2]) * ms;
+  state.counters["plots_ms"] = (seconds[0] - seconds[3]) * ms;
+  state.counters["text_ms"] = (seconds[0] - seconds[4]) * ms;
+  state.counters["bare_ms"] = seconds[5] * ms;
+}
+BENCHMARK(BM_RenderCostBreakdown)
+    ->ArgNames({"w", "h"})
+    ->Args({640, 480})
+    ->Args({1280, 720})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+
 // A real 16-trial paper_gilc run, then trials 1 and 16 side by side at the
 // scenario's defaults (640x480, 30 fps, shadows on), 10 s = 300 frames.
 void BM_SideBySide16Trials(benchmark::State& state) {

@@ -47,6 +47,30 @@ def generators(root, hbird, run, stamp, bench_json):
                 "frame.\n\n" + "\n".join(lines) +
                 f"\n\nLoad average {load:.1f} when it ended (2 cores).\n")
 
+    def render_breakdown():
+        """What each part of a side-by-side frame costs, one bench run."""
+        command = ["build/hbird_bench",
+                   "--benchmark_filter=BM_RenderCostBreakdown/"]
+        lines = ["| frame | raw OSMesa | hbird, bare | ghost | arrow | "
+                 "plots | text | hbird frame |",
+                 "|---|---|---|---|---|---|---|---|"]
+        for b in bench_json(command):
+            size = b["name"].split("/w:")[1].split("/iterations")[0]
+            size = size.replace("/h:", "x")
+            lines.append(
+                f"| {size} | {b['raw_ms']:.0f} | {b['bare_ms']:.0f} | "
+                f"{b['ghost_ms']:.0f} | {b['arrow_ms']:.0f} | "
+                f"{b['plots_ms']:.0f} | {b['text_ms']:.0f} | "
+                f"{b['frame_ms']:.0f} |")
+        load = os.getloadavg()[0]
+        return (stamp("build/hbird_bench --benchmark_filter="
+                      "BM_RenderCostBreakdown/") +
+                "Milliseconds per side-by-side frame (shadows and "
+                "reflections on), 15 frames of each variant, alternating "
+                "frame by frame; a part's cost is the full frame less the "
+                "frame without it.\n\n" + "\n".join(lines) +
+                f"\n\nLoad average {load:.1f} when it ended (2 cores).\n")
+
     def children_cpu_s():
         usage = resource.getrusage(resource.RUSAGE_CHILDREN)
         return usage.ru_utime + usage.ru_stime
@@ -99,4 +123,5 @@ def generators(root, hbird, run, stamp, bench_json):
                 f"{run_cpu:.2f} s CPU (`hbird run` with plots and report) |\n")
 
     return {"render-throughput": render_throughput,
+            "render-breakdown": render_breakdown,
             "report-costs": report_costs}
