@@ -214,9 +214,8 @@ void BM_RenderCostBreakdown(benchmark::State& state) {
   no_plots.plot = false;
   no_text.overlay = false;
   bare.ghost = bare.disturbance = bare.plot = bare.overlay = false;
-  const std::vector<FrameContent> variants = {FrameContent{}, no_ghost,
-                                              no_arrow, no_plots, no_text,
-                                              bare};
+  const std::vector<FrameContent> variants = {
+      FrameContent{}, no_ghost, no_arrow, no_plots, no_text, bare};
   std::vector<double> seconds(variants.size(), 0.0);
   double raw_s = 0;
   std::vector<std::uint8_t> rgb;
