@@ -252,13 +252,13 @@ int RunCommand(const RunOptions& options, LawRegistry& registry,
     return kExitOk;
   });
   if (locked != kExitOk) return locked;
-  if (!options.quiet) {
-    session->OnPreviousResultsMoved(
-        [&err](const std::string& directory, const std::string& moved_to) {
-          err << "hbird: note: the previous results in " << directory
-              << " were moved to " << moved_to << "\n";
-        });
-  }
+  // Said even with --quiet (which silences progress, not where results
+  // went).
+  session->OnPreviousResultsMoved(
+      [&err](const std::string& directory, const std::string& moved_to) {
+        err << "hbird: note: the previous results in " << directory
+            << " were moved to " << moved_to << "\n";
+      });
   CampaignResult result;
   bool any_diverged = false;
   const auto start = std::chrono::steady_clock::now();

@@ -108,6 +108,9 @@ TEST_F(ResultsOneRunTest, ARerunMovesAsideEverythingTheEarlierRunWrote) {
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const std::vector<fs::path> kept = PrevDirectories();
   ASSERT_EQ(kept.size(), 1u);
+  // Said even under -q: the user must learn where their results went.
+  EXPECT_THAT(result.output, HasSubstr("were moved to "));
+  EXPECT_THAT(result.output, HasSubstr(kept[0].filename().string()));
   for (const std::string& name : written) {
     if (name == kLockFileName) continue;
     EXPECT_TRUE(fs::exists(kept[0] / name)) << name << " not kept";
