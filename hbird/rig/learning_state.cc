@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hbird/base/atomic_file.h"
+#include "hbird/base/json_field_reader.h"
 #include "hbird/base/text_file.h"
 
 namespace hbird {
@@ -20,21 +21,9 @@ constexpr int kFormatVersion = 2;
 using Json = nlohmann::json;
 
 // Reads one state file; every message is "SOURCE: KEY: expected ...".
-class StateReader {
+class StateReader : public JsonFieldReader<LearningStateError, Json> {
  public:
-  explicit StateReader(const std::string& source) : source_(source) {}
-
-  [[noreturn]] void Fail(const std::string& key,
-                         const std::string& what) const {
-    throw LearningStateError(fmt::format("{}: {}: {}", source_, key, what));
-  }
-
-  const Json& Member(const Json& object, const std::string& key,
-                     const std::string& where) const {
-    const auto it = object.find(key);
-    if (it == object.end()) Fail(where + key, "missing");
-    return *it;
-  }
+  using JsonFieldReader::JsonFieldReader;
 
   std::string String(const Json& object, const std::string& key,
                      const std::string& where = "") const {
@@ -43,26 +32,9 @@ class StateReader {
     return value.get<std::string>();
   }
 
-  int Integer(const Json& object, const std::string& key, int min,
-              int max) const {
-    const Json& value = Member(object, key, "");
-    if (value.is_number_unsigned() &&
-        value.get<std::uint64_t>() <= static_cast<std::uint64_t>(max) &&
-        static_cast<std::int64_t>(value.get<std::uint64_t>()) >= min) {
-      return static_cast<int>(value.get<std::uint64_t>());
-    }
-    if (value.is_number_integer() && !value.is_number_unsigned() &&
-        value.get<std::int64_t>() >= min && value.get<std::int64_t>() <= max) {
-      return static_cast<int>(value.get<std::int64_t>());
-    }
-    Fail(key, fmt::format("expected an integer in [{}, {}]", min, max));
-  }
-
-  double Number(const Json& value, const std::string& key) const {
-    if (!value.is_number()) Fail(key, "expected a number");
-    const double number = value.get<double>();
-    if (!std::isfinite(number)) Fail(key, "expected a finite number");
-    return number;
+  int IntegerField(const Json& object, const std::string& key, int min,
+                   int max) const {
+    return Integer(Member(object, key), key, min, max);
   }
 
   // A list of exactly `size` finite numbers.
@@ -78,9 +50,6 @@ class StateReader {
     }
     return out;
   }
-
- private:
-  const std::string& source_;
 };
 
 Json VectorJson(const Eigen::VectorXd& v) {
@@ -130,7 +99,7 @@ LearningState ParseLearningState(const std::string& text,
         "{}: format: expected \"{}\" (is this a learning state file?)", source,
         kFormat));
   }
-  const int version = reader.Integer(root, "version", 0, 1 << 30);
+  const int version = reader.IntegerField(root, "version", 0, 1 << 30);
   if (version != kFormatVersion) {
     reader.Fail("version",
                 fmt::format("expected {}, got {}{}", kFormatVersion, version,
@@ -163,7 +132,7 @@ LearningState ParseLearningState(const std::string& text,
                                           input_from.substr(0, 20)));
   }
   // A bound that keeps 3N numbers inside the file's size limit.
-  state.num_samples = reader.Integer(root, "num_samples", 1, 10'000'000);
+  state.num_samples = reader.IntegerField(root, "num_samples", 1, 10'000'000);
   const std::size_t size = 3 * static_cast<std::size_t>(state.num_samples);
   const Json& degrees = reader.Member(root, "relative_degrees", "");
   if (!degrees.is_array() || degrees.size() != 3) {
@@ -179,7 +148,7 @@ LearningState ParseLearningState(const std::string& text,
     }
     state.relative_degrees.push_back(static_cast<int>(d.get<std::int64_t>()));
   }
-  state.next_trial = reader.Integer(root, "next_trial", 1, 1 << 30);
+  state.next_trial = reader.IntegerField(root, "next_trial", 1, 1 << 30);
   state.input_nm =
       reader.Vector(reader.Member(root, "input_nm", ""), "input_nm", size);
 

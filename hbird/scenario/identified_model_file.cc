@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 
+#include "hbird/base/json_field_reader.h"
 #include "hbird/base/sha256.h"
 #include "hbird/base/text_file.h"
 
@@ -19,44 +20,7 @@ constexpr int kChannels = 3;
 // before anything of that size is allocated.
 constexpr int kMaxSamples = 1 << 24;
 
-class ModelReader {
- public:
-  explicit ModelReader(const std::string& source) : source_(source) {}
-
-  [[noreturn]] void Fail(const std::string& key,
-                         const std::string& what) const {
-    throw IdentifiedModelError(fmt::format("{}: {}: {}", source_, key, what));
-  }
-
-  const Json& Member(const Json& object, const std::string& key) const {
-    const auto it = object.find(key);
-    if (it == object.end()) Fail(key, "missing");
-    return *it;
-  }
-
-  int Integer(const Json& value, const std::string& key, int min,
-              int max) const {
-    if (value.is_number_integer()) {
-      const std::int64_t v =
-          value.is_number_unsigned()
-              ? static_cast<std::int64_t>(std::min<std::uint64_t>(
-                    value.get<std::uint64_t>(), std::uint64_t{1} << 40))
-              : value.get<std::int64_t>();
-      if (v >= min && v <= max) return static_cast<int>(v);
-    }
-    Fail(key, fmt::format("expected an integer in [{}, {}]", min, max));
-  }
-
-  double Number(const Json& value, const std::string& key) const {
-    if (!value.is_number()) Fail(key, "expected a number");
-    const double number = value.get<double>();
-    if (!std::isfinite(number)) Fail(key, "expected a finite number");
-    return number;
-  }
-
- private:
-  const std::string& source_;
-};
+using ModelReader = JsonFieldReader<IdentifiedModelError, Json>;
 
 }  // namespace
 
